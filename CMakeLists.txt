@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(ghostflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GHOSTFLOW_BUILD_TESTS "Build the Catch2 test suites" ON)
+option(GHOSTFLOW_BUILD_BENCH "Build the step-cost benchmark" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW3_OMP_LIB fftw3_omp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(common)
+add_subdirectory(server)
+if(GHOSTFLOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+# The engine: FFTW, Eigen, OpenMP and the standard library only (no JSON, HTTP or SQLite).
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+add_library(ghostflow_sim STATIC ${SIM_SOURCES})
+target_include_directories(ghostflow_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostflow_sim PUBLIC Eigen3::Eigen PkgConfig::FFTW3 ${FFTW3_OMP_LIB} OpenMP::OpenMP_CXX)
+target_compile_options(ghostflow_sim PRIVATE -O3 -march=x86-64-v2)
+
+# The job-spec layer: JSON -> validated Scene.
+file(GLOB SPEC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp)
+add_library(ghostflow_spec STATIC ${SPEC_SOURCES})
+target_include_directories(ghostflow_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostflow_spec PUBLIC ghostflow_sim nlohmann_json::nlohmann_json)
+
+# JSON shapes exchanged between daemon and clients (result, status, progress).
+file(GLOB WIRE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp)
+add_library(ghostflow_wire STATIC ${WIRE_SOURCES})
+target_include_directories(ghostflow_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostflow_wire PUBLIC ghostflow_spec nlohmann_json::nlohmann_json)

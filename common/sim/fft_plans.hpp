@@ -1,0 +1,18 @@
+#pragma once
+// FFTW plan creation is not thread-safe; every planner call in the engine goes through this lock.
+// Wisdom (load/save) lets the daemon keep MEASURE-quality plans between runs.
+#include "scene.hpp"
+
+#include <mutex>
+#include <string>
+
+namespace ghostflow::sim {
+
+std::mutex& fftw_planner_mutex();
+unsigned fftw_flags(FftPlanning p);
+// Initialises FFTW's OpenMP threading once per process.
+void fftw_init_threads_once();
+bool fftw_load_wisdom(const std::string& path);
+bool fftw_save_wisdom(const std::string& path);
+
+}  // namespace ghostflow::sim

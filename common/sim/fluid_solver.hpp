@@ -1,0 +1,66 @@
+#pragma once
+// Periodic incompressible fluid on an N^3 grid, solved with FFTW real-to-complex transforms whose
+// plans are made once per solver and reused every step.
+//  - StokesSolver:       -lap u + grad p = f, div u = 0 (reynolds = 0). Works in place: the three
+//                        force arrays become the velocity arrays, so a Stokes job holds exactly
+//                        three padded real fields and no history.
+//  - NavierStokesSolver: Re (du/dt + div(u u)) = -grad p + lap u + f, viscous term Crank-Nicolson
+//                        in Fourier space, advection explicit (divergence form), then projection.
+// The mean (k = 0) velocity is zero: the membrane and the force planes exert no net force.
+#include "fourier_symbols.hpp"
+#include "periodic_grid.hpp"
+#include "scene.hpp"
+
+#include <array>
+#include <functional>
+#include <memory>
+
+namespace ghostflow::sim {
+
+class FluidSolver {
+ public:
+  virtual ~FluidSolver() = default;
+  const PeriodicGrid& grid() const { return grid_; }
+  // Force density arrays (padded real layout); zero them with clear_forces() before spreading.
+  virtual double* force(int c) = 0;
+  virtual void clear_forces() = 0;
+  // Solves for the velocity produced by the current forces (and, for Navier-Stokes, advances the
+  // state by one time step).
+  virtual void solve() = 0;
+  virtual const double* velocity(int c) const = 0;
+  virtual long bytes() const = 0;
+  // Initial velocity for solvers that carry state (Navier-Stokes); Stokes has none and ignores it.
+  virtual void set_initial_velocity(const std::function<double(int c, int ix, int iy, int iz)>&) {}
+
+ protected:
+  explicit FluidSolver(const PeriodicGrid& g) : grid_(g) {}
+  PeriodicGrid grid_;
+};
+
+struct FluidOptions {
+  Symbols symbols = Symbols::finite_difference;
+  FftPlanning planning = FftPlanning::measure;
+  int threads = 1;
+  double reynolds = 0;  // > 0 selects Navier-Stokes
+  double dt = 0;        // Navier-Stokes time step
+};
+
+std::unique_ptr<FluidSolver> make_fluid_solver(const PeriodicGrid& g, const FluidOptions& o);
+
+// RAII owner of one padded real array allocated with fftw_malloc (aligned for SIMD plans).
+class FftwBuffer {
+ public:
+  explicit FftwBuffer(std::size_t n_doubles);
+  ~FftwBuffer();
+  FftwBuffer(const FftwBuffer&) = delete;
+  FftwBuffer& operator=(const FftwBuffer&) = delete;
+  double* data() { return p_; }
+  const double* data() const { return p_; }
+  std::size_t size() const { return n_; }
+
+ private:
+  double* p_ = nullptr;
+  std::size_t n_ = 0;
+};
+
+}  // namespace ghostflow::sim

@@ -1,0 +1,104 @@
+#include "ib_coupling.hpp"
+
+namespace ghostflow::sim {
+
+IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
+    : grid_(g), kernel_(kernel), threads_(threads) {
+  const int nslab = std::max(1, g.n / 4);
+  slabs_.resize(nslab);
+  if (nslab < 2) {
+    colours_ = {{0}};
+  } else {
+    colours_.resize(nslab % 2 == 0 ? 2 : 3);
+    for (int s = 0; s < nslab; ++s) {
+      // With an odd count the last slab would share a colour with slab 0 across the periodic seam.
+      const int c = (nslab % 2 == 1 && s == nslab - 1) ? 2 : s % 2;
+      colours_[c].push_back(s);
+    }
+  }
+}
+
+void IbCoupling::locate(const Positions& x) {
+  const PeriodicGrid& g = grid_;
+  st_.resize(x.size());
+  for (auto& s : slabs_) s.clear();
+  const int nslab = int(slabs_.size());
+  const double inv_h = 1.0 / g.h;
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    Stencil& s = st_[n];
+    const Weights1D wx = kernel_weights(kernel_, x[n].x() * inv_h);
+    const Weights1D wy = kernel_weights(kernel_, x[n].y() * inv_h);
+    const Weights1D wz = kernel_weights(kernel_, x[n].z() * inv_h);
+    for (int m = 0; m < 4; ++m) {
+      s.ix[m] = g.wrap(wx.i0 + m);
+      s.iy[m] = g.wrap(wy.i0 + m);
+      s.iz[m] = g.wrap(wz.i0 + m);
+      s.wx[m] = wx.w[m];
+      s.wy[m] = wy.w[m];
+      s.wz[m] = wz.w[m];
+    }
+    slabs_[std::min(s.ix[0] / 4, nslab - 1)].push_back(int(n));
+  }
+}
+
+void IbCoupling::spread(const std::vector<Vec3>& force, FluidSolver& fluid) const {
+  spread(force, fluid.force(0), fluid.force(1), fluid.force(2));
+}
+
+void IbCoupling::spread(const std::vector<Vec3>& force, double* fx, double* fy, double* fz) const {
+  const PeriodicGrid& g = grid_;
+  const double inv_h3 = 1.0 / (g.h * g.h * g.h);
+  for (const auto& colour : colours_) {
+#pragma omp parallel for num_threads(threads_) schedule(dynamic)
+    for (std::size_t c = 0; c < colour.size(); ++c) {
+      for (int n : slabs_[colour[c]]) {
+        const Stencil& s = st_[n];
+        const Vec3 f = force[n] * inv_h3;
+        for (int a = 0; a < 4; ++a) {
+          for (int b = 0; b < 4; ++b) {
+            const double wab = s.wx[a] * s.wy[b];
+            const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
+            for (int c2 = 0; c2 < 4; ++c2) {
+              const double w = wab * s.wz[c2];
+              const std::size_t i = row + s.iz[c2];
+              fx[i] += w * f.x();
+              fy[i] += w * f.y();
+              fz[i] += w * f.z();
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+void IbCoupling::interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const {
+  interpolate(fluid.velocity(0), fluid.velocity(1), fluid.velocity(2), u);
+}
+
+void IbCoupling::interpolate(const double* ux, const double* uy, const double* uz,
+                             std::vector<Vec3>& u) const {
+  const PeriodicGrid& g = grid_;
+  u.resize(st_.size());
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t n = 0; n < st_.size(); ++n) {
+    const Stencil& s = st_[n];
+    double vx = 0, vy = 0, vz = 0;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) {
+        const double wab = s.wx[a] * s.wy[b];
+        const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
+        for (int c = 0; c < 4; ++c) {
+          const double w = wab * s.wz[c];
+          const std::size_t i = row + s.iz[c];
+          vx += w * ux[i];
+          vy += w * uy[i];
+          vz += w * uz[i];
+        }
+      }
+    }
+    u[n] = Vec3(vx, vy, vz);
+  }
+}
+
+}  // namespace ghostflow::sim

@@ -1,0 +1,46 @@
+#pragma once
+// Immersed-boundary coupling: spreading node forces to the grid, f(x) = sum_n F_n D_h(x - X_n)
+// (weights / h^3), and interpolating grid velocity to nodes, U_n = sum_x u(x) h^3 D_h(x - X_n)
+// (weights). Both use the same cached tensor-product weights, so they are exact adjoints:
+// h^3 <spread(F), u>_grid = <F, interp(u)>_nodes to round-off. Node positions are not wrapped;
+// grid indices are.
+#include "delta_kernel.hpp"
+#include "fluid_solver.hpp"
+#include "types.hpp"
+
+#include <vector>
+
+namespace ghostflow::sim {
+
+class IbCoupling {
+ public:
+  IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads);
+
+  // Computes and caches the kernel weights of every node; spread and interpolate then reuse them
+  // until the next call (positions do not move between the two within a step).
+  void locate(const Positions& x);
+  // Adds the spread node forces to the solver's force arrays.
+  void spread(const std::vector<Vec3>& force, FluidSolver& fluid) const;
+  void spread(const std::vector<Vec3>& force, double* fx, double* fy, double* fz) const;
+  void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
+  void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
+
+  KernelType kernel() const { return kernel_; }
+  const PeriodicGrid& grid() const { return grid_; }
+
+ private:
+  struct Stencil {
+    int ix[4], iy[4], iz[4];
+    double wx[4], wy[4], wz[4];
+  };
+  PeriodicGrid grid_;
+  KernelType kernel_;
+  int threads_;
+  std::vector<Stencil> st_;
+  // Nodes grouped by x-slab of 4 cells: slabs of the same colour never touch the same grid node,
+  // so each colour is spread in parallel without atomics.
+  std::vector<std::vector<int>> slabs_;
+  std::vector<std::vector<int>> colours_;  // slab ids per colour
+};
+
+}  // namespace ghostflow::sim

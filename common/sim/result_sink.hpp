@@ -1,0 +1,58 @@
+#pragma once
+// Where the engine sends what it measures. The engine knows nothing of the destination: SQLite in
+// the daemon, stdout in `ghostflowd run`, memory in tests.
+#include "strain_histogram.hpp"
+#include "types.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ghostflow::sim {
+
+// One sample of the time series: only the fields the job asked for are present.
+struct Sample {
+  double t = 0;
+  std::map<std::string, double> values;  // e.g. "taylor_D", "inclination_deg", "area_ratio"
+};
+
+struct Profile {
+  double t = 0;
+  std::vector<std::vector<Eigen::Vector2d>> loops;  // shear-plane section, in box coordinates
+};
+
+struct Progress {
+  long step = 0;
+  long steps_total = 0;
+  double t = 0;
+  double wall_s = 0;
+};
+
+class ResultSink {
+ public:
+  virtual ~ResultSink() = default;
+  virtual void on_sample(const Sample& s) = 0;
+  virtual void on_histogram(double t, const StrainHistogram& h) = 0;
+  virtual void on_profile(const Profile& p) = 0;
+  virtual void on_snapshot(double t, const std::string& vtk) = 0;
+  virtual void on_progress(const Progress& p) = 0;
+  // Polled once per step: true stops the run (cancellation within one step).
+  virtual bool cancel_requested() { return false; }
+};
+
+// A sink that keeps everything in memory (tests, `ghostflowd run`).
+class MemorySink : public ResultSink {
+ public:
+  std::vector<Sample> samples;
+  std::vector<std::pair<double, StrainHistogram>> histograms;
+  std::vector<Profile> profiles;
+  std::vector<std::pair<double, std::string>> snapshots;
+  Progress last_progress;
+  void on_sample(const Sample& s) override { samples.push_back(s); }
+  void on_histogram(double t, const StrainHistogram& h) override { histograms.emplace_back(t, h); }
+  void on_profile(const Profile& p) override { profiles.push_back(p); }
+  void on_snapshot(double t, const std::string& vtk) override { snapshots.emplace_back(t, vtk); }
+  void on_progress(const Progress& p) override { last_progress = p; }
+};
+
+}  // namespace ghostflow::sim

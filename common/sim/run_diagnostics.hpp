@@ -1,0 +1,43 @@
+#pragma once
+// The diagnostics of one run, computed only at the steps where the job's outputs need them and only
+// for the outputs it asked for: time-series samples, strain histograms, shear-plane profiles, VTK
+// snapshots, and the tank-treading period at the end.
+#include "membrane_model.hpp"
+#include "result_sink.hpp"
+#include "scene.hpp"
+#include "simulation.hpp"
+
+#include <optional>
+#include <set>
+
+namespace ghostflow::sim {
+
+class RunDiagnostics {
+ public:
+  RunDiagnostics(const Scene& sc, const MembraneModel& membrane, const Positions& x0, long steps,
+                 WorkCounters& work);
+
+  // Computes and emits everything due at this step. Returns a message if a diagnostic came out
+  // non-finite (the run must then stop: nothing non-finite is ever stored).
+  std::optional<std::string> at_step(long step, double t, const Positions& x, ResultSink& sink);
+  // Tank treading compares the final configuration with one a few steps earlier.
+  std::optional<TankTreading> tank_treading(const Positions& x_end, double dt) const;
+  const std::vector<double>& sample_times() const { return sample_times_; }
+  const std::vector<double>& sample_taylor() const { return sample_D_; }
+
+ private:
+  bool wants_section() const;
+  const Scene& sc_;
+  const MembraneModel& membrane_;
+  WorkCounters& work_;
+  long steps_;
+  long stride_;
+  long tank_lag_ = 0;
+  double V0_ = 0, A0_ = 0;
+  std::set<long> histogram_steps_, profile_steps_, snapshot_steps_;
+  std::optional<Positions> x_tank_;
+  std::vector<double> sample_times_, sample_D_;
+  std::vector<double> areas_;
+};
+
+}  // namespace ghostflow::sim

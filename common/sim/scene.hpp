@@ -1,0 +1,102 @@
+#pragma once
+// Everything the engine needs to run one job, in dimensionless units: lengths in the capsule's
+// reference radius a, times in 1/gamma_dot, viscosity eta = 1. The spec layer (common/spec) builds
+// a Scene from JSON; the engine never sees JSON.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ghostflow::sim {
+
+enum class ShapeType { sphere, spheroid, biconcave };
+enum class ReferenceRadius { equal_volume, equal_area };
+enum class MeshType { cubed_sphere };
+enum class LawType { neo_hookean, evans_skalak, skalak, quadratic };
+enum class Driver { force_planes, imposed };
+enum class Symbols { finite_difference, spectral };
+enum class KernelType { cosine, peskin4 };
+enum class Integrator { euler, rk2 };
+enum class FftPlanning { estimate, measure, patient };
+enum class Reference { none, linear_theory };
+
+struct ShapeSpec {
+  ShapeType type = ShapeType::sphere;
+  double aspect = 1.0;    // spheroid: short/long axis
+  double tilt_deg = 0.0;  // rotation about the vorticity axis z
+  ReferenceRadius reference_radius = ReferenceRadius::equal_volume;
+};
+
+struct MeshSpec {
+  MeshType type = MeshType::cubed_sphere;
+  int n = 36;  // 6 n^2 + 2 nodes
+};
+
+// Strain-energy law. Moduli are given through G = eta*gamma_dot*a / M, with M the law's own
+// modulus: Eh (neo-Hookean, quadratic preset), mu (Evans-Skalak), G_s (Skalak), or the modulus
+// the quadratic alphas are expressed in.
+struct MembraneSpec {
+  LawType law = LawType::neo_hookean;
+  double G = 0.0;
+  double beta = 3.0;                        // Evans-Skalak K/mu
+  double C = 1.0;                           // Skalak area constant
+  std::array<double, 3> alpha{0, 2.0 / 3, 1.0 / 3};  // quadratic, in units of M
+};
+
+struct FlowSpec {
+  Driver driver = Driver::force_planes;
+  double reynolds = 0.0;  // rho*gamma_dot*a^2/eta; 0 = steady Stokes
+  double shear_rate = 1.0;  // dimensionless, 1 by the choice of time scale
+};
+
+struct DomainSpec {
+  double box = 4.0;  // side of the periodic cube in units of a
+  int grid = 32;     // N: N^3 nodes, even
+};
+
+struct NumericsSpec {
+  Symbols symbols = Symbols::finite_difference;
+  KernelType kernel = KernelType::cosine;
+  Integrator integrator = Integrator::euler;
+  FftPlanning planning = FftPlanning::measure;
+  int threads = 1;  // FFTW and loop threads for this job
+};
+
+struct TimeSpec {
+  double dt = 0.001;
+  double end = 0.5;
+};
+
+struct OutputSpec {
+  double every = 0.01;  // sample interval of the time series
+  bool taylor = false;        // taylor_D
+  bool inclination = false;   // inclination_deg
+  bool area = false;          // area_ratio
+  bool volume = false;        // volume_ratio
+  bool element_area = false;  // element_area_min / element_area_max
+  bool energy = false;        // membrane elastic energy
+  std::vector<double> histogram_times;  // strain histograms at these times (end if <0)
+  double histogram_bin_width = 0.005;
+  std::vector<double> profile_times;    // shear-plane profiles
+  std::vector<double> snapshot_times;   // VTK snapshots
+  bool tank_treading = false;           // period at the end of the run
+  Reference reference = Reference::none;
+};
+
+struct Scene {
+  std::string name;
+  ShapeSpec shape;
+  MeshSpec mesh;
+  MembraneSpec membrane;
+  FlowSpec flow;
+  DomainSpec domain;
+  NumericsSpec numerics;
+  TimeSpec time;
+  OutputSpec outputs;
+};
+
+// Surface shear modulus of the law in units of the modulus G is based on: Ca = G / this.
+double shear_modulus_in_law_units(const MembraneSpec& m);
+// Small-strain area-dilation modulus in the same units.
+double area_modulus_in_law_units(const MembraneSpec& m);
+
+}  // namespace ghostflow::sim

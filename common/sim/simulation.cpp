@@ -1,0 +1,218 @@
+// One run, as a story: build the scene, release the capsule at t = 0 into the developed shear flow,
+// step (forces -> spread -> fluid -> interpolate -> move), watch for blow-up, emit diagnostics.
+#include "simulation.hpp"
+
+#include "fluid_solver.hpp"
+#include "ib_coupling.hpp"
+#include "linear_theory.hpp"
+#include "membrane_model.hpp"
+#include "run_diagnostics.hpp"
+#include "shear_driver.hpp"
+#include "stability_watch.hpp"
+#include "stable_dt_estimate.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ghostflow::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The coupled system's state and the velocity of its nodes: forces -> spread -> solve -> interpolate.
+class CoupledSystem {
+ public:
+  CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters& work)
+      : sc_(sc),
+        grid_(sc.domain.grid, sc.domain.box),
+        driver_(sc.flow.driver, grid_, sc.numerics.symbols, sc.numerics.kernel, sc.flow.shear_rate),
+        membrane_(mesh, StrainEnergy::from_spec(sc.membrane), sc.numerics.threads),
+        ib_(grid_, sc.numerics.kernel, sc.numerics.threads),
+        work_(work) {
+    FluidOptions fo;
+    fo.symbols = sc.numerics.symbols;
+    fo.planning = sc.numerics.planning;
+    fo.threads = sc.numerics.threads;
+    fo.reynolds = sc.flow.reynolds;
+    fo.dt = sc.time.dt;
+    fluid_ = make_fluid_solver(grid_, fo);
+    if (navier_stokes()) {
+      // The capsule is held until the flow is developed: the developed force-plane flow is the
+      // saw-tooth itself (advection of a unidirectional u(y) vanishes), so start from it.
+      const auto& prof = driver_.profile();
+      fluid_->set_initial_velocity(
+          [&](int c, int, int iy, int) { return c == 0 ? prof[iy] : 0.0; });
+    }
+    work_.fluid_bytes = fluid_->bytes();
+    work_.plane_force_bytes = driver_.bytes();
+  }
+
+  bool navier_stokes() const { return sc_.flow.reynolds > 0; }
+
+  // u = full node velocity; u_mem = the part induced by the membrane forces.
+  void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) {
+    membrane_.forces(x, force_);
+    ++work_.force_evaluations;
+    fluid_->clear_forces();
+    ib_.locate(x);
+    ib_.spread(force_, *fluid_);
+    ++work_.spreads;
+    if (navier_stokes()) driver_.add_plane_forces(fluid_->force(0));
+    fluid_->solve();
+    ++work_.fluid_solves;
+    ib_.interpolate(*fluid_, u);
+    ++work_.interpolations;
+    u_mem.resize(u.size());
+    for (std::size_t n = 0; n < u.size(); ++n) {
+      const double ub = driver_.velocity_at(x[n]);
+      if (navier_stokes()) {
+        u_mem[n] = u[n] - Vec3(ub, 0, 0);
+      } else {
+        // Stokes is linear: the driver's flow is added at the nodes, not solved again each step.
+        u_mem[n] = u[n];
+        u[n].x() += ub;
+      }
+    }
+  }
+
+  MembraneModel& membrane() { return membrane_; }
+  const PeriodicGrid& grid() const { return grid_; }
+
+ private:
+  const Scene& sc_;
+  PeriodicGrid grid_;
+  ShearDriver driver_;
+  MembraneModel membrane_;
+  IbCoupling ib_;
+  std::unique_ptr<FluidSolver> fluid_;
+  WorkCounters& work_;
+  std::vector<Vec3> force_;
+};
+
+void check_scene(const Scene& sc) {
+  if (sc.flow.reynolds > 0 && sc.flow.driver == Driver::imposed)
+    throw std::invalid_argument("the imposed shear driver is Stokes-only (reynolds must be 0)");
+  if (sc.flow.reynolds > 0 && sc.numerics.integrator == Integrator::rk2)
+    throw std::invalid_argument("rk2 needs two fluid solves per step and is Stokes-only");
+  if (sc.domain.grid < 8 || sc.domain.grid % 2) throw std::invalid_argument("grid must be even, >= 8");
+  if (!(sc.time.dt > 0) || !(sc.time.end > 0)) throw std::invalid_argument("dt and end must be > 0");
+}
+
+void fail_unstable(RunSummary& r, const Scene& sc, const TriMesh& mesh, long step, double t,
+                   const Alarm& alarm) {
+  InstabilityReport rep;
+  rep.step = step;
+  rep.t = t;
+  rep.reason = alarm.reason;
+  rep.worst_element = alarm.worst_element;
+  rep.dt_stable_estimate =
+      estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics).dt_max;
+  std::ostringstream msg;
+  msg << alarm.reason << " at step " << step << " (gamma_dot t = " << t << ")";
+  if (alarm.worst_element >= 0) msg << ", worst element " << alarm.worst_element;
+  msg << ". The linearised explicit step is stable for dt < " << rep.dt_stable_estimate
+      << " (this job has dt = " << sc.time.dt << ")";
+  if (sc.time.dt > 0.9 * rep.dt_stable_estimate)
+    msg << ": reduce dt below about " << 0.8 * rep.dt_stable_estimate;
+  else
+    msg << "; dt is within the linear limit, so the membrane itself has failed (for example "
+           "buckling without bending stiffness): refine the grid or the mesh, or lower G";
+  msg << ".";
+  r.status = RunSummary::Status::failed;
+  r.error_code = "numerical_instability";
+  r.error_message = msg.str();
+  r.instability = rep;
+}
+
+void attach_linear_theory(RunSummary& r, const Scene& sc, const RunDiagnostics& diag) {
+  if (sc.outputs.reference != Reference::linear_theory || diag.sample_times().empty()) return;
+  LinearTheoryReference ref;
+  ref.t = diag.sample_times();
+  ref.taylor_D = LinearTheory(StrainEnergy::from_spec(sc.membrane)).taylor_D(ref.t);
+  const auto& D = diag.sample_taylor();
+  const double d_end = ref.taylor_D.back();
+  ref.taylor_D_final_rel = std::abs(D.back() - d_end) / d_end;
+  for (std::size_t i = 0; i < ref.t.size(); ++i)
+    if (ref.taylor_D[i] >= 0.25 * d_end)
+      ref.taylor_D_max_rel =
+          std::max(ref.taylor_D_max_rel, std::abs(D[i] - ref.taylor_D[i]) / ref.taylor_D[i]);
+  r.linear_theory = ref;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
+  check_scene(sc);
+  const auto t_start = Clock::now();
+  RunSummary r;
+  const TriMesh mesh = build_initial_mesh(sc);
+  r.nodes = int(mesh.nodes.size());
+  r.elements = int(mesh.tris.size());
+  r.mesh_quality = mesh_quality(mesh);
+  r.G = sc.membrane.G;
+  r.Ca = sc.membrane.G / shear_modulus_in_law_units(sc.membrane);
+
+  CoupledSystem sys(sc, mesh, r.work);
+  r.h = sys.grid().h;
+  const double dt = sc.time.dt;
+  const long steps = std::lround(sc.time.end / dt);
+  Positions x = mesh.nodes;
+  RunDiagnostics diag(sc, sys.membrane(), x, steps, r.work);
+  StabilityWatch watch(x, mesh.tris);
+  std::vector<Vec3> u, u_mem, u2, u2_mem;
+  Positions x_stage;
+
+  diag.at_step(0, 0.0, x, sink);
+  const auto t_loop = Clock::now();
+  long step = 0;
+  for (step = 1; step <= steps; ++step) {
+    if (sink.cancel_requested()) {
+      r.status = RunSummary::Status::cancelled;
+      r.error_code = "cancelled";
+      r.error_message = "cancelled at step " + std::to_string(step - 1);
+      break;
+    }
+    const double t = step * dt;
+    sys.velocity(x, u, u_mem);
+    std::optional<Alarm> alarm = watch.check_velocity(u_mem);
+    if (!alarm) {
+      if (sc.numerics.integrator == Integrator::euler) {
+        for (std::size_t n = 0; n < x.size(); ++n) x[n] += dt * u[n];  // eq 10
+      } else {
+        // Heun (RK2): second order, same real-axis stability interval as Euler.
+        x_stage.resize(x.size());
+        for (std::size_t n = 0; n < x.size(); ++n) x_stage[n] = x[n] + dt * u[n];
+        sys.velocity(x_stage, u2, u2_mem);
+        for (std::size_t n = 0; n < x.size(); ++n) x[n] += 0.5 * dt * (u[n] + u2[n]);
+      }
+      alarm = watch.check_positions(x, sys.membrane().area_ratio(), step);
+    }
+    if (!alarm)
+      if (auto bad = diag.at_step(step, t, x, sink)) alarm = Alarm{*bad, -1};
+    if (alarm) {
+      fail_unstable(r, sc, mesh, step, t, *alarm);
+      break;
+    }
+    r.steps = step;
+    r.final_t = t;
+    sink.on_progress(Progress{step, steps, t, seconds_since(t_start)});
+  }
+
+  const double loop_s = seconds_since(t_loop);
+  r.step_ms = r.steps > 0 ? 1e3 * loop_s / double(r.steps) : 0.0;
+  if (r.status == RunSummary::Status::succeeded) {
+    r.tank_treading = diag.tank_treading(x, dt);
+    if (sc.outputs.tank_treading) ++r.work.tank_treading;
+    attach_linear_theory(r, sc, diag);
+  }
+  r.wall_s = seconds_since(t_start);
+  return r;
+}
+
+}  // namespace ghostflow::sim

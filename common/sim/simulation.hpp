@@ -1,0 +1,73 @@
+#pragma once
+// Runs one job: builds the scene (mesh, membrane, fluid, driver), steps it in time, sends the
+// diagnostics the job asked for to a ResultSink, and returns a summary.
+#include "mesh.hpp"
+#include "result_sink.hpp"
+#include "scene.hpp"
+#include "tank_treading.hpp"
+
+#include <optional>
+#include <string>
+
+namespace ghostflow::sim {
+
+// Counts of the work a run actually did, so tests can show that a job computes only what it needs.
+struct WorkCounters {
+  long force_evaluations = 0;
+  long spreads = 0;
+  long fluid_solves = 0;
+  long interpolations = 0;
+  long section_cuts = 0;       // shear-plane cross sections (taylor/inclination/profiles/tank treading)
+  long histograms = 0;
+  long profiles = 0;
+  long snapshots = 0;
+  long tank_treading = 0;
+  long fluid_bytes = 0;         // bytes held by the fluid solver (grid arrays, history)
+  long plane_force_bytes = 0;   // bytes of the force-plane forcing (0 for the imposed driver / Stokes)
+};
+
+// Where and why a run became numerically unstable.
+struct InstabilityReport {
+  long step = 0;
+  double t = 0;
+  int worst_element = -1;       // element with the most extreme area ratio (or -1)
+  std::string reason;           // "non-finite positions", "inverted element", ...
+  double dt_stable_estimate = 0;  // largest stable dt from the linearised step (power iteration)
+};
+
+// Linear-theory (Barthes-Biesel & Rallison) reference at the sample times.
+struct LinearTheoryReference {
+  std::vector<double> t;
+  std::vector<double> taylor_D;
+  double taylor_D_final_rel = 0;  // |D(end) - D_lin(end)| / D_lin(end)
+  double taylor_D_max_rel = 0;    // max relative error over samples with D_lin >= 0.25 D_lin(end)
+};
+
+struct RunSummary {
+  enum class Status { succeeded, failed, cancelled };
+  Status status = Status::succeeded;
+  std::string error_code;      // "numerical_instability", "cancelled", ...
+  std::string error_message;
+  std::optional<InstabilityReport> instability;
+  std::optional<TankTreading> tank_treading;
+  std::optional<LinearTheoryReference> linear_theory;
+  MeshQuality mesh_quality;
+  int nodes = 0;
+  int elements = 0;
+  double G = 0;
+  double Ca = 0;               // eta*gamma_dot*a / G_s
+  double h = 0;                // grid spacing
+  double wall_s = 0;
+  long steps = 0;
+  double step_ms = 0;
+  double final_t = 0;
+  WorkCounters work;
+};
+
+RunSummary run_simulation(const Scene& scene, ResultSink& sink);
+
+// Builds the membrane mesh of a scene in its initial place in the box (centred on the zero-velocity
+// plane of the driver). Exposed for tests and the dry run.
+TriMesh build_initial_mesh(const Scene& scene);
+
+}  // namespace ghostflow::sim

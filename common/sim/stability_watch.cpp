@@ -1,0 +1,72 @@
+#include "stability_watch.hpp"
+
+#include "geometry.hpp"
+
+#include <cmath>
+
+namespace ghostflow::sim {
+namespace {
+
+Vec3 normal_of(const Positions& x, const Triangle& t) {
+  return (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+}
+
+}  // namespace
+
+StabilityWatch::StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris)
+    : tris_(&tris), V0_(enclosed_volume(x0, tris)), A0_(surface_area(x0, tris)) {
+  normals_.resize(tris.size());
+  for (std::size_t e = 0; e < tris.size(); ++e) normals_[e] = normal_of(x0, tris[e]);
+}
+
+std::optional<Alarm> StabilityWatch::check_velocity(const std::vector<Vec3>& u) {
+  for (const Vec3& v : u)
+    if (!v.allFinite()) return Alarm{"non-finite node velocity", -1};
+  if (u_prev_.size() == u.size()) {
+    std::size_t reversed = 0, moving = 0;
+    for (std::size_t n = 0; n < u.size(); ++n) {
+      const double d = u[n].dot(u_prev_[n]);
+      if (u[n].squaredNorm() < 1e-20) continue;
+      ++moving;
+      if (d < 0) ++reversed;
+    }
+    const bool saw = moving > 0 && reversed > kSawtoothFraction * double(moving);
+    sawtooth_run_ = saw ? sawtooth_run_ + 1 : 0;
+    if (sawtooth_run_ >= kSawtoothSteps)
+      return Alarm{"every-other-step (saw-tooth) oscillation of the membrane velocity", -1};
+  }
+  u_prev_ = u;
+  return std::nullopt;
+}
+
+std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
+                                                     const std::vector<double>& J, long step) {
+  for (const Vec3& p : x)
+    if (!p.allFinite()) return Alarm{"non-finite node position", -1};
+  int worst = -1;
+  double worst_log = 0;
+  for (std::size_t e = 0; e < J.size(); ++e) {
+    const double l = std::abs(std::log(std::max(J[e], 1e-300)));
+    if (l > worst_log) worst_log = l, worst = int(e);
+  }
+  if (worst >= 0 && (J[worst] < kMinAreaRatio || J[worst] > kMaxAreaRatio))
+    return Alarm{"degenerate element (area ratio " + std::to_string(J[worst]) + ")", worst};
+  const auto& tris = *tris_;
+  for (std::size_t e = 0; e < tris.size(); ++e) {
+    const Vec3 n = normal_of(x, tris[e]);
+    // An element whose normal turns by more than 90 degrees within one step has folded over.
+    if (n.dot(normals_[e]) < 0) return Alarm{"inverted element (normal flipped)", int(e)};
+    normals_[e] = n;
+  }
+  if (step % 10 == 0) {
+    const double V = enclosed_volume(x, tris);
+    if (!(std::abs(V / V0_ - 1.0) <= kMaxVolumeDrift))
+      return Alarm{"runaway volume (V/V0 = " + std::to_string(V / V0_) + ")", worst};
+    const double A = surface_area(x, tris);
+    if (!(A / A0_ <= kMaxTotalAreaRatio))
+      return Alarm{"runaway area (A/A0 = " + std::to_string(A / A0_) + ")", worst};
+  }
+  return std::nullopt;
+}
+
+}  // namespace ghostflow::sim

@@ -1,0 +1,45 @@
+#pragma once
+// Watches a run for numerical blow-up, which is not always a NaN (physics.md): non-finite
+// velocities or positions, degenerate or inverted elements, runaway area or volume, and the
+// bounded every-other-step oscillation a soft membrane settles into past the explicit limit
+// (detected as u_n . u_{n+1} < 0 at most nodes, i.e. |u_n + u_{n+1}| < |u_n - u_{n+1}|, for
+// several consecutive steps, on the velocity the membrane forces induce).
+#include "types.hpp"
+
+#include <optional>
+#include <string>
+
+namespace ghostflow::sim {
+
+struct Alarm {
+  std::string reason;
+  int worst_element = -1;
+};
+
+class StabilityWatch {
+ public:
+  StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris);
+
+  // Membrane-induced node velocities of this step (before the update).
+  std::optional<Alarm> check_velocity(const std::vector<Vec3>& u_membrane);
+  // Positions after the update, with the element area ratios of the last force evaluation.
+  std::optional<Alarm> check_positions(const Positions& x, const std::vector<double>& area_ratio,
+                                       long step);
+
+  // Thresholds, chosen far outside what a physical run of this model reaches.
+  static constexpr double kMinAreaRatio = 0.02;
+  static constexpr double kMaxAreaRatio = 50.0;
+  static constexpr double kMaxVolumeDrift = 0.05;
+  static constexpr double kMaxTotalAreaRatio = 5.0;
+  static constexpr double kSawtoothFraction = 0.5;
+  static constexpr int kSawtoothSteps = 5;
+
+ private:
+  const std::vector<Triangle>* tris_;
+  double V0_, A0_;
+  std::vector<Vec3> normals_;
+  std::vector<Vec3> u_prev_;
+  int sawtooth_run_ = 0;
+};
+
+}  // namespace ghostflow::sim

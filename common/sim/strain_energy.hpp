@@ -1,0 +1,38 @@
+#pragma once
+// Strain-energy laws W per unit reference area, written in the two invariants every law here uses:
+// I = l1^2 + l2^2 (trace of the right Cauchy-Green tensor) and J = l1 l2 (area ratio). Moduli
+// are dimensionless, in units of eta*gamma_dot*a (so a modulus is (law units)/G).
+//  neo-Hookean (eq 22):       W = Eh/6 (I + 1/J^2 - 3)
+//  Evans-Skalak (physics.md): W = K/2 (J - 1)^2 + mu (I/(2J) - 1)   [consistent with eqs 27-28]
+//  Skalak 1973:               W = Gs/4 (I1^2 + 2 I1 - 2 I2 + C I2^2), I1 = I - 2, I2 = J^2 - 1
+//  quadratic (eq 15):         W = a1 A + (a1 + a2) A^2/2 + a3 (I/2 - A - 1), A = ln J
+#include "scene.hpp"
+
+namespace ghostflow::sim {
+
+struct EnergyDensity {
+  double W = 0;    // energy per reference area
+  double W_I = 0;  // dW/dI
+  double W_J = 0;  // dW/dJ
+};
+
+class StrainEnergy {
+ public:
+  // Builds the dimensionless law of a membrane spec (moduli = law units / G).
+  static StrainEnergy from_spec(const MembraneSpec& m);
+  StrainEnergy(LawType law, double p0, double p1 = 0, double p2 = 0);
+
+  EnergyDensity evaluate(double I, double J) const;
+  LawType law() const { return law_; }
+  // Small-strain surface shear and area-dilation moduli (dimensionless).
+  double shear_modulus() const;
+  double area_modulus() const;
+  // Pre-stress coefficient alpha1 of eq 15 (non-zero only for a quadratic law that sets it).
+  double alpha1() const { return law_ == LawType::quadratic ? p0_ : 0.0; }
+
+ private:
+  LawType law_;
+  double p0_, p1_, p2_;  // NH: Eh | ES: mu, K | Skalak: Gs, C | quadratic: a1, a2, a3
+};
+
+}  // namespace ghostflow::sim
