@@ -4,6 +4,7 @@
 
 #include <fftw3.h>
 
+#include <cmath>
 #include <complex>
 #include <stdexcept>
 
@@ -52,21 +53,21 @@ ShearDriver::ShearDriver(Driver driver, const PeriodicGrid& g, Symbols symbols, 
   }
   fftw_init_threads_once();
   const std::vector<double> unit = unit_dipole_response(g, symbols);
-  // Least-squares line over the central half of the box, far from the planes at j = 0, 1.
-  double sy = 0, su = 0, syy = 0, syu = 0;
-  int cnt = 0;
-  for (int j = g.n / 4 + 1; j <= 3 * g.n / 4; ++j) {
-    const double y = j * g.h;
-    sy += y, su += unit[j], syy += y * y, syu += y * unit[j];
-    ++cnt;
-  }
-  const double slope = (cnt * syu - sy * su) / (cnt * syy - sy * sy);
-  const double intercept = (su - slope * sy) / cnt;
+  // The capsule feels the grid velocity through the kernel, so the rate is measured the same way:
+  // the mean slope of the interpolated velocity across a whole number of cells (which cancels the
+  // kernel's cell-periodic ripple exactly) over the half of the box centred between the planes'
+  // periodic images, y = L/2 + h/2, where the capsule sits. Spectral symbols leave a Gibbs ripple
+  // near the planes that this window keeps out. With FD symbols this reproduces gamma L/h^2.
+  profile_ = unit;
+  plane_force_ = 1.0;
+  const double centre = 0.5 * (g.box + g.h);
+  const double half = g.h * (g.n / 4);
+  const double slope =
+      (velocity_at(Vec3(0, centre + half, 0)) - velocity_at(Vec3(0, centre - half, 0))) / (2 * half);
   if (!(slope > 0)) throw std::logic_error("force-plane dipole gives a non-positive shear rate");
   plane_force_ = rate / slope;
-  profile_.resize(g.n);
-  for (int j = 0; j < g.n; ++j) profile_[j] = unit[j] * plane_force_;
-  y0_ = -intercept / slope;
+  for (double& u : profile_) u *= plane_force_;
+  y0_ = centre - velocity_at(Vec3(0, centre, 0)) / rate;
 }
 
 double ShearDriver::velocity_at(const Vec3& x) const {

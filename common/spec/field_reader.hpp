@@ -1,0 +1,103 @@
+#pragma once
+// Declared fields and a reader that checks a JSON object against them, in the spirit of deal.II's
+// ParameterHandler: each field is declared once, with its JSON path, type, bounds, default, unit
+// and help line; the same declaration validates input, fills defaults, and documents the field
+// (documented_fields() is the source for a field table or a JSON schema).
+//
+// The reader never throws: it records every problem as a SpecError naming the field's path and
+// carries on, so one pass over a job reports all of its mistakes.
+#include "spec_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace ghostflow::spec {
+
+enum class FieldType { number, integer, string, boolean, array, object };
+const char* to_string(FieldType t);
+
+struct Bound {
+  double value = 0;
+  bool exclusive = false;  // true: value itself is not allowed
+};
+
+struct FieldDoc {
+  std::string path;                  // JSON pointer, e.g. "/capsule/membrane/G"
+  FieldType type = FieldType::number;
+  FieldType item_type = FieldType::number;  // arrays: type of each item
+  nlohmann::json default_value;      // null: no default
+  bool required = false;
+  std::optional<Bound> min, max;     // numbers, integers and numeric array items
+  std::vector<std::string> choices;  // strings and string array items: the accepted values
+  std::string unit;                  // "" for dimensionless
+  std::string help;                  // one line: what it is, when it applies
+
+  // Builders, so that a declaration reads as one sentence.
+  FieldDoc& gt(double v) { min = Bound{v, true}; return *this; }
+  FieldDoc& ge(double v) { min = Bound{v, false}; return *this; }
+  FieldDoc& lt(double v) { max = Bound{v, true}; return *this; }
+  FieldDoc& le(double v) { max = Bound{v, false}; return *this; }
+  FieldDoc& by_default(nlohmann::json v) { default_value = std::move(v); return *this; }
+  FieldDoc& mandatory() { required = true; return *this; }
+  FieldDoc& one_of(std::vector<std::string> v) { choices = std::move(v); return *this; }
+  FieldDoc& of(FieldType t) { item_type = t; return *this; }
+  FieldDoc& in_unit(std::string u) { unit = std::move(u); return *this; }
+
+  std::string key() const;  // last segment of the path
+};
+
+// Starts a declaration; finish it with the builders and hand it to declare().
+FieldDoc field(std::string path, FieldType type, std::string help);
+// Adds a declaration to the registry and returns it (keep the copy next to the code that reads it).
+FieldDoc declare(FieldDoc doc);
+// Every declared field, in declaration order.
+const std::vector<FieldDoc>& documented_fields();
+// {path, type, default, minimum, maximum, choices, unit, help, required} of one field.
+nlohmann::json to_json(const FieldDoc& doc);
+
+// JSON pointer of `key` inside the object at `parent` (escapes '~' and '/').
+std::string child_path(const std::string& parent, const std::string& key);
+// Shortest readable form of a number for messages ("0.01", "4", "1e+07").
+std::string format_number(double v);
+
+// Reads one JSON object. Each getter returns the value if present and valid, the declared default
+// if absent, and nothing if absent without a default or invalid (the error is recorded).
+class FieldReader {
+ public:
+  FieldReader(const nlohmann::json& object, std::string path, std::vector<SpecError>& errors);
+
+  bool has(const FieldDoc& f) const;
+  std::optional<double> number(const FieldDoc& f);
+  std::optional<int> integer(const FieldDoc& f);
+  std::optional<bool> boolean(const FieldDoc& f);
+  std::optional<std::string> string(const FieldDoc& f);  // checked against f.choices if any
+  std::optional<std::vector<double>> numbers(const FieldDoc& f);
+  std::optional<std::vector<std::string>> strings(const FieldDoc& f);
+  // Reader of an object-valued field; reads as an empty object when absent or invalid.
+  FieldReader object(const FieldDoc& f);
+
+  void error(const std::string& path, std::string code, std::string message);
+  // Reports every key that no getter asked for as "unknown_field". Call after all getters.
+  void finish();
+
+  const std::string& path() const { return path_; }
+  std::size_t error_count() const { return errors_->size(); }
+
+ private:
+  const nlohmann::json* find(const FieldDoc& f);  // marks the key as known
+  void missing(const FieldDoc& f);
+  bool check_number(const std::string& path, const FieldDoc& f, const nlohmann::json& v,
+                    bool integral);
+  bool check_choice(const std::string& path, const FieldDoc& f, const nlohmann::json& v);
+
+  const nlohmann::json* object_;  // null when the object is absent or not an object
+  std::string path_;
+  std::vector<SpecError>* errors_;
+  std::set<std::string> known_;
+};
+
+}  // namespace ghostflow::spec

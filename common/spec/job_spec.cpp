@@ -1,0 +1,517 @@
+#include "job_spec.hpp"
+
+#include "sim/geometry.hpp"
+#include "sim/mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace ghostflow::spec {
+
+namespace {
+
+using json = nlohmann::json;
+using F = FieldType;
+
+// ---------------------------------------------------------------------------------------------
+// The fields of a job, each declared once. The help line is what a user reads in an error message,
+// the README's field table and GET /v1/schema, so it says what the field means and when it applies.
+namespace doc {
+
+const FieldDoc name = declare(field("/name", F::string, "label of the job; names its output files").by_default("job"));
+const FieldDoc capsule = declare(field("/capsule", F::object, "the membrane: shape, mesh and law").mandatory());
+const FieldDoc flow = declare(field("/flow", F::object, "the imposed flow"));
+const FieldDoc domain = declare(field("/domain", F::object, "the periodic box and its grid"));
+const FieldDoc numerics = declare(field("/numerics", F::object, "discretisation choices"));
+const FieldDoc time = declare(field("/time", F::object, "time step and duration, in units of 1/gamma_dot").mandatory());
+const FieldDoc outputs = declare(field("/outputs", F::object, "what to compute and keep; nothing else is computed"));
+
+const FieldDoc shape = declare(field("/capsule/shape", F::object, "undeformed shape").mandatory());
+const FieldDoc shape_type = declare(field("/capsule/shape/type", F::string, "sphere, oblate spheroid or Evans-Fung biconcave discoid")
+                                        .one_of({"sphere", "spheroid", "biconcave"}).mandatory());
+const FieldDoc aspect = declare(field("/capsule/shape/aspect", F::number, "short/long axis ratio; spheroid only")
+                                    .gt(0).le(1).mandatory());
+const FieldDoc tilt = declare(field("/capsule/shape/tilt_deg", F::number, "initial angle of the long axis to the flow, about the vorticity axis; spheroid and biconcave only")
+                                  .by_default(0.0).in_unit("deg"));
+const FieldDoc reference_radius = declare(field("/capsule/shape/reference_radius", F::string, "sphere that defines the length unit a; spheroid and biconcave only")
+                                              .one_of({"equal_volume", "equal_area"}).mandatory());
+
+const FieldDoc mesh = declare(field("/capsule/mesh", F::object, "membrane triangulation"));
+const FieldDoc mesh_type = declare(field("/capsule/mesh/type", F::string, "mesh generator").one_of({"cubed_sphere"}).by_default("cubed_sphere"));
+const FieldDoc mesh_n = declare(field("/capsule/mesh/n", F::integer, "cubed-sphere subdivision: 6 n^2 + 2 nodes, 12 n^2 triangles (36: the paper's 7,778 nodes)")
+                                    .ge(2).le(160).by_default(36));
+
+const FieldDoc membrane = declare(field("/capsule/membrane", F::object, "strain-energy law and its moduli").mandatory());
+const FieldDoc law = declare(field("/capsule/membrane/law", F::string, "strain-energy law")
+                                 .one_of({"neo_hookean", "evans_skalak", "skalak", "quadratic"}).mandatory());
+const FieldDoc G = declare(field("/capsule/membrane/G", F::number, "eta*gamma_dot*a/M with M the law's modulus (Eh, mu, G_s); required unless physical is given")
+                               .gt(0).mandatory());
+const FieldDoc beta = declare(field("/capsule/membrane/beta", F::number, "K/mu, area over shear modulus; evans_skalak only, required unless physical.area_modulus_dyn_per_cm is given")
+                                  .gt(0).mandatory());
+const FieldDoc C = declare(field("/capsule/membrane/C", F::number, "Skalak area constant (area modulus G_s (1 + 2C)); skalak only").gt(0).by_default(1.0));
+const FieldDoc alpha = declare(field("/capsule/membrane/alpha", F::array, "[a1, a2, a3] in units of the modulus G uses, a3 > 0 the shear modulus; quadratic only, or give preset")
+                                   .of(F::number));
+const FieldDoc preset = declare(field("/capsule/membrane/preset", F::string, "named alpha: neo_hookean = [0, 2/3, 1/3] (eq 23); quadratic only, or give alpha")
+                                    .one_of({"neo_hookean"}));
+const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
+const FieldDoc viscosity = declare(field("/capsule/membrane/physical/viscosity_cP", F::number, "suspending-fluid viscosity eta").gt(0).in_unit("cP").mandatory());
+const FieldDoc shear_rate = declare(field("/capsule/membrane/physical/shear_rate_per_s", F::number, "shear rate gamma_dot").gt(0).in_unit("1/s").mandatory());
+const FieldDoc radius = declare(field("/capsule/membrane/physical/radius_cm", F::number, "reference radius a").gt(0).in_unit("cm").mandatory());
+const FieldDoc modulus = declare(field("/capsule/membrane/physical/modulus_dyn_per_cm", F::number, "the law's modulus M: Eh (neo_hookean, quadratic), mu (evans_skalak), G_s (skalak)")
+                                     .gt(0).in_unit("dyn/cm").mandatory());
+const FieldDoc area_modulus = declare(field("/capsule/membrane/physical/area_modulus_dyn_per_cm", F::number, "area-dilation modulus K, gives beta = K/mu; evans_skalak only")
+                                          .gt(0).in_unit("dyn/cm"));
+
+const FieldDoc flow_type = declare(field("/flow/type", F::string, "kind of flow").one_of({"simple_shear"}).by_default("simple_shear"));
+const FieldDoc driver = declare(field("/flow/driver", F::string, "force_planes: body forces on two grid planes (eq 24); imposed: exact shear boundary condition, Stokes only")
+                                    .one_of({"force_planes", "imposed"}).by_default("force_planes"));
+const FieldDoc reynolds = declare(field("/flow/reynolds", F::number, "rho*gamma_dot*a^2/eta; 0 solves Stokes").ge(0).by_default(0.0));
+
+const FieldDoc box = declare(field("/domain/box", F::number, "side of the periodic cube, in units of a").gt(0).by_default(4.0));
+const FieldDoc grid = declare(field("/domain/grid", F::integer, "N: N^3 fluid nodes, even").ge(8).le(512).by_default(32));
+
+const FieldDoc symbols = declare(field("/numerics/symbols", F::string, "Fourier symbols of the derivatives")
+                                     .one_of({"finite_difference", "spectral"}).by_default("finite_difference"));
+const FieldDoc kernel = declare(field("/numerics/kernel", F::string, "delta kernel (support 4h)").one_of({"cosine", "peskin4"}).by_default("cosine"));
+const FieldDoc integrator = declare(field("/numerics/integrator", F::string, "membrane time stepping").one_of({"euler", "rk2"}).by_default("euler"));
+const FieldDoc planning = declare(field("/numerics/fft_planning", F::string, "FFTW planner effort").one_of({"estimate", "measure", "patient"}).by_default("measure"));
+const FieldDoc threads = declare(field("/numerics/threads", F::integer, "FFTW and loop threads of this job").ge(1).le(64).by_default(1));
+
+const FieldDoc dt = declare(field("/time/dt", F::number, "time step, in units of 1/gamma_dot").gt(0).mandatory());
+const FieldDoc end = declare(field("/time/end", F::number, "duration gamma_dot*t_end").gt(0).mandatory());
+
+const FieldDoc every = declare(field("/outputs/every", F::number, "interval of the time series; at least time.dt").gt(0).by_default(0.01));
+const FieldDoc series = declare(field("/outputs/series", F::array, "time series to record")
+                                    .of(F::string).one_of({"taylor", "inclination", "area", "volume", "element_area", "energy"})
+                                    .by_default(json::array()));
+const FieldDoc reference = declare(field("/outputs/reference", F::string, "theory to compare taylor_D with; linear_theory: spheres only")
+                                       .one_of({"none", "linear_theory"}).by_default("none"));
+const FieldDoc histograms = declare(field("/outputs/histograms", F::object, "strain histograms of E/E0 - 1 (Fig 8)"));
+const FieldDoc histogram_times = declare(field("/outputs/histograms/times", F::array, "times in [0, end]; default: the end").of(F::number).ge(0));
+const FieldDoc bin_width = declare(field("/outputs/histograms/bin_width", F::number, "bin width of E/E0 - 1").gt(0).by_default(0.005));
+const FieldDoc profiles = declare(field("/outputs/profiles", F::object, "shear-plane sections of the membrane"));
+const FieldDoc profile_times = declare(field("/outputs/profiles/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
+const FieldDoc snapshots = declare(field("/outputs/snapshots", F::object, "VTK snapshots of the membrane"));
+const FieldDoc snapshot_times = declare(field("/outputs/snapshots/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
+const FieldDoc tank_treading = declare(field("/outputs/tank_treading", F::boolean, "tank-treading period at the end of the run (eqs 35-37)").by_default(false));
+
+}  // namespace doc
+
+// ---------------------------------------------------------------------------------------------
+// Enum names, in one place for parsing and for writing the normalised spec.
+template <class E>
+struct Names;
+#define GHOSTFLOW_NAMES(E, ...)                                        \
+  template <>                                                          \
+  struct Names<E> {                                                    \
+    static constexpr std::pair<E, const char*> list[] = {__VA_ARGS__}; \
+  }
+GHOSTFLOW_NAMES(sim::ShapeType, {sim::ShapeType::sphere, "sphere"}, {sim::ShapeType::spheroid, "spheroid"},
+                {sim::ShapeType::biconcave, "biconcave"});
+GHOSTFLOW_NAMES(sim::ReferenceRadius, {sim::ReferenceRadius::equal_volume, "equal_volume"},
+                {sim::ReferenceRadius::equal_area, "equal_area"});
+GHOSTFLOW_NAMES(sim::MeshType, {sim::MeshType::cubed_sphere, "cubed_sphere"});
+GHOSTFLOW_NAMES(sim::LawType, {sim::LawType::neo_hookean, "neo_hookean"}, {sim::LawType::evans_skalak, "evans_skalak"},
+                {sim::LawType::skalak, "skalak"}, {sim::LawType::quadratic, "quadratic"});
+GHOSTFLOW_NAMES(sim::Driver, {sim::Driver::force_planes, "force_planes"}, {sim::Driver::imposed, "imposed"});
+GHOSTFLOW_NAMES(sim::Symbols, {sim::Symbols::finite_difference, "finite_difference"}, {sim::Symbols::spectral, "spectral"});
+GHOSTFLOW_NAMES(sim::KernelType, {sim::KernelType::cosine, "cosine"}, {sim::KernelType::peskin4, "peskin4"});
+GHOSTFLOW_NAMES(sim::Integrator, {sim::Integrator::euler, "euler"}, {sim::Integrator::rk2, "rk2"});
+GHOSTFLOW_NAMES(sim::FftPlanning, {sim::FftPlanning::estimate, "estimate"}, {sim::FftPlanning::measure, "measure"},
+                {sim::FftPlanning::patient, "patient"});
+GHOSTFLOW_NAMES(sim::Reference, {sim::Reference::none, "none"}, {sim::Reference::linear_theory, "linear_theory"});
+#undef GHOSTFLOW_NAMES
+
+template <class E>
+const char* name_of(E e) {
+  for (const auto& [value, name] : Names<E>::list)
+    if (value == e) return name;
+  return "?";
+}
+
+// Reads an enum-valued field into `out`; leaves `out` (the default) alone when absent or invalid,
+// and returns whether a valid value is there.
+template <class E>
+bool read_enum(FieldReader& r, const FieldDoc& f, E& out) {
+  const auto s = r.string(f);
+  if (!s) return false;
+  for (const auto& [value, name] : Names<E>::list)
+    if (*s == name) {
+      out = value;
+      return true;
+    }
+  return false;  // unreachable: the reader checked the choices
+}
+
+// Counts the errors a block of reading adds, so cross-field checks run only on valid inputs.
+struct ErrorMark {
+  const FieldReader& r;
+  std::size_t before = r.error_count();
+  bool clean() const { return r.error_count() == before; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// One function per block of the job, in the order a reader meets them.
+
+bool read_shape(FieldReader r, sim::ShapeSpec& s) {
+  ErrorMark mark{r};
+  // The other fields depend on the type: without a valid one, reporting them would be noise.
+  if (!read_enum(r, doc::shape_type, s.type)) return false;
+  if (s.type == sim::ShapeType::spheroid) s.aspect = r.number(doc::aspect).value_or(s.aspect);
+  if (s.type != sim::ShapeType::sphere) {
+    s.tilt_deg = r.number(doc::tilt).value_or(s.tilt_deg);
+    read_enum(r, doc::reference_radius, s.reference_radius);
+  }
+  r.finish();
+  return mark.clean();
+}
+
+void read_mesh(FieldReader r, sim::MeshSpec& m) {
+  read_enum(r, doc::mesh_type, m.type);
+  m.n = r.integer(doc::mesh_n).value_or(m.n);
+  r.finish();
+}
+
+// The physical inputs as given: eta in cP, gamma_dot in 1/s, a in cm, moduli in dyn/cm.
+struct PhysicalInputs {
+  std::optional<double> eta_cP, shear_rate, radius, modulus, area_modulus;
+};
+
+PhysicalInputs read_physical(FieldReader r, sim::LawType law) {
+  PhysicalInputs p;
+  p.eta_cP = r.number(doc::viscosity);
+  p.shear_rate = r.number(doc::shear_rate);
+  p.radius = r.number(doc::radius);
+  p.modulus = r.number(doc::modulus);
+  if (law == sim::LawType::evans_skalak) p.area_modulus = r.number(doc::area_modulus);
+  r.finish();
+  return p;
+}
+
+void read_quadratic(FieldReader& r, sim::MembraneSpec& m) {
+  if (r.has(doc::alpha) && r.has(doc::preset)) {
+    r.error(doc::preset.path, "conflicting_fields", "give either alpha or preset, not both");
+    r.numbers(doc::alpha);
+    r.string(doc::preset);
+    return;
+  }
+  if (r.has(doc::preset)) {
+    if (r.string(doc::preset)) m.alpha = {0.0, 2.0 / 3.0, 1.0 / 3.0};  // eq 23, in units of Eh
+    return;
+  }
+  if (!r.has(doc::alpha)) {
+    r.error(doc::alpha.path, "missing_field", "a quadratic law needs alpha [a1, a2, a3] or \"preset\": \"neo_hookean\"");
+    return;
+  }
+  const auto a = r.numbers(doc::alpha);
+  if (!a) return;
+  if (a->size() != 3) {
+    r.error(doc::alpha.path, "wrong_type", "must be an array of 3 numbers [a1, a2, a3] (got " + std::to_string(a->size()) + ")");
+    return;
+  }
+  std::copy(a->begin(), a->end(), m.alpha.begin());
+  if (m.alpha[2] <= 0)
+    r.error(child_path(doc::alpha.path, "2"), "out_of_range",
+            "a3, the shear modulus, must be > 0 (got " + format_number(m.alpha[2]) + ")");
+  else if (m.alpha[1] + m.alpha[2] <= 0)
+    r.error(child_path(doc::alpha.path, "1"), "out_of_range",
+            "a2 + a3, the area modulus, must be > 0 (got " + format_number(m.alpha[1] + m.alpha[2]) + ")");
+}
+
+void read_membrane(FieldReader r, sim::MembraneSpec& m) {
+  // Which other fields apply depends on the law: without a valid one, stop here.
+  if (!read_enum(r, doc::law, m.law)) return;
+
+  const bool physical = r.has(doc::physical);
+  std::optional<double> K_over_M;  // beta derived from physical inputs (Evans-Skalak)
+  if (physical) {
+    if (r.has(doc::G)) {
+      r.error(doc::G.path, "conflicting_fields", "give either G or physical, not both (G is derived from physical)");
+      r.number(doc::G);
+    }
+    const auto p = read_physical(r.object(doc::physical), m.law);
+    if (p.eta_cP && p.shear_rate && p.radius && p.modulus)
+      m.G = capillary_G(*p.eta_cP, *p.shear_rate, *p.radius, *p.modulus);
+    if (p.area_modulus && p.modulus) K_over_M = *p.area_modulus / *p.modulus;
+  } else {
+    m.G = r.number(doc::G).value_or(m.G);
+  }
+
+  switch (m.law) {
+    case sim::LawType::neo_hookean: break;
+    case sim::LawType::evans_skalak:
+      if (K_over_M) {
+        if (r.has(doc::beta)) {
+          r.error(doc::beta.path, "conflicting_fields", "give either beta or physical.area_modulus_dyn_per_cm, not both");
+          r.number(doc::beta);
+        }
+        m.beta = *K_over_M;
+      } else {
+        m.beta = r.number(doc::beta).value_or(m.beta);
+      }
+      break;
+    case sim::LawType::skalak: m.C = r.number(doc::C).value_or(m.C); break;
+    case sim::LawType::quadratic: read_quadratic(r, m); break;
+  }
+  r.finish();
+}
+
+bool read_capsule(FieldReader r, sim::Scene& s) {
+  const bool shape_ok = read_shape(r.object(doc::shape), s.shape);
+  read_mesh(r.object(doc::mesh), s.mesh);
+  read_membrane(r.object(doc::membrane), s.membrane);
+  r.finish();
+  return shape_ok;
+}
+
+void read_flow(FieldReader r, sim::FlowSpec& f) {
+  r.string(doc::flow_type);  // one value today; the field reserves the name
+  const bool driver_ok = read_enum(r, doc::driver, f.driver);
+  const auto re = r.number(doc::reynolds);
+  if (re) f.reynolds = *re;
+  // The imposed driver sets the velocity at the box walls, which only the Stokes solve supports.
+  if (driver_ok && re && f.driver == sim::Driver::imposed && f.reynolds > 0)
+    r.error(doc::driver.path, "incompatible_fields",
+            "imposed shear is Stokes-only; use force_planes for reynolds > 0 (got reynolds " + format_number(f.reynolds) + ")");
+  r.finish();
+}
+
+bool read_domain(FieldReader r, sim::DomainSpec& d) {
+  ErrorMark mark{r};
+  d.box = r.number(doc::box).value_or(d.box);
+  d.grid = r.integer(doc::grid).value_or(d.grid);
+  const bool sizes_ok = mark.clean();  // an odd grid still says whether the box is big enough
+  // The fluid solver's half-cell staggering and the force planes assume an even N.
+  if (sizes_ok && d.grid % 2 != 0)
+    r.error(doc::grid.path, "odd_grid", "must be even (got " + std::to_string(d.grid) + ")");
+  r.finish();
+  return sizes_ok;
+}
+
+void read_numerics(FieldReader r, sim::NumericsSpec& n) {
+  read_enum(r, doc::symbols, n.symbols);
+  read_enum(r, doc::kernel, n.kernel);
+  read_enum(r, doc::integrator, n.integrator);
+  read_enum(r, doc::planning, n.planning);
+  n.threads = r.integer(doc::threads).value_or(n.threads);
+  r.finish();
+}
+
+bool read_time(FieldReader r, sim::TimeSpec& t) {
+  ErrorMark mark{r};
+  t.dt = r.number(doc::dt).value_or(t.dt);
+  t.end = r.number(doc::end).value_or(t.end);
+  if (mark.clean()) {
+    const double steps = std::round(t.end / t.dt);  // as the engine counts them
+    if (steps > max_steps)
+      r.error(doc::dt.path, "too_many_steps",
+              "end/dt = " + format_number(steps) + " steps exceeds the limit of " +
+                  format_number(max_steps) + " steps; increase dt or shorten end");
+  }
+  r.finish();
+  return mark.clean();
+}
+
+// Output times must lie within the run; `end` is infinite when time.end is itself invalid.
+std::vector<double> read_times(FieldReader& r, const FieldDoc& f, double end) {
+  auto times = r.numbers(f);
+  if (!times) return {};
+  for (std::size_t i = 0; i < times->size(); ++i)
+    if ((*times)[i] > end)
+      r.error(child_path(f.path, std::to_string(i)), "out_of_range",
+              "must be <= time.end = " + format_number(end) + " (got " + format_number((*times)[i]) + ")");
+  std::sort(times->begin(), times->end());
+  times->erase(std::unique(times->begin(), times->end()), times->end());
+  return *times;
+}
+
+void read_series(FieldReader& r, sim::OutputSpec& o) {
+  const auto names = r.strings(doc::series);
+  if (!names) return;
+  for (const auto& s : *names) {
+    if (s == "taylor") o.taylor = true;
+    else if (s == "inclination") o.inclination = true;
+    else if (s == "area") o.area = true;
+    else if (s == "volume") o.volume = true;
+    else if (s == "element_area") o.element_area = true;
+    else if (s == "energy") o.energy = true;
+  }
+}
+
+// `time_ok`: dt and end are valid, so the checks against them mean something.
+void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
+  sim::OutputSpec& o = s.outputs;
+  const double end = time_ok ? s.time.end : std::numeric_limits<double>::infinity();
+
+  const bool every_given = r.has(doc::every);
+  if (const auto every = r.number(doc::every)) {
+    o.every = *every;
+    if (time_ok && o.every < s.time.dt)
+      r.error(doc::every.path, "out_of_range",
+              "must be >= time.dt = " + format_number(s.time.dt) + " (got " + format_number(o.every) +
+                  (every_given ? ")" : ", the default; set outputs.every)"));
+  }
+  read_series(r, o);
+
+  const bool reference_ok = read_enum(r, doc::reference, o.reference);
+  if (reference_ok && o.reference == sim::Reference::linear_theory) {
+    // Barthes-Biesel & Rallison's theory is a perturbation of a sphere, and compares taylor_D.
+    if (shape_ok && s.shape.type != sim::ShapeType::sphere)
+      r.error(doc::reference.path, "incompatible_fields",
+              std::string("linear_theory applies to an initially spherical capsule only (shape is ") +
+                  name_of(s.shape.type) + ")");
+    else if (!o.taylor)
+      r.error(doc::reference.path, "incompatible_fields",
+              "linear_theory compares taylor_D: add \"taylor\" to outputs.series");
+  }
+
+  if (r.has(doc::histograms)) {
+    FieldReader h = r.object(doc::histograms);
+    if (h.has(doc::histogram_times))
+      o.histogram_times = read_times(h, doc::histogram_times, end);
+    else
+      o.histogram_times = {s.time.end};
+    o.histogram_bin_width = h.number(doc::bin_width).value_or(o.histogram_bin_width);
+    h.finish();
+  }
+  if (r.has(doc::profiles)) {
+    FieldReader p = r.object(doc::profiles);
+    o.profile_times = read_times(p, doc::profile_times, end);
+    p.finish();
+  }
+  if (r.has(doc::snapshots)) {
+    FieldReader p = r.object(doc::snapshots);
+    o.snapshot_times = read_times(p, doc::snapshot_times, end);
+    p.finish();
+  }
+  o.tank_treading = r.boolean(doc::tank_treading).value_or(o.tank_treading);
+  r.finish();
+}
+
+// The capsule plus the delta kernel's reach (4 grid spacings) must fit in one period, or the
+// membrane would feel its own periodic image through the kernel.
+void check_box(FieldReader& r, const sim::Scene& s) {
+  const double extent = capsule_extent(s.shape);
+  const double h = s.domain.box / s.domain.grid;
+  const double needed = extent + 4 * h;
+  if (!(needed < s.domain.box))
+    r.error(doc::box.path, "box_too_small",
+            "box " + format_number(s.domain.box) + " must exceed the capsule extent " + format_number(extent) +
+                " plus 4 grid spacings (" + format_number(4 * h) + "): " + format_number(needed) +
+                "; enlarge box or refine grid");
+}
+
+// Volume of the rim-radius-1 Evans-Fung discoid, on the same mesh as sim::build_initial_mesh uses
+// (computed once: the mesh is not free).
+double biconcave_unit_rim_volume() {
+  static const double v = [] {
+    const auto m = sim::make_biconcave(48, 1.0, 0.0);
+    return sim::enclosed_volume(m.nodes, m.tris);
+  }();
+  return v;
+}
+
+}  // namespace
+
+double capillary_G(double viscosity_cP, double shear_rate_per_s, double radius_cm,
+                   double modulus_dyn_per_cm) {
+  const double eta_poise = 0.01 * viscosity_cP;  // 1 cP = 0.01 P = 0.01 g/(cm s)
+  return eta_poise * shear_rate_per_s * radius_cm / modulus_dyn_per_cm;
+}
+
+double capsule_extent(const sim::ShapeSpec& shape) {
+  const double pi = std::numbers::pi;
+  const bool by_area = shape.reference_radius == sim::ReferenceRadius::equal_area;
+  switch (shape.type) {
+    case sim::ShapeType::sphere: return 2.0;
+    case sim::ShapeType::spheroid: {
+      // Scale the unit-long-axis spheroid so that its equivalent sphere has radius 1.
+      const double r = by_area ? sim::spheroid_equal_area_radius(shape.aspect)
+                               : sim::spheroid_equal_volume_radius(shape.aspect);
+      return 2.0 / r;
+    }
+    case sim::ShapeType::biconcave: {
+      const double r_rim = by_area ? std::sqrt(4 * pi / sim::biconcave_unit_rim_area())
+                                   : std::cbrt(4 * pi / 3 / biconcave_unit_rim_volume());
+      return 2.0 * r_rim;
+    }
+  }
+  return 2.0;
+}
+
+sim::Scene parse_job(const json& job) {
+  if (!job.is_object())
+    throw SpecException({{"", "wrong_type", std::string("a job must be a JSON object (got ") + job.type_name() + ")"}});
+
+  std::vector<SpecError> errors;
+  FieldReader r(job, "", errors);
+  sim::Scene s;
+  s.name = r.string(doc::name).value_or("job");
+  const bool shape_ok = read_capsule(r.object(doc::capsule), s);
+  read_flow(r.object(doc::flow), s.flow);
+  const bool domain_ok = read_domain(r.object(doc::domain), s.domain);
+  read_numerics(r.object(doc::numerics), s.numerics);
+  const bool time_ok = read_time(r.object(doc::time), s.time);
+  read_outputs(r.object(doc::outputs), s, time_ok, shape_ok);
+  if (shape_ok && domain_ok) check_box(r, s);
+  r.finish();
+
+  if (!errors.empty()) throw SpecException(std::move(errors));
+  return s;
+}
+
+json normalised_spec(const sim::Scene& s, const json& original) {
+  json shape = {{"type", name_of(s.shape.type)}};
+  if (s.shape.type == sim::ShapeType::spheroid) shape["aspect"] = s.shape.aspect;
+  if (s.shape.type != sim::ShapeType::sphere) {
+    shape["tilt_deg"] = s.shape.tilt_deg;
+    shape["reference_radius"] = name_of(s.shape.reference_radius);
+  }
+
+  const auto& m = s.membrane;
+  json membrane = {{"law", name_of(m.law)}, {"G", m.G}};
+  switch (m.law) {
+    case sim::LawType::neo_hookean: break;
+    case sim::LawType::evans_skalak: membrane["beta"] = m.beta; break;
+    case sim::LawType::skalak: membrane["C"] = m.C; break;
+    case sim::LawType::quadratic: membrane["alpha"] = m.alpha; break;
+  }
+  // Physical inputs are reported next to the G (and beta) derived from them: both forms.
+  const json::json_pointer physical(doc::physical.path);
+  if (original.contains(physical)) membrane["physical"] = original.at(physical);
+
+  const auto& o = s.outputs;
+  json series = json::array();
+  if (o.taylor) series.push_back("taylor");
+  if (o.inclination) series.push_back("inclination");
+  if (o.area) series.push_back("area");
+  if (o.volume) series.push_back("volume");
+  if (o.element_area) series.push_back("element_area");
+  if (o.energy) series.push_back("energy");
+  json outputs = {{"every", o.every}, {"series", series}, {"reference", name_of(o.reference)},
+                  {"tank_treading", o.tank_treading}};
+  if (!o.histogram_times.empty())
+    outputs["histograms"] = {{"times", o.histogram_times}, {"bin_width", o.histogram_bin_width}};
+  if (!o.profile_times.empty()) outputs["profiles"] = {{"times", o.profile_times}};
+  if (!o.snapshot_times.empty()) outputs["snapshots"] = {{"times", o.snapshot_times}};
+
+  return {
+      {"name", s.name},
+      {"capsule",
+       {{"shape", shape}, {"mesh", {{"type", name_of(s.mesh.type)}, {"n", s.mesh.n}}}, {"membrane", membrane}}},
+      {"flow", {{"type", "simple_shear"}, {"driver", name_of(s.flow.driver)}, {"reynolds", s.flow.reynolds}}},
+      {"domain", {{"box", s.domain.box}, {"grid", s.domain.grid}}},
+      {"numerics",
+       {{"symbols", name_of(s.numerics.symbols)},
+        {"kernel", name_of(s.numerics.kernel)},
+        {"integrator", name_of(s.numerics.integrator)},
+        {"fft_planning", name_of(s.numerics.planning)},
+        {"threads", s.numerics.threads}}},
+      {"time", {{"dt", s.time.dt}, {"end", s.time.end}}},
+      {"outputs", outputs},
+  };
+}
+
+}  // namespace ghostflow::spec

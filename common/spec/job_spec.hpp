@@ -1,0 +1,32 @@
+#pragma once
+// A job spec (JSON, see shared/design/job-spec.md) -> a validated sim::Scene, and back to the
+// normalised spec a result reports: every default filled in, physical inputs echoed next to the
+// dimensionless numbers derived from them. The field declarations in job_spec.cpp are the single
+// source of truth for names, bounds, defaults and help (see documented_fields()).
+#include "spec_error.hpp"
+#include "field_reader.hpp"
+#include "sim/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace ghostflow::spec {
+
+// Most time steps one job may take (a guard against a typo in dt, not a physical limit).
+inline constexpr double max_steps = 1e7;
+
+// Throws SpecException listing every error found, each naming its JSON path.
+sim::Scene parse_job(const nlohmann::json& job);
+
+// The spec as run. `original` is the job as submitted (already accepted by parse_job); only its
+// physical membrane inputs are taken from it, everything else comes from the scene.
+nlohmann::json normalised_spec(const sim::Scene& scene, const nlohmann::json& original);
+
+// Largest extent of the undeformed capsule, in units of the reference radius a (a sphere: 2).
+double capsule_extent(const sim::ShapeSpec& shape);
+
+// G = eta * gamma_dot * a / M from physical inputs (eta in cP, gamma_dot in 1/s, a in cm,
+// M in dyn/cm): the conversion 1 cP = 0.01 P makes the product dimensionless.
+double capillary_G(double viscosity_cP, double shear_rate_per_s, double radius_cm,
+                   double modulus_dyn_per_cm);
+
+}  // namespace ghostflow::spec

@@ -1,0 +1,176 @@
+#include "result_json.hpp"
+
+#include <cmath>
+#include <set>
+
+namespace ghostflow::wire {
+
+namespace {
+
+using json = nlohmann::json;
+
+bool finite(double v) { return std::isfinite(v); }
+
+// Sets obj[key] only for a finite value: a missing key is honest, a null is a trap for clients.
+void put_finite(json& obj, const char* key, double v) {
+  if (finite(v)) obj[key] = v;
+}
+
+// Columns are every key seen in any sample; a row that lacks one of them or holds a non-finite
+// value is dropped whole, so that every column stays aligned with "t".
+json series_json(const std::vector<sim::Sample>& samples) {
+  std::set<std::string> columns;
+  for (const auto& s : samples)
+    for (const auto& [key, value] : s.values) columns.insert(key);
+
+  json out = {{"t", json::array()}};
+  for (const auto& c : columns) out[c] = json::array();
+  for (const auto& s : samples) {
+    bool ok = finite(s.t) && s.values.size() == columns.size();
+    for (const auto& [key, value] : s.values) ok = ok && finite(value);
+    if (!ok) continue;
+    out["t"].push_back(s.t);
+    for (const auto& [key, value] : s.values) out[key].push_back(value);
+  }
+  return out;
+}
+
+json reference_json(const sim::LinearTheoryReference& lt) {
+  json t = json::array(), d = json::array();
+  for (std::size_t i = 0; i < lt.t.size() && i < lt.taylor_D.size(); ++i)
+    if (finite(lt.t[i]) && finite(lt.taylor_D[i])) {
+      t.push_back(lt.t[i]);
+      d.push_back(lt.taylor_D[i]);
+    }
+  json error = json::object();
+  put_finite(error, "taylor_D_final_rel", lt.taylor_D_final_rel);
+  put_finite(error, "taylor_D_max_rel", lt.taylor_D_max_rel);
+  return {{"linear_theory", {{"t", t}, {"taylor_D", d}}}, {"error", error}};
+}
+
+json histograms_json(const std::vector<std::pair<double, sim::StrainHistogram>>& hs) {
+  json out = json::array();
+  for (const auto& [t, h] : hs) {
+    if (!finite(t)) continue;
+    json centres = json::array(), weights = json::array();
+    for (std::size_t i = 0; i < h.centres.size() && i < h.weights.size(); ++i)
+      if (finite(h.centres[i]) && finite(h.weights[i])) {
+        centres.push_back(h.centres[i]);
+        weights.push_back(h.weights[i]);
+      }
+    json e = {{"t", t}, {"centres", centres}, {"weights", weights}};
+    put_finite(e, "bin_width", h.bin_width);
+    out.push_back(e);
+  }
+  return out;
+}
+
+json profiles_json(const std::vector<sim::Profile>& ps) {
+  json out = json::array();
+  for (const auto& p : ps) {
+    if (!finite(p.t)) continue;
+    json loops = json::array();
+    for (const auto& loop : p.loops) {
+      json points = json::array();
+      for (const auto& q : loop)
+        if (finite(q.x()) && finite(q.y())) points.push_back({q.x(), q.y()});
+      loops.push_back(points);
+    }
+    out.push_back({{"t", p.t}, {"loops", loops}});
+  }
+  return out;
+}
+
+json work_json(const sim::WorkCounters& w) {
+  return {{"force_evaluations", w.force_evaluations},
+          {"spreads", w.spreads},
+          {"fluid_solves", w.fluid_solves},
+          {"interpolations", w.interpolations},
+          {"section_cuts", w.section_cuts},
+          {"histograms", w.histograms},
+          {"profiles", w.profiles},
+          {"snapshots", w.snapshots},
+          {"tank_treading", w.tank_treading},
+          {"fluid_bytes", w.fluid_bytes},
+          {"plane_force_bytes", w.plane_force_bytes}};
+}
+
+json error_json(const sim::RunSummary& s) {
+  json e = {{"code", s.error_code.empty() ? std::string("failed") : s.error_code},
+            {"message", s.error_message}};
+  if (s.instability) {
+    const auto& i = *s.instability;
+    e["step"] = i.step;
+    put_finite(e, "t", i.t);
+    e["worst_element"] = i.worst_element;
+    put_finite(e, "dt_stable_estimate", i.dt_stable_estimate);
+  }
+  return e;
+}
+
+bool asked_for_series(const json& spec) {
+  const json::json_pointer p("/outputs/series");
+  return spec.contains(p) && spec.at(p).is_array() && !spec.at(p).empty();
+}
+
+}  // namespace
+
+const char* to_string(sim::RunSummary::Status s) {
+  switch (s) {
+    case sim::RunSummary::Status::succeeded: return "succeeded";
+    case sim::RunSummary::Status::failed: return "failed";
+    case sim::RunSummary::Status::cancelled: return "cancelled";
+  }
+  return "failed";
+}
+
+json result_json(const std::string& id, const json& normalised_spec, const sim::RunSummary& summary,
+                 const sim::MemorySink& sink,
+                 const std::vector<std::pair<double, std::string>>& snapshot_files) {
+  json r = {{"id", id}, {"status", to_string(summary.status)}, {"spec", normalised_spec}};
+  if (summary.status != sim::RunSummary::Status::succeeded || !summary.error_code.empty())
+    r["error"] = error_json(summary);
+
+  if (asked_for_series(normalised_spec) || !sink.samples.empty()) r["series"] = series_json(sink.samples);
+  if (summary.linear_theory) r["reference"] = reference_json(*summary.linear_theory);
+  if (!sink.histograms.empty()) r["histograms"] = histograms_json(sink.histograms);
+  if (!sink.profiles.empty()) r["profiles"] = profiles_json(sink.profiles);
+  if (!snapshot_files.empty()) {
+    json snaps = json::array();
+    for (const auto& [t, file] : snapshot_files)
+      if (finite(t)) snaps.push_back({{"t", t}, {"file", file}});
+    r["snapshots"] = snaps;
+  }
+  if (summary.tank_treading) {
+    json tt = {{"elements", summary.tank_treading->elements}};
+    put_finite(tt, "period", summary.tank_treading->period);
+    r["tank_treading"] = tt;
+  }
+
+  json runtime = {{"steps", summary.steps}};
+  put_finite(runtime, "wall_s", summary.wall_s);
+  put_finite(runtime, "step_ms", summary.step_ms);
+  r["runtime"] = runtime;
+
+  json mesh = {{"nodes", summary.nodes}, {"elements", summary.elements}};
+  put_finite(mesh, "element_area_min_max_ratio", summary.mesh_quality.area_ratio);
+  r["mesh"] = mesh;
+
+  json derived = json::object();
+  put_finite(derived, "G", summary.G);
+  put_finite(derived, "Ca", summary.Ca);
+  put_finite(derived, "h", summary.h);
+  r["derived"] = derived;
+  r["work"] = work_json(summary.work);
+  return r;
+}
+
+json spec_error_json(const spec::SpecException& e) {
+  json all = json::array();
+  for (const auto& err : e.errors())
+    all.push_back({{"code", err.code}, {"message", err.message}, {"path", err.path}});
+  json first = all.empty() ? json{{"code", "invalid_spec"}, {"message", e.what()}, {"path", ""}} : all[0];
+  return {{"error", first}, {"errors", all}};
+}
+
+}  // namespace ghostflow::wire

@@ -1,0 +1,103 @@
+#include "sim/membrane_model.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include <iostream>
+#include <random>
+
+using namespace ghostflow::sim;
+
+namespace {
+std::vector<std::pair<const char*, StrainEnergy>> laws() {
+  return {{"neo_hookean", StrainEnergy(LawType::neo_hookean, 3.0)},
+          {"evans_skalak", StrainEnergy(LawType::evans_skalak, 1.0, 10.0)},
+          {"skalak", StrainEnergy(LawType::skalak, 1.0, 1.5)},
+          {"quadratic", StrainEnergy(LawType::quadratic, 0.0, 2.0, 1.0)}};
+}
+Positions deformed(const TriMesh& m, double amp, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amp, amp);
+  Positions x = m.nodes;
+  for (auto& p : x) p = Vec3(1.2 * p.x(), 0.9 * p.y(), p.z()) + Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+}  // namespace
+
+TEST_CASE("nodal forces equal minus the finite-difference gradient of the discrete energy, every law",
+          "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(4, 1.0);
+  const Positions x = deformed(mesh, 0.03, 3);
+  for (auto& [name, law] : laws()) {
+    MembraneModel m(mesh, law, 2);
+    std::vector<Vec3> F;
+    m.forces(x, F);
+    double worst = 0, scale = 0;
+    for (std::size_t n = 0; n < x.size(); n += 7) {
+      for (int c = 0; c < 3; ++c) {
+        Positions xp = x, xm = x;
+        const double e = 1e-6;
+        xp[n][c] += e;
+        xm[n][c] -= e;
+        const double grad = (m.energy(xp) - m.energy(xm)) / (2 * e);
+        worst = std::max(worst, std::abs(F[n][c] + grad));
+        scale = std::max(scale, std::abs(grad));
+      }
+    }
+    std::cout << name << ": max |F + dE/dX| = " << worst << " (max |dE/dX| " << scale << ")\n";
+    CHECK(worst < 1e-6 * scale);
+  }
+}
+
+TEST_CASE("net force and net torque of the membrane vanish to round-off", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(8, 1.0);
+  const Positions x = deformed(mesh, 0.05, 11);
+  for (auto& [name, law] : laws()) {
+    MembraneModel m(mesh, law, 1);
+    std::vector<Vec3> F;
+    m.forces(x, F);
+    Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
+    double total = 0;
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      net += F[n];
+      torque += (x[n] + Vec3(3, -2, 5)).cross(F[n]);  // about an arbitrary point
+      total += F[n].norm();
+    }
+    INFO(name << ": |net force| " << net.norm() << ", |torque| " << torque.norm() << ", sum |F| " << total);
+    CHECK(net.norm() < 1e-12 * total);
+    CHECK(torque.norm() < 1e-11 * total);
+  }
+}
+
+TEST_CASE("an undeformed membrane, translated and rotated rigidly, has zero force", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(8, 1.0);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  Positions x = mesh.nodes;
+  for (auto& p : x) p = R * p + Vec3(10, -4, 2);
+  for (auto& [name, law] : laws()) {
+    MembraneModel m(mesh, law, 1);
+    std::vector<Vec3> F;
+    m.forces(mesh.nodes, F);
+    double at_rest = 0;
+    for (const auto& f : F) at_rest = std::max(at_rest, f.norm());
+    m.forces(x, F);
+    double moved = 0;
+    for (const auto& f : F) moved = std::max(moved, f.norm());
+    INFO(name << ": max |F| at rest " << at_rest << ", after a rigid motion " << moved);
+    CHECK(at_rest < 1e-12);
+    CHECK(moved < 1e-11);
+    for (double J : m.area_ratio()) CHECK(J == Approx(1.0).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("parallel force evaluation equals the serial one exactly", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(8, 1.0);
+  const Positions x = deformed(mesh, 0.05, 5);
+  MembraneModel a(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 1);
+  MembraneModel b(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 2);
+  std::vector<Vec3> fa, fb;
+  a.forces(x, fa);
+  b.forces(x, fb);
+  CHECK(fa == fb);
+}

@@ -1,0 +1,253 @@
+// Validation of the coupled engine against linear theory and the paper's checkpoints, plus the
+// guarantees a user relies on: blow-ups are diagnosed, cancellation is prompt, and a job computes
+// only what it asked for.
+#include "sim/simulation.hpp"
+
+#include "sim/stable_dt_estimate.hpp"
+#include "sim/strain_energy.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+using namespace ghostflow::sim;
+
+namespace {
+
+Scene sphere(LawType law, double G, int grid, double dt, double end) {
+  Scene sc;
+  sc.name = "test";
+  sc.membrane.law = law;
+  sc.membrane.G = G;
+  sc.membrane.beta = 10;
+  sc.domain.grid = grid;
+  sc.time.dt = dt;
+  sc.time.end = end;
+  sc.numerics.threads = 2;
+  sc.numerics.planning = FftPlanning::estimate;
+  sc.outputs.every = 0.01;
+  sc.outputs.taylor = sc.outputs.volume = true;
+  sc.outputs.reference = Reference::linear_theory;
+  return sc;
+}
+
+double max_volume_change(const MemorySink& s) {
+  double v = 0;
+  for (const auto& smp : s.samples) v = std::max(v, std::abs(smp.values.at("volume_ratio") - 1.0));
+  return v;
+}
+
+struct Validation {
+  double final_rel, max_rel, volume;
+};
+
+Validation run_against_theory(const Scene& sc, const char* label) {
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  REQUIRE(r.linear_theory);
+  const Validation v{r.linear_theory->taylor_D_final_rel, r.linear_theory->taylor_D_max_rel,
+                     max_volume_change(sink)};
+  std::cout << label << ": D error vs linear theory at the end " << 100 * v.final_rel
+            << " %, max " << 100 * v.max_rel << " %, max |V/V0-1| " << 100 * v.volume << " %, "
+            << r.step_ms << " ms/step\n";
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("neo-Hookean sphere follows linear theory within 3% (32^3, dt 0.001, to gd t = 0.5)",
+          "[simulation][validation]") {
+  for (double G : {0.0125, 0.025}) {
+    const Validation v = run_against_theory(sphere(LawType::neo_hookean, G, 32, 0.001, 0.5),
+                                            G == 0.0125 ? "NH G=0.0125 32^3" : "NH G=0.025 32^3");
+    CHECK(v.final_rel < 0.03);
+    CHECK(v.volume < 0.002);
+  }
+}
+
+TEST_CASE("Evans-Skalak sphere (beta 10, G 0.01) follows linear theory within 8% on 32^3 at gd t = 0.292",
+          "[simulation][validation]") {
+  const Validation v = run_against_theory(sphere(LawType::evans_skalak, 0.01, 32, 0.001, 0.292), "ES 32^3");
+  CHECK(v.final_rel < 0.08);
+  CHECK(v.volume < 0.002);
+}
+
+TEST_CASE("Evans-Skalak sphere (beta 10, G 0.01) follows linear theory within 1% on 64^3 at gd t = 0.292",
+          "[simulation][validation]") {
+  const Validation v = run_against_theory(sphere(LawType::evans_skalak, 0.01, 64, 0.001, 0.292), "ES 64^3");
+  CHECK(v.final_rel < 0.01);
+  CHECK(v.volume < 0.002);
+}
+
+TEST_CASE("a very stiff capsule in shear rotates at gamma_dot/2 without deforming", "[simulation]") {
+  Scene sc = sphere(LawType::evans_skalak, 2e-4, 32, 5e-5, 0.1);
+  sc.outputs.reference = Reference::none;
+  sc.outputs.every = 0.1;
+  sc.mesh.n = 12;
+  sc.outputs.snapshot_times = {sc.time.end};
+  const TriMesh mesh = build_initial_mesh(sc);
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  const double D = sink.samples.back().values.at("taylor_D");
+  // Rotation angle of the membrane about z from the final VTK snapshot's points.
+  REQUIRE(sink.snapshots.size() == 1);
+  std::istringstream vtk(sink.snapshots[0].second);
+  std::string word;
+  while (vtk >> word && word != "POINTS") {}
+  std::size_t count = 0;
+  vtk >> count >> word;
+  REQUIRE(count == mesh.nodes.size());
+  Positions end(count);
+  Vec3 c0 = Vec3::Zero(), c1 = Vec3::Zero();
+  for (std::size_t n = 0; n < count; ++n) {
+    vtk >> end[n].x() >> end[n].y() >> end[n].z();
+    c0 += mesh.nodes[n] / double(count);
+    c1 += end[n] / double(count);
+  }
+  double angle = 0, weight = 0;
+  for (std::size_t n = 0; n < count; ++n) {
+    const Vec3 a = mesh.nodes[n] - c0, b = end[n] - c1;
+    const double r2 = a.x() * a.x() + a.y() * a.y();
+    angle += r2 * std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
+    weight += r2;
+  }
+  angle /= weight;
+  const double rate = -angle / sc.time.end;  // clockwise for a positive shear rate
+  std::cout << "stiff capsule: D at gd t = 0.1 is " << D << ", rotation rate " << rate
+            << " (rigid sphere: 0.5)\n";
+  CHECK(D < 1e-3);
+  CHECK(rate == Approx(0.5).epsilon(0.03));
+  CHECK(max_volume_change(sink) < 1e-3);
+}
+
+TEST_CASE("a job whose dt is far too large fails with numerical_instability in bounded time",
+          "[simulation][stability]") {
+  Scene sc = sphere(LawType::evans_skalak, 0.01, 32, 0.05, 20.0);  // dt ~ 10x the limit
+  sc.outputs.area = sc.outputs.element_area = true;
+  MemorySink sink;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunSummary r = run_simulation(sc, sink);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "unstable job: " << r.error_message << " (" << secs << " s)\n";
+  CHECK(r.status == RunSummary::Status::failed);
+  CHECK(r.error_code == "numerical_instability");
+  REQUIRE(r.instability);
+  CHECK(r.instability->step < 400);
+  CHECK(r.instability->dt_stable_estimate > 0.001);
+  CHECK(r.instability->dt_stable_estimate < 0.05);
+  for (const auto& s : sink.samples)
+    for (const auto& [k, v] : s.values) CHECK(std::isfinite(v));
+}
+
+TEST_CASE("the predicted explicit limit separates stable from unstable time steps", "[simulation][stability]") {
+  Scene sc = sphere(LawType::evans_skalak, 0.01, 32, 0.001, 0.3);
+  sc.outputs.reference = Reference::none;
+  const TriMesh mesh = build_initial_mesh(sc);
+  const StableDtEstimate est =
+      estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics);
+  const double h = sc.domain.box / sc.domain.grid;
+  const double rule = 41 * h * sc.membrane.G / (sc.membrane.beta + 1);  // physics.md
+  std::cout << "ES beta 10 G 0.01 32^3: predicted dt_max " << est.dt_max << " (" << est.iterations
+            << " iterations), rule of thumb 41 h G/(beta+1) = " << rule << "\n";
+  CHECK(est.dt_max == Approx(rule).epsilon(0.25));
+  sc.time.dt = 0.8 * est.dt_max;
+  MemorySink ok_sink;
+  CHECK(run_simulation(sc, ok_sink).status == RunSummary::Status::succeeded);
+  sc.time.dt = 1.3 * est.dt_max;
+  MemorySink bad_sink;
+  const RunSummary bad = run_simulation(sc, bad_sink);
+  std::cout << "at 1.3 dt_max: " << bad.error_message << "\n";
+  CHECK(bad.status == RunSummary::Status::failed);
+}
+
+TEST_CASE("a Stokes job that asks only for taylor does only that work", "[simulation][work]") {
+  Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.02);
+  sc.mesh.n = 8;
+  sc.outputs.volume = false;
+  sc.outputs.reference = Reference::none;
+  sc.flow.driver = Driver::imposed;
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  const long N = 16;
+  CHECK(r.work.fluid_bytes == long(3 * N * N * 2 * (N / 2 + 1) * sizeof(double)));  // no history
+  CHECK(r.work.plane_force_bytes == 0);  // imposed driver: no force planes
+  CHECK(r.work.histograms == 0);
+  CHECK(r.work.profiles == 0);
+  CHECK(r.work.snapshots == 0);
+  CHECK(r.work.tank_treading == 0);
+  CHECK(r.work.fluid_solves == r.steps);
+  CHECK(r.work.section_cuts == long(sink.samples.size()));
+  CHECK(sink.histograms.empty());
+  CHECK(sink.profiles.empty());
+  for (const auto& s : sink.samples) {
+    CHECK(s.values.size() == 1);
+    CHECK(s.values.count("taylor_D") == 1);
+  }
+}
+
+TEST_CASE("histograms, profiles, snapshots and tank treading are computed when asked", "[simulation][work]") {
+  Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.1);
+  sc.mesh.n = 8;
+  sc.outputs.reference = Reference::none;
+  sc.outputs.histogram_times = {0.05, -1};
+  sc.outputs.profile_times = {0.0, 0.1};
+  sc.outputs.snapshot_times = {0.1};
+  sc.outputs.tank_treading = true;
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  CHECK(sink.histograms.size() == 2);
+  CHECK(sink.profiles.size() == 2);
+  CHECK(sink.snapshots.size() == 1);
+  CHECK(r.work.tank_treading == 1);
+  CHECK(sink.snapshots[0].second.find("POLYDATA") != std::string::npos);
+}
+
+TEST_CASE("Navier-Stokes at a ghost-cell Reynolds number matches the Stokes run", "[simulation][ns]") {
+  Scene st = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.1);
+  st.mesh.n = 8;
+  Scene ns = st;
+  ns.flow.reynolds = 5e-4;
+  MemorySink a, b;
+  const RunSummary ra = run_simulation(st, a), rb = run_simulation(ns, b);
+  REQUIRE(ra.status == RunSummary::Status::succeeded);
+  REQUIRE(rb.status == RunSummary::Status::succeeded);
+  const double Da = a.samples.back().values.at("taylor_D"), Db = b.samples.back().values.at("taylor_D");
+  std::cout << "D at gd t=0.1: Stokes " << Da << ", Navier-Stokes Re=5e-4 " << Db << "\n";
+  CHECK(Db == Approx(Da).epsilon(0.02));
+  CHECK(rb.work.fluid_bytes > ra.work.fluid_bytes);
+}
+
+namespace {
+struct CancelAfter : MemorySink {
+  long n;
+  explicit CancelAfter(long k) : n(k) {}
+  bool cancel_requested() override { return last_progress.step >= n; }
+};
+}  // namespace
+
+TEST_CASE("a cancelled job stops at the next step", "[simulation]") {
+  Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 10.0);
+  sc.mesh.n = 8;
+  CancelAfter sink(5);
+  const RunSummary r = run_simulation(sc, sink);
+  CHECK(r.status == RunSummary::Status::cancelled);
+  CHECK(r.steps == 5);
+}
+
+TEST_CASE("the initial mesh sits on the zero-velocity plane of the force-plane flow", "[simulation]") {
+  Scene sc = sphere(LawType::neo_hookean, 0.05, 32, 0.001, 0.1);
+  sc.mesh.n = 6;
+  const TriMesh m = build_initial_mesh(sc);
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : m.nodes) c += p;
+  c /= double(m.nodes.size());
+  CHECK(c.x() == Approx(2.0));
+  CHECK(c.y() == Approx(2.0 + 0.5 * 4.0 / 32));
+}

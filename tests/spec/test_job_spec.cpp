@@ -1,0 +1,393 @@
+// The job-spec layer: examples parse, defaults fill in, physical units convert, and every bad spec
+// is refused with an error that names the JSON path of the offending value.
+#include "spec/job_spec.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using ghostflow::spec::normalised_spec;
+using ghostflow::spec::parse_job;
+using ghostflow::spec::SpecError;
+using ghostflow::spec::SpecException;
+using json = nlohmann::json;
+namespace sim = ghostflow::sim;
+
+namespace {
+
+json minimal_job() {
+  return json::parse(R"({
+    "capsule": {"shape": {"type": "sphere"}, "membrane": {"law": "neo_hookean", "G": 0.0125}},
+    "time": {"dt": 0.001, "end": 0.5}
+  })");
+}
+
+std::vector<SpecError> errors_of(const json& job) {
+  try {
+    parse_job(job);
+  } catch (const SpecException& e) {
+    return e.errors();
+  }
+  return {};
+}
+
+// True if some error sits at `path` (and has `code`, when given); prints all errors otherwise.
+bool has_error(const json& job, const std::string& path, const std::string& code = "") {
+  const auto errors = errors_of(job);
+  for (const auto& e : errors)
+    if (e.path == path && (code.empty() || e.code == code)) return true;
+  UNSCOPED_INFO("no error at " << path << (code.empty() ? "" : " with code " + code) << "; got:");
+  for (const auto& e : errors) UNSCOPED_INFO("  " << e.path << " [" << e.code << "] " << e.message);
+  return false;
+}
+
+const SpecError* error_at(const std::vector<SpecError>& errors, const std::string& path) {
+  for (const auto& e : errors)
+    if (e.path == path) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("every example job in schema/examples parses", "[spec]") {
+  const std::filesystem::path dir = std::filesystem::path(GHOSTFLOW_SOURCE_DIR) / "schema" / "examples";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path().filename().string());
+    std::ifstream in(entry.path());
+    const json job = json::parse(in);
+    std::string what;
+    try {
+      parse_job(job);
+    } catch (const SpecException& e) {
+      what = e.what();
+    }
+    CHECK(what == "");
+    ++count;
+  }
+  CHECK(count >= 6);
+}
+
+TEST_CASE("the example scenes carry what their names say", "[spec]") {
+  const auto load = [](const char* name) {
+    std::ifstream in(std::filesystem::path(GHOSTFLOW_SOURCE_DIR) / "schema" / "examples" / name);
+    return parse_job(json::parse(in));
+  };
+  const sim::Scene nh = load("sphere_neo_hookean.json");
+  CHECK(nh.membrane.G == 0.0125);
+  CHECK(nh.domain.grid == 32);
+  CHECK(nh.outputs.reference == sim::Reference::linear_theory);
+  CHECK(nh.outputs.element_area);
+
+  const sim::Scene oblate = load("oblate_neo_hookean.json");
+  CHECK(oblate.shape.type == sim::ShapeType::spheroid);
+  CHECK(oblate.membrane.law == sim::LawType::quadratic);
+  CHECK(oblate.membrane.alpha[1] == Approx(2.0 / 3.0));
+  CHECK(oblate.membrane.alpha[2] == Approx(1.0 / 3.0));
+
+  const sim::Scene es = load("oblate_evans_skalak.json");
+  CHECK(es.shape.reference_radius == sim::ReferenceRadius::equal_area);
+  CHECK(es.outputs.tank_treading);
+  CHECK(es.outputs.histogram_times == std::vector<double>{es.time.end});
+
+  const sim::Scene disc = load("biconcave.json");
+  CHECK(disc.outputs.profile_times == std::vector<double>{0, 1, 2, 3, 4});
+}
+
+TEST_CASE("defaults are filled in and the normalised spec shows them", "[spec]") {
+  const json job = minimal_job();
+  const sim::Scene s = parse_job(job);
+  CHECK(s.name == "job");
+  CHECK(s.mesh.n == 36);
+  CHECK(s.flow.driver == sim::Driver::force_planes);
+  CHECK(s.flow.reynolds == 0);
+  CHECK(s.domain.box == 4.0);
+  CHECK(s.domain.grid == 32);
+  CHECK(s.numerics.symbols == sim::Symbols::finite_difference);
+  CHECK(s.numerics.kernel == sim::KernelType::cosine);
+  CHECK(s.numerics.integrator == sim::Integrator::euler);
+  CHECK(s.numerics.planning == sim::FftPlanning::measure);
+  CHECK(s.numerics.threads == 1);
+  CHECK(s.outputs.every == 0.01);
+  CHECK(s.outputs.reference == sim::Reference::none);
+  CHECK_FALSE(s.outputs.taylor);
+  CHECK(s.outputs.histogram_times.empty());
+
+  const json n = normalised_spec(s, job);
+  CHECK(n["name"] == "job");
+  CHECK(n["capsule"]["mesh"]["n"] == 36);
+  CHECK(n["domain"]["grid"] == 32);
+  CHECK(n["numerics"]["fft_planning"] == "measure");
+  CHECK(n["outputs"]["series"] == json::array());
+  CHECK(n["outputs"]["reference"] == "none");
+
+  // The normalised spec is itself a job that means the same thing.
+  const sim::Scene again = parse_job(n);
+  CHECK(normalised_spec(again, n) == n);
+}
+
+TEST_CASE("histograms without times are taken at the end of the run", "[spec]") {
+  json job = minimal_job();
+  job["outputs"] = {{"histograms", json::object()}};
+  const sim::Scene s = parse_job(job);
+  CHECK(s.outputs.histogram_times == std::vector<double>{0.5});
+  CHECK(s.outputs.histogram_bin_width == 0.005);
+}
+
+TEST_CASE("physical inputs give G = eta*gamma_dot*a/mu = 0.0100 and beta = K/mu", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"] = json::parse(R"({"law": "evans_skalak", "physical": {
+      "viscosity_cP": 1.2, "shear_rate_per_s": 15, "radius_cm": 3.338e-4,
+      "modulus_dyn_per_cm": 6e-3, "area_modulus_dyn_per_cm": 0.06}})");
+  const sim::Scene s = parse_job(job);
+  INFO("G = " << s.membrane.G);
+  CHECK(s.membrane.G == Approx(0.0100).epsilon(2e-3));
+  CHECK(s.membrane.G == Approx(0.012 * 15 * 3.338e-4 / 6e-3).epsilon(1e-12));
+  CHECK(s.membrane.beta == Approx(10.0));
+  // Evans-Skalak G is based on mu itself, so Ca = G.
+  CHECK(s.membrane.G / sim::shear_modulus_in_law_units(s.membrane) == Approx(s.membrane.G));
+
+  const json n = normalised_spec(s, job);
+  CHECK(n["capsule"]["membrane"]["G"].get<double>() == Approx(s.membrane.G));
+  CHECK(n["capsule"]["membrane"]["beta"].get<double>() == Approx(10.0));
+  CHECK(n["capsule"]["membrane"]["physical"]["viscosity_cP"] == 1.2);
+}
+
+TEST_CASE("physical inputs for a neo-Hookean membrane give Ca = 3 G", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"] = json::parse(R"({"law": "neo_hookean", "physical": {
+      "viscosity_cP": 1.2, "shear_rate_per_s": 15, "radius_cm": 3.338e-4, "modulus_dyn_per_cm": 0.018}})");
+  const sim::Scene s = parse_job(job);
+  const double Ca = s.membrane.G / sim::shear_modulus_in_law_units(s.membrane);
+  INFO("G = " << s.membrane.G << ", Ca = " << Ca);
+  CHECK(s.membrane.G == Approx(0.012 * 15 * 3.338e-4 / 0.018));
+  CHECK(Ca == Approx(3 * s.membrane.G));
+}
+
+TEST_CASE("G and physical together are refused", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["physical"] = {{"viscosity_cP", 1.2}, {"shear_rate_per_s", 15},
+                                            {"radius_cm", 3.338e-4}, {"modulus_dyn_per_cm", 0.018}};
+  CHECK(has_error(job, "/capsule/membrane/G", "conflicting_fields"));
+}
+
+TEST_CASE("an unknown law names /capsule/membrane/law and lists the valid ones", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["law"] = "mooney_rivlin";
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/capsule/membrane/law");
+  REQUIRE(e);
+  CHECK(e->code == "unknown_value");
+  CHECK_THAT(e->message, Catch::Contains("neo_hookean") && Catch::Contains("evans_skalak") &&
+                             Catch::Contains("skalak") && Catch::Contains("quadratic"));
+}
+
+TEST_CASE("a missing G names /capsule/membrane/G", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"].erase("G");
+  CHECK(has_error(job, "/capsule/membrane/G", "missing_field"));
+}
+
+TEST_CASE("Evans-Skalak needs beta", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["law"] = "evans_skalak";
+  CHECK(has_error(job, "/capsule/membrane/beta", "missing_field"));
+}
+
+TEST_CASE("a quadratic law needs exactly one of alpha and preset, with a3 > 0", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["law"] = "quadratic";
+  CHECK(has_error(job, "/capsule/membrane/alpha", "missing_field"));
+  job["capsule"]["membrane"]["alpha"] = {0, 0.5, 0.5};
+  job["capsule"]["membrane"]["preset"] = "neo_hookean";
+  CHECK(has_error(job, "/capsule/membrane/preset", "conflicting_fields"));
+  job["capsule"]["membrane"].erase("preset");
+  job["capsule"]["membrane"]["alpha"] = {0, 0.5, -0.1};
+  CHECK(has_error(job, "/capsule/membrane/alpha/2", "out_of_range"));
+  job["capsule"]["membrane"]["alpha"] = {0, 0.5};
+  CHECK(has_error(job, "/capsule/membrane/alpha"));
+  job["capsule"]["membrane"]["alpha"] = {0.1, 0.6, 0.3};
+  CHECK(parse_job(job).membrane.alpha[0] == 0.1);
+}
+
+TEST_CASE("a law's field used with another law is reported where it does not apply", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["beta"] = 3;
+  CHECK(has_error(job, "/capsule/membrane/beta", "unknown_field"));
+}
+
+TEST_CASE("a negative grid and an odd grid name /domain/grid", "[spec]") {
+  json job = minimal_job();
+  job["domain"] = {{"grid", -32}};
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/domain/grid");
+  REQUIRE(e);
+  CHECK(e->code == "out_of_range");
+  CHECK_THAT(e->message, Catch::Contains(">= 8") && Catch::Contains("-32"));
+
+  job["domain"] = {{"grid", 33}};
+  CHECK(has_error(job, "/domain/grid", "odd_grid"));
+  job["domain"] = {{"grid", 1024}};
+  CHECK(has_error(job, "/domain/grid", "out_of_range"));
+  job["domain"] = {{"grid", 32.5}};
+  CHECK(has_error(job, "/domain/grid", "wrong_type"));
+}
+
+TEST_CASE("a box smaller than the capsule plus the kernel's reach names /domain/box", "[spec]") {
+  json job = minimal_job();
+  job["domain"] = {{"box", 2.2}, {"grid", 16}};  // sphere 2 + 4 x 2.2/16 = 2.55
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/domain/box");
+  REQUIRE(e);
+  CHECK(e->code == "box_too_small");
+  CHECK_THAT(e->message, Catch::Contains("2.2") && Catch::Contains("2.55"));
+
+  // A 2:1 oblate spheroid of equal volume is 2 * 2^(1/3) = 2.52 wide: with 4h it needs
+  // 2.87 of a box of 2.8 (h = 2.8/32), which a sphere (2.35) would fit in.
+  job["capsule"]["shape"] = {{"type", "spheroid"}, {"aspect", 0.5}, {"reference_radius", "equal_volume"}};
+  job["domain"] = {{"box", 2.8}, {"grid", 32}};
+  CHECK(has_error(job, "/domain/box", "box_too_small"));
+  job["domain"] = {{"box", 4.0}, {"grid", 32}};
+  CHECK(errors_of(job).empty());
+}
+
+TEST_CASE("capsule extents follow the reference radius", "[spec]") {
+  using ghostflow::spec::capsule_extent;
+  sim::ShapeSpec s;
+  CHECK(capsule_extent(s) == 2.0);
+  s.type = sim::ShapeType::spheroid;
+  s.aspect = 0.5;
+  s.reference_radius = sim::ReferenceRadius::equal_volume;
+  CHECK(capsule_extent(s) == Approx(2 * std::cbrt(2.0)));
+  s.reference_radius = sim::ReferenceRadius::equal_area;
+  const double area = capsule_extent(s);
+  CHECK(area < 2 * std::cbrt(2.0));  // an oblate spheroid has more area than its equal-volume sphere
+  CHECK(area > 2.0);
+  s.type = sim::ShapeType::biconcave;
+  const double disc = capsule_extent(s);
+  INFO("biconcave equal-area extent " << disc);
+  // Evans-Fung: rim radius 3.91 um, area ~135 um^2 -> rim / equal-area radius ~ 1.19.
+  CHECK(disc == Approx(2 * 1.19).epsilon(0.02));
+  s.reference_radius = sim::ReferenceRadius::equal_volume;
+  CHECK(capsule_extent(s) > disc);  // the discoid holds less volume than area suggests
+}
+
+TEST_CASE("the imposed driver with reynolds > 0 names /flow/driver", "[spec]") {
+  json job = minimal_job();
+  job["flow"] = {{"driver", "imposed"}, {"reynolds", 0.1}};
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/flow/driver");
+  REQUIRE(e);
+  CHECK_THAT(e->message, Catch::Contains("Stokes-only"));
+  job["flow"]["reynolds"] = 0;
+  CHECK(parse_job(job).flow.driver == sim::Driver::imposed);
+}
+
+TEST_CASE("an unknown output series names its index", "[spec]") {
+  json job = minimal_job();
+  job["outputs"] = {{"series", {"taylor", "area", "vorticity"}}};
+  CHECK(has_error(job, "/outputs/series/2", "unknown_value"));
+}
+
+TEST_CASE("unknown fields are reported at their path, at any depth", "[spec]") {
+  json job = minimal_job();
+  job["colour"] = "red";
+  job["capsule"]["membrane"]["Gee"] = 1;
+  job["domain"] = {{"boxx", 4}};
+  job["outputs"] = {{"histograms", {{"bins", 10}}}};
+  const auto errors = errors_of(job);
+  for (const char* path : {"/colour", "/capsule/membrane/Gee", "/domain/boxx", "/outputs/histograms/bins"}) {
+    INFO(path);
+    const auto* e = error_at(errors, path);
+    REQUIRE(e);
+    CHECK(e->code == "unknown_field");
+  }
+  CHECK(errors.size() == 4);
+}
+
+TEST_CASE("a misspelt field gets a suggestion and the list of fields that may go there", "[spec]") {
+  json job = minimal_job();
+  job["outputs"] = {{"snapshot", {{"times", {0.5}}}}};
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/outputs/snapshot");
+  REQUIRE(e);
+  CHECK_THAT(e->message, Catch::Contains("did you mean 'snapshots'") && Catch::Contains("histograms"));
+}
+
+TEST_CASE("a sphere does not take spheroid fields", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["shape"]["aspect"] = 0.5;
+  CHECK(has_error(job, "/capsule/shape/aspect", "unknown_field"));
+}
+
+TEST_CASE("non-spheres require the reference radius and spheroids the aspect", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["shape"] = {{"type", "spheroid"}};
+  CHECK(has_error(job, "/capsule/shape/aspect", "missing_field"));
+  CHECK(has_error(job, "/capsule/shape/reference_radius", "missing_field"));
+  job["capsule"]["shape"] = {{"type", "spheroid"}, {"aspect", 1.5}, {"reference_radius", "equal_area"}};
+  CHECK(has_error(job, "/capsule/shape/aspect", "out_of_range"));
+}
+
+TEST_CASE("linear theory for a spheroid names /outputs/reference", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["shape"] = {{"type", "spheroid"}, {"aspect", 0.5}, {"reference_radius", "equal_volume"}};
+  job["outputs"] = {{"series", {"taylor"}}, {"reference", "linear_theory"}};
+  CHECK(has_error(job, "/outputs/reference", "incompatible_fields"));
+}
+
+TEST_CASE("time limits: positive dt and end, at most 1e7 steps, outputs within the run", "[spec]") {
+  json job = minimal_job();
+  job["time"] = {{"dt", 1e-8}, {"end", 1.0}};
+  const auto errors = errors_of(job);
+  const auto* e = error_at(errors, "/time/dt");
+  REQUIRE(e);
+  CHECK(e->code == "too_many_steps");
+  CHECK_THAT(e->message, Catch::Contains("1e+08") && Catch::Contains("1e+07"));
+
+  job["time"] = {{"dt", 0}, {"end", 1.0}};
+  CHECK(has_error(job, "/time/dt", "out_of_range"));
+  job["time"] = {{"dt", 0.02}, {"end", 1.0}};
+  CHECK(has_error(job, "/outputs/every", "out_of_range"));  // the default 0.01 < dt
+  job["time"] = {{"dt", 0.001}, {"end", 1.0}};
+  job["outputs"] = {{"profiles", {{"times", {0.5, 1.5}}}}};
+  CHECK(has_error(job, "/outputs/profiles/times/1", "out_of_range"));
+  job.erase("time");
+  CHECK(has_error(job, "/time", "missing_field"));
+}
+
+TEST_CASE("all errors are reported at once", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"]["law"] = "rubber";
+  job["domain"] = {{"grid", 31}};
+  job["numerics"] = {{"threads", 0}, {"kernel", "gaussian"}};
+  job["outputs"] = {{"series", {"taylor", 3}}};
+  const auto errors = errors_of(job);
+  for (const char* path : {"/capsule/membrane/law", "/domain/grid", "/numerics/threads",
+                           "/numerics/kernel", "/outputs/series/1"}) {
+    INFO(path);
+    CHECK(error_at(errors, path));
+  }
+}
+
+TEST_CASE("a job that is not an object is refused", "[spec]") {
+  CHECK(has_error(json::array(), "", "wrong_type"));
+}
+
+TEST_CASE("every declared field is documented with a path, type and help line", "[spec]") {
+  const auto& fields = ghostflow::spec::documented_fields();
+  CHECK(fields.size() > 40);
+  bool has_G = false;
+  for (const auto& f : fields) {
+    INFO(f.path);
+    CHECK(f.path.starts_with("/"));
+    CHECK_FALSE(f.help.empty());
+    if (f.path == "/capsule/membrane/G") {
+      has_G = true;
+      CHECK(ghostflow::spec::to_json(f)["exclusive_minimum"] == 0.0);
+    }
+  }
+  CHECK(has_G);
+}
