@@ -21,9 +21,8 @@ IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
 void IbCoupling::locate(const Positions& x) {
   const PeriodicGrid& g = grid_;
   st_.resize(x.size());
-  for (auto& s : slabs_) s.clear();
-  const int nslab = int(slabs_.size());
   const double inv_h = 1.0 / g.h;
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t n = 0; n < x.size(); ++n) {
     Stencil& s = st_[n];
     const Weights1D wx = kernel_weights(kernel_, x[n].x() * inv_h);
@@ -37,7 +36,20 @@ void IbCoupling::locate(const Positions& x) {
       s.wy[m] = wy.w[m];
       s.wz[m] = wz.w[m];
     }
-    slabs_[std::min(s.ix[0] / 4, nslab - 1)].push_back(int(n));
+  }
+  for (auto& s : slabs_) s.clear();
+  const int nslab = int(slabs_.size());
+  for (std::size_t n = 0; n < x.size(); ++n)
+    slabs_[std::min(st_[n].ix[0] / 4, nslab - 1)].push_back(int(n));
+}
+
+void IbCoupling::interpolate_profile_y(const std::vector<double>& profile,
+                                       std::vector<double>& out) const {
+  out.resize(st_.size());
+  for (std::size_t n = 0; n < st_.size(); ++n) {
+    const Stencil& s = st_[n];
+    out[n] = s.wy[0] * profile[s.iy[0]] + s.wy[1] * profile[s.iy[1]] + s.wy[2] * profile[s.iy[2]] +
+             s.wy[3] * profile[s.iy[3]];
   }
 }
 

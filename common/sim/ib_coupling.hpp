@@ -25,6 +25,10 @@ class IbCoupling {
   void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
   void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
 
+  // Interpolates a field that varies only along y (the force-plane saw-tooth), given on the grid
+  // planes j = 0..N-1, at the located nodes: the x and z weights sum to one and drop out.
+  void interpolate_profile_y(const std::vector<double>& profile, std::vector<double>& out) const;
+
   KernelType kernel() const { return kernel_; }
   const PeriodicGrid& grid() const { return grid_; }
 

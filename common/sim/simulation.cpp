@@ -2,12 +2,9 @@
 // step (forces -> spread -> fluid -> interpolate -> move), watch for blow-up, emit diagnostics.
 #include "simulation.hpp"
 
-#include "fluid_solver.hpp"
-#include "ib_coupling.hpp"
+#include "coupled_system.hpp"
 #include "linear_theory.hpp"
-#include "membrane_model.hpp"
 #include "run_diagnostics.hpp"
-#include "shear_driver.hpp"
 #include "stability_watch.hpp"
 #include "stable_dt_estimate.hpp"
 
@@ -24,76 +21,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-// The coupled system's state and the velocity of its nodes: forces -> spread -> solve -> interpolate.
-class CoupledSystem {
- public:
-  CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters& work)
-      : sc_(sc),
-        grid_(sc.domain.grid, sc.domain.box),
-        driver_(sc.flow.driver, grid_, sc.numerics.symbols, sc.numerics.kernel, sc.flow.shear_rate),
-        membrane_(mesh, StrainEnergy::from_spec(sc.membrane), sc.numerics.threads),
-        ib_(grid_, sc.numerics.kernel, sc.numerics.threads),
-        work_(work) {
-    FluidOptions fo;
-    fo.symbols = sc.numerics.symbols;
-    fo.planning = sc.numerics.planning;
-    fo.threads = sc.numerics.threads;
-    fo.reynolds = sc.flow.reynolds;
-    fo.dt = sc.time.dt;
-    fluid_ = make_fluid_solver(grid_, fo);
-    if (navier_stokes()) {
-      // The capsule is held until the flow is developed: the developed force-plane flow is the
-      // saw-tooth itself (advection of a unidirectional u(y) vanishes), so start from it.
-      const auto& prof = driver_.profile();
-      fluid_->set_initial_velocity(
-          [&](int c, int, int iy, int) { return c == 0 ? prof[iy] : 0.0; });
-    }
-    work_.fluid_bytes = fluid_->bytes();
-    work_.plane_force_bytes = driver_.bytes();
-  }
-
-  bool navier_stokes() const { return sc_.flow.reynolds > 0; }
-
-  // u = full node velocity; u_mem = the part induced by the membrane forces.
-  void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) {
-    membrane_.forces(x, force_);
-    ++work_.force_evaluations;
-    fluid_->clear_forces();
-    ib_.locate(x);
-    ib_.spread(force_, *fluid_);
-    ++work_.spreads;
-    if (navier_stokes()) driver_.add_plane_forces(fluid_->force(0));
-    fluid_->solve();
-    ++work_.fluid_solves;
-    ib_.interpolate(*fluid_, u);
-    ++work_.interpolations;
-    u_mem.resize(u.size());
-    for (std::size_t n = 0; n < u.size(); ++n) {
-      const double ub = driver_.velocity_at(x[n]);
-      if (navier_stokes()) {
-        u_mem[n] = u[n] - Vec3(ub, 0, 0);
-      } else {
-        // Stokes is linear: the driver's flow is added at the nodes, not solved again each step.
-        u_mem[n] = u[n];
-        u[n].x() += ub;
-      }
-    }
-  }
-
-  MembraneModel& membrane() { return membrane_; }
-  const PeriodicGrid& grid() const { return grid_; }
-
- private:
-  const Scene& sc_;
-  PeriodicGrid grid_;
-  ShearDriver driver_;
-  MembraneModel membrane_;
-  IbCoupling ib_;
-  std::unique_ptr<FluidSolver> fluid_;
-  WorkCounters& work_;
-  std::vector<Vec3> force_;
-};
 
 void check_scene(const Scene& sc) {
   if (sc.flow.reynolds > 0 && sc.flow.driver == Driver::imposed)

@@ -4,17 +4,13 @@
 // whole jobs. Ratios, not absolute times, are what compare across noisy machines.
 //
 //   ghostflow_bench [--threads 2] [--grids 32,64,128] [--n 36] [--steps 40]
+#include "sim/coupled_system.hpp"
 #include "sim/cross_section.hpp"
 #include "sim/fft_pair.hpp"
-#include "sim/fluid_solver.hpp"
 #include "sim/geometry.hpp"
-#include "sim/ib_coupling.hpp"
-#include "sim/membrane_model.hpp"
-#include "sim/shear_driver.hpp"
 #include "sim/simulation.hpp"
 
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -66,47 +62,30 @@ double fftw_floor_ms(int grid, int threads, int reps) {
 }
 
 struct Phases {
-  double forces = 0, spread = 0, fluid = 0, interp = 0, diag = 0, move = 0;
-  double total() const { return forces + spread + fluid + interp + diag + move; }
+  PhaseTimes coupled;  // forces, spread, fluid, interpolate (the engine's own timers)
+  double move = 0, diag = 0;
+  double total() const {
+    return coupled.forces + coupled.spread + coupled.fluid + coupled.interpolate + move + diag;
+  }
 };
 
+// Times the engine's own step (CoupledSystem::velocity + the Euler update + the diagnostics of a
+// taylor/area/volume job sampled every 10th step), averaged over `steps` after two warm-up steps.
 Phases step_phases_ms(int grid, int n, int threads, int steps) {
   const Scene sc = bench_scene(grid, n, threads, steps);
   const TriMesh mesh = build_initial_mesh(sc);
-  const PeriodicGrid g(grid, sc.domain.box);
-  MembraneModel membrane(mesh, StrainEnergy::from_spec(sc.membrane), threads);
-  IbCoupling ib(g, sc.numerics.kernel, threads);
-  FluidOptions fo;
-  fo.planning = FftPlanning::measure;
-  fo.threads = threads;
-  auto fluid = make_fluid_solver(g, fo);
-  const ShearDriver driver(Driver::force_planes, g, fo.symbols, sc.numerics.kernel, 1.0);
+  WorkCounters work;
+  CoupledSystem sys(sc, mesh, work);
   Positions x = mesh.nodes;
-  std::vector<Vec3> f, u;
-  Phases p;
-  const int stride = 10;  // outputs.every / dt: diagnostics run on every 10th step
-  for (int s = -2; s < steps; ++s) {  // two warm-up steps
-    Phases q;
+  std::vector<Vec3> u, u_mem;
+  Phases p, warm;
+  const int stride = 10;  // outputs.every / dt
+  for (int s = -2; s < steps; ++s) {
+    Phases& acc = s < 0 ? warm : p;
+    sys.velocity(x, u, u_mem, &acc.coupled);
     auto t = Clock::now();
-    membrane.forces(x, f);
-    q.forces = ms_since(t);
-    t = Clock::now();
-    fluid->clear_forces();
-    ib.locate(x);
-    ib.spread(f, *fluid);
-    q.spread = ms_since(t);
-    t = Clock::now();
-    fluid->solve();
-    q.fluid = ms_since(t);
-    t = Clock::now();
-    ib.interpolate(*fluid, u);
-    q.interp = ms_since(t);
-    t = Clock::now();
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      u[i].x() += driver.velocity_at(x[i]);
-      x[i] += sc.time.dt * u[i];
-    }
-    q.move = ms_since(t);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] += sc.time.dt * u[i];
+    acc.move += ms_since(t);
     t = Clock::now();
     if (s % stride == 0) {
       const double zc = volume_centroid(x, mesh.tris).z();
@@ -115,28 +94,35 @@ Phases step_phases_ms(int grid, int n, int threads, int steps) {
       volatile double v = enclosed_volume(x, mesh.tris);
       (void)d, (void)a, (void)v;
     }
-    q.diag = ms_since(t);
-    if (s >= 0) {
-      p.forces += q.forces / steps, p.spread += q.spread / steps, p.fluid += q.fluid / steps;
-      p.interp += q.interp / steps, p.diag += q.diag / steps, p.move += q.move / steps;
-    }
+    acc.diag += ms_since(t);
   }
+  for (double* v : {&p.coupled.forces, &p.coupled.spread, &p.coupled.fluid, &p.coupled.interpolate,
+                    &p.move, &p.diag})
+    *v /= steps;
   return p;
 }
 
-// Peak resident memory (MiB) of a whole job run in a child process.
+// Peak resident memory (MiB) of a whole job, measured in a fresh process (this binary re-run with
+// --peak-child): fork() alone would inherit OpenMP's thread pool, which does not survive a fork.
 double job_peak_mib(int grid, int n, int threads) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    MemorySink sink;
-    run_simulation(bench_scene(grid, n, threads, 3), sink);
-    std::_Exit(0);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const std::string cmd = "/proc/" + std::to_string(getpid()) + "/exe --peak-child " +
+                          std::to_string(grid) + " --n " + std::to_string(n) + " --threads " +
+                          std::to_string(threads);
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  double mib = -1;
+  if (std::fscanf(p, "%lf", &mib) != 1) mib = -1;
+  pclose(p);
+  return mib;
+}
+
+int peak_child(int grid, int n, int threads) {
+  MemorySink sink;
+  run_simulation(bench_scene(grid, n, threads, 3), sink);
   rusage ru{};
-  getrusage(RUSAGE_CHILDREN, &ru);
-  return ru.ru_maxrss / 1024.0;
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("%.1f\n", ru.ru_maxrss / 1024.0);
+  return 0;
 }
 
 std::vector<int> parse_list(const char* s) {
@@ -150,14 +136,17 @@ std::vector<int> parse_list(const char* s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 2, n = 36, steps = 40;
+  int threads = 2, n = 36, steps = 40, child_grid = 0;
   std::vector<int> grids{32, 64, 128};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--grids")) grids = parse_list(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--n")) n = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--peak-child")) child_grid = std::atoi(argv[i + 1]);
   }
+  if (child_grid > 0) return peak_child(child_grid, n, threads);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("ghostflow step cost: cubed sphere n=%d (%d nodes), %d threads, FFTW_MEASURE, "
               "%d steps\n", n, 6 * n * n + 2, threads, steps);
   std::printf("%6s %9s %9s %9s %9s %9s %9s %9s %9s %7s\n", "grid", "forces", "spread", "fluid",
@@ -165,8 +154,9 @@ int main(int argc, char** argv) {
   for (int grid : grids) {
     const Phases p = step_phases_ms(grid, n, threads, steps);
     const double floor = fftw_floor_ms(grid, threads, std::max(5, steps / 2));
-    std::printf("%4d^3 %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f\n", grid, p.forces,
-                p.spread, p.fluid, p.interp, p.diag, p.move, p.total(), floor, p.total() / floor);
+    std::printf("%4d^3 %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f\n", grid,
+                p.coupled.forces, p.coupled.spread, p.coupled.fluid, p.coupled.interpolate, p.diag,
+                p.move, p.total(), floor, p.total() / floor);
   }
   std::printf("(ms per step; diag amortised over an output every 10 steps; ratio = step/floor)\n");
   for (int grid : grids)

@@ -1,0 +1,22 @@
+# ghostflowd image: build stage compiles and tests against the same package list CI uses
+# (docker/debian-packages.txt); the runtime stage holds only the binaries and their shared libs.
+#   docker build -f docker/Dockerfile -t ghostflow .
+#   docker run -p 8787:8787 -v ghostflow-data:/data ghostflow
+FROM debian:12 AS build
+WORKDIR /src
+COPY docker/ docker/
+RUN bash docker/install-deps.sh debian-packages.txt
+COPY . .
+RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
+ && cmake --build build -j"$(nproc)" \
+ && ctest --test-dir build -LE long --output-on-failure
+
+FROM debian:12 AS runtime
+COPY docker/ /tmp/docker/
+RUN bash /tmp/docker/install-deps.sh debian-runtime-packages.txt && rm -rf /var/lib/apt/lists/* /tmp/docker
+COPY --from=build /src/build/server/ghostflowd /usr/local/bin/ghostflowd
+COPY --from=build /src/build/client-cli/ghostflow /usr/local/bin/ghostflow
+COPY --from=build /src/schema/examples /usr/share/ghostflow/examples
+VOLUME /data
+EXPOSE 8787
+ENTRYPOINT ["ghostflowd", "serve", "--data", "/data", "--listen", "0.0.0.0:8787"]
