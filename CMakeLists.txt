@@ -24,6 +24,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(common)
 add_subdirectory(server)
+add_subdirectory(client-cli)
 if(GHOSTFLOW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -24,7 +24,13 @@ class StokesSolver final : public FluidSolver {
   double* force(int c) override { return buf_[c].data(); }
   const double* velocity(int c) const override { return buf_[c].data(); }
   void clear_forces() override {
-    for (auto& b : buf_) std::fill(b.data(), b.data() + b.size(), 0.0);
+    // The arrays hold last step's velocity: zeroing them is a full memory sweep, shared by threads.
+    const std::size_t n = buf_[0].size();
+    for (auto& b : buf_) {
+      double* p = b.data();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) p[i] = 0.0;
+    }
   }
   long bytes() const override { return long(3 * buf_[0].size() * sizeof(double)); }
 

@@ -1,0 +1,106 @@
+#include "cli_app.hpp"
+
+#include "exit_codes.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace ghostflow::cli {
+
+namespace {
+
+void add_wait_options(CLI::App* sub, WaitOptions& w) {
+  sub->add_option("--poll", w.poll_s, "seconds between status requests")->check(CLI::Range(0.05, 60.0))->capture_default_str();
+  sub->add_option("--max-wait", w.max_wait_s, "give up after this many seconds (exit 4; the job keeps running); 0: no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_flag("-q,--quiet", w.quiet, "no progress display; only the summary at the end");
+}
+
+void add_id(CLI::App* sub, std::string& id, bool required = true) {
+  auto* opt = sub->add_option("id", id, "job id (as printed by submit and list)");
+  if (required) opt->required();
+}
+
+void define(CLI::App& app, CliOptions& o) {
+  app.require_subcommand(1);
+  app.fallthrough();  // --server and --timeout may follow the subcommand too
+  app.add_option("--server", o.server, "daemon URL, http://HOST:PORT[/PREFIX]")
+      ->envname("GHOSTFLOW_URL")
+      ->capture_default_str();
+  app.add_option("--timeout", o.timeout_s, "seconds to wait for the daemon at each step of a request")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.footer(std::string("Examples:\n"
+                         "  ghostflow submit schema/examples/quick.json --wait\n"
+                         "  ghostflow list --status running\n"
+                         "  ghostflow fetch ID --what series --format csv -o series.csv\n"
+                         "  ghostflow plot ID -o quick.svg\n\n") +
+             exit_code::help_text);
+
+  auto* submit = app.add_subcommand("submit", "Submit a job (JSON file, or - for stdin); prints its id");
+  submit->add_option("job", o.job_file, "job spec, see schema/job.schema.json and schema/examples")->required();
+  submit->add_flag("-w,--wait", o.submit_wait, "then follow it as `wait` does");
+  submit->add_flag("--dry-run", o.dry_run, "validate only: print the normalised spec and the estimates");
+  submit->add_option("--priority", o.priority, "higher runs sooner; -1000 to 1000, default 0")->check(CLI::Range(-1000, 1000));
+  add_wait_options(submit, o.wait);
+
+  auto* list = app.add_subcommand("list", "List jobs, newest first");
+  list->add_option("--status", o.list.status, "only jobs in this state")
+      ->check(CLI::IsMember({"queued", "running", "succeeded", "failed", "cancelled"}));
+  list->add_option("-n,--limit", o.list.limit, "at most this many jobs")->check(CLI::Range(1, 1000))->capture_default_str();
+  list->add_option("--offset", o.list.offset, "skip this many of the newest")->check(CLI::NonNegativeNumber);
+  list->add_flag("--json", o.as_json, "print the daemon's JSON instead of a table");
+
+  auto* status = app.add_subcommand("status", "Show a job's state and progress");
+  add_id(status, o.id);
+  status->add_flag("--json", o.as_json, "print the daemon's JSON");
+
+  auto* wait = app.add_subcommand("wait", "Follow a job to its end; exit 0 only if it succeeded");
+  add_id(wait, o.id);
+  add_wait_options(wait, o.wait);
+
+  auto* fetch = app.add_subcommand("fetch", "Download a job's result or one part of it");
+  add_id(fetch, o.id);
+  fetch->add_option("--what", o.what, "which part")
+      ->check(CLI::IsMember({"result", "series", "histograms", "profiles"}))
+      ->capture_default_str();
+  fetch->add_option("--format", o.format, "json, or csv for series, histograms and profiles")
+      ->check(CLI::IsMember({"json", "csv"}))
+      ->capture_default_str();
+  fetch->add_option("--fields", o.fields, "series columns to keep, e.g. taylor_D,area_ratio")->delimiter(',');
+  fetch->add_option("-o,--output", o.output, "write to this file instead of stdout");
+  fetch->callback([&o] {
+    if (o.what == "result" && o.format == "csv")
+      throw CLI::ValidationError("--format", "csv is for --what series, histograms or profiles; a result is JSON");
+    if (!o.fields.empty() && o.what != "series") throw CLI::ValidationError("--fields", "applies to --what series only");
+  });
+
+  auto* cancel = app.add_subcommand("cancel", "Cancel a queued or running job");
+  add_id(cancel, o.id);
+
+  auto* plot = app.add_subcommand("plot", "Draw D(t) and the inclination of a job's result as SVG");
+  add_id(plot, o.id, false);
+  plot->add_option("--input", o.input, "plot a result JSON file (from `ghostflowd run` or fetch) instead of a job")
+      ->check(CLI::ExistingFile);
+  plot->add_option("-o,--output", o.output, "SVG file to write")->required();
+  plot->callback([&o] {
+    if (o.id.empty() == o.input.empty()) throw CLI::ValidationError("id", "give a job id or --input FILE (one of them)");
+  });
+}
+
+}  // namespace
+
+int parse_command_line(int argc, const char* const* argv, CliOptions& o, std::ostream& out, std::ostream& err) {
+  CLI::App app{"ghostflow - client of the ghostflowd capsule-in-shear-flow simulation service"};
+  define(app, o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e, out, err);
+    return code == 0 ? exit_code::ok : exit_code::usage;
+  }
+  for (const auto* sub : app.get_subcommands()) o.command = sub->get_name();
+  return parsed_ok;
+}
+
+}  // namespace ghostflow::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Everything the command line can say, as plain data: filled by cli_app.cpp, read by the commands.
+#include "api_client.hpp"
+#include "server_url.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ghostflow::cli {
+
+struct WaitOptions {
+  double poll_s = 0.5;     // interval between status requests
+  double max_wait_s = 0;   // 0: wait as long as the job runs
+  bool quiet = false;      // no progress display, only the summary
+};
+
+struct CliOptions {
+  std::string command;                 // the subcommand given: "submit", "list", ...
+  std::string server = default_server_url;  // --server, else GHOSTFLOW_URL (CLI11 reads it)
+  double timeout_s = 30;               // per HTTP exchange stage
+
+  std::string id;                      // status, wait, fetch, cancel, plot
+  std::string job_file;                // submit: a path, or "-" for stdin
+  bool submit_wait = false;
+  bool dry_run = false;
+  std::optional<int> priority;         // submit: higher runs sooner (the daemon's default: 0)
+  WaitOptions wait;
+  ListQuery list;
+  bool as_json = false;                // list, status: print the daemon's JSON as is
+  std::string what = "result";         // fetch: result | series | histograms | profiles
+  std::string format = "json";         // fetch: json | csv
+  std::vector<std::string> fields;     // fetch series: columns to keep
+  std::string output;                  // fetch, plot: file to write; "" is stdout (fetch)
+  std::string input;                   // plot: a local result JSON instead of a job id
+};
+
+}  // namespace ghostflow::cli

@@ -1,0 +1,29 @@
+// ghostflow: the command-line client of ghostflowd. Parse, pick the command, report what failed.
+#include "api_client.hpp"
+#include "cli_app.hpp"
+#include "commands.hpp"
+#include "error_report.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <map>
+
+using namespace ghostflow::cli;
+
+int main(int argc, char** argv) {
+  CliOptions o;
+  if (const int code = parse_command_line(argc, argv, o); code != parsed_ok) return code;
+
+  using Command = int (*)(const ApiClient&, const CliOptions&);
+  static const std::map<std::string, Command> commands{
+      {"submit", cmd_submit}, {"list", cmd_list},     {"status", cmd_status}, {"wait", cmd_wait},
+      {"fetch", cmd_fetch},   {"cancel", cmd_cancel}, {"plot", cmd_plot},
+  };
+  try {
+    const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
+    const ApiClient api(HttpClient(parse_server_url(o.server), timeout));
+    return commands.at(o.command)(api, o);
+  } catch (...) {
+    return report_error(std::current_exception(), std::cerr);
+  }
+}

@@ -1,0 +1,153 @@
+// The real `ghostflow` binary against a real `ghostflowd serve` on loopback (one daemon per test
+// case, in its own data directory, stopped at the end): what a user does, end to end.
+#include "integration_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <thread>
+
+using ghostflow::test::CliRun;
+using ghostflow::test::Daemon;
+using ghostflow::test::schema_violation;
+using json = nlohmann::json;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string quick_job = GHOSTFLOW_SOURCE_DIR "/schema/examples/quick.json";
+
+std::string trim(std::string s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  return s;
+}
+
+// Prints what a failing run said: its output is the evidence.
+void show(const CliRun& r) {
+  UNSCOPED_INFO("exit " << r.exit_code << "\nstdout:\n" << r.out << "\nstderr:\n" << r.err);
+}
+
+std::string read(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST_CASE("submit --wait runs quick.json to success; fetch, csv and plot take its data home", "[cli][integration]") {
+  Daemon daemon;
+  INFO("daemon " << daemon.url());
+
+  const CliRun submit = daemon.cli({"submit", quick_job, "--wait", "--poll", "0.1"}, 120s);
+  show(submit);
+  REQUIRE(submit.exit_code == 0);
+  const std::string id = trim(submit.out.substr(0, submit.out.find('\n')));
+  CHECK_FALSE(id.empty());
+  CHECK_THAT(submit.out, Catch::Contains("succeeded: D = "));
+  CHECK_THAT(submit.out, Catch::Contains("vs linear theory: final"));
+  CHECK_THAT(submit.out, Catch::Contains("wall time"));
+  CHECK_THAT(submit.err, Catch::Contains("gd*t"));  // the progress display (plain lines: not a TTY)
+
+  const auto result_file = daemon.data_dir() / "result.json";
+  const CliRun fetch = daemon.cli({"fetch", id, "-o", result_file.string()});
+  show(fetch);
+  REQUIRE(fetch.exit_code == 0);
+  const json result = json::parse(read(result_file));
+  CHECK(result["status"] == "succeeded");
+  CHECK(result["series"]["t"].size() == 21);
+  CHECK(schema_violation("result.schema.json", result_file) == "");
+
+  const CliRun csv = daemon.cli({"fetch", id, "--what", "series", "--format", "csv", "--fields", "taylor_D"});
+  show(csv);
+  REQUIRE(csv.exit_code == 0);
+  CHECK_THAT(csv.out, Catch::Contains("taylor_D"));
+  CHECK(std::count(csv.out.begin(), csv.out.end(), '\n') == 22);  // header + 21 samples
+
+  const CliRun series = daemon.cli({"fetch", id, "--what", "series", "--format", "json"});
+  show(series);
+  REQUIRE(series.exit_code == 0);
+  CHECK(json::parse(series.out).is_object());
+
+  const auto svg = daemon.data_dir() / "quick.svg";
+  const CliRun plot = daemon.cli({"plot", id, "-o", svg.string()});
+  show(plot);
+  REQUIRE(plot.exit_code == 0);
+  const std::string drawing = read(svg);
+  CHECK_THAT(drawing, Catch::StartsWith("<?xml"));
+  CHECK_THAT(drawing, Catch::Contains("linear theory"));
+
+  const CliRun list = daemon.cli({"list"});
+  show(list);
+  CHECK(list.exit_code == 0);
+  CHECK_THAT(list.out, Catch::Contains("quick"));
+  CHECK_THAT(list.out, Catch::Contains("succeeded"));
+}
+
+TEST_CASE("cancel stops a long job, and wait then exits 1", "[cli][integration]") {
+  Daemon daemon;
+  INFO("daemon " << daemon.url());
+  // quick.json run for 1000 shear times: hours of work, so it is surely running when cancelled.
+  json job = json::parse(read(quick_job));
+  job["name"] = "long";
+  job["time"]["end"] = 1000;
+  const CliRun submit = daemon.cli({"submit", "-"}, 30s, job.dump());
+  show(submit);
+  REQUIRE(submit.exit_code == 0);
+  const std::string id = trim(submit.out);
+
+  // Until it runs (bounded): a queued job is cancelled too, but the point is stopping a run.
+  for (int i = 0; i < 100; ++i) {
+    const CliRun s = daemon.cli({"status", id, "--json"});
+    if (s.exit_code == 0 && json::parse(s.out).value("status", "") == "running") break;
+    std::this_thread::sleep_for(100ms);
+  }
+  const CliRun cancel = daemon.cli({"cancel", id});
+  show(cancel);
+  CHECK(cancel.exit_code == 0);
+
+  const CliRun wait = daemon.cli({"wait", id, "--max-wait", "30", "--poll", "0.1"}, 60s);
+  show(wait);
+  CHECK(wait.exit_code == 1);
+  CHECK_THAT(wait.out, Catch::StartsWith("cancelled"));
+
+  const CliRun again = daemon.cli({"cancel", id});  // a finished job cannot be cancelled
+  show(again);
+  CHECK(again.exit_code == 2);
+  CHECK_THAT(again.err, Catch::Contains("HTTP 409"));
+}
+
+TEST_CASE("an invalid job is refused with its JSON path and a non-zero exit", "[cli][integration]") {
+  Daemon daemon;
+  const CliRun odd = daemon.cli({"submit", GHOSTFLOW_SOURCE_DIR "/schema/examples/invalid/odd_grid.json"});
+  show(odd);
+  CHECK(odd.exit_code == 2);
+  CHECK(odd.out == "");  // no id: nothing was queued
+  CHECK_THAT(odd.err, Catch::Contains("/domain/grid: must be even"));
+  CHECK_THAT(odd.err, Catch::Contains("[odd_grid]"));
+
+  const CliRun malformed = daemon.cli({"submit", "-"}, 30s, "{\"capsule\": ");
+  show(malformed);
+  CHECK(malformed.exit_code == 2);
+  CHECK_THAT(malformed.err, Catch::Contains("HTTP 400"));
+
+  const CliRun unknown = daemon.cli({"status", "999999"});
+  show(unknown);
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("HTTP 404"));
+}
+
+TEST_CASE("without a daemon the client names the URL and suggests ghostflowd serve", "[cli][integration]") {
+  ghostflow::test::TempDir scratch;
+  std::string url;
+  {
+    Daemon daemon;  // a port that was just ours and is free again once it stops
+    url = daemon.url();
+  }
+  const CliRun r = ghostflow::test::run_cli(url, {"list"}, 30s, scratch.path());
+  show(r);
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, Catch::Contains("cannot reach the daemon at " + url));
+  CHECK_THAT(r.err, Catch::Contains("ghostflowd serve"));
+}

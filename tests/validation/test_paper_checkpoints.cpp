@@ -1,0 +1,106 @@
+// Long validation runs (ctest label `long`, tag [long]): the paper's refinement checks and the
+// long tank-treading runs that the default suite is too short for. Each prints what it measured.
+#include "sim/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <iostream>
+
+using namespace ghostflow::sim;
+
+namespace {
+
+Scene base(LawType law, double G, int grid, double dt, double end) {
+  Scene sc;
+  sc.name = "long";
+  sc.membrane.law = law;
+  sc.membrane.G = G;
+  sc.membrane.beta = 10;
+  sc.domain.grid = grid;
+  sc.time.dt = dt;
+  sc.time.end = end;
+  sc.numerics.threads = 2;
+  sc.outputs.every = 0.05;
+  sc.outputs.taylor = sc.outputs.volume = sc.outputs.area = sc.outputs.inclination = true;
+  return sc;
+}
+
+Scene oblate_ghost(double beta, Integrator integ) {
+  Scene sc = base(LawType::evans_skalak, 0.03, 32, 0.001, 10.0);
+  sc.shape.type = ShapeType::spheroid;
+  sc.shape.aspect = 0.5;
+  sc.shape.tilt_deg = 45;
+  sc.shape.reference_radius = ReferenceRadius::equal_area;
+  sc.membrane.beta = beta;
+  sc.numerics.integrator = integ;
+  sc.outputs.tank_treading = true;
+  return sc;
+}
+
+double last(const MemorySink& s, const char* key) { return s.samples.back().values.at(key); }
+
+double max_dev(const MemorySink& s, const char* key) {
+  double m = 0;
+  for (const auto& x : s.samples) m = std::max(m, std::abs(x.values.at(key) - 1.0));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("halving dt on 64^3 changes the Evans-Skalak sphere's D(0.292) by under 1% (paper: 0.56%)",
+          "[long][validation]") {
+  MemorySink a, b;
+  const RunSummary ra = run_simulation(base(LawType::evans_skalak, 0.01, 64, 0.001, 0.292), a);
+  const RunSummary rb = run_simulation(base(LawType::evans_skalak, 0.01, 64, 0.0005, 0.292), b);
+  REQUIRE(ra.status == RunSummary::Status::succeeded);
+  REQUIRE(rb.status == RunSummary::Status::succeeded);
+  const double d = std::abs(last(b, "taylor_D") / last(a, "taylor_D") - 1);
+  std::cout << "ES sphere 64^3: D(0.292) dt=0.001 " << last(a, "taylor_D") << ", dt=0.0005 "
+            << last(b, "taylor_D") << ", difference " << 100 * d << " % (" << ra.wall_s + rb.wall_s
+            << " s)\n";
+  CHECK(d < 0.01);
+}
+
+TEST_CASE("neo-Hookean sphere G = 0.0125 on 64^3 follows linear theory within 3%", "[long][validation]") {
+  Scene sc = base(LawType::neo_hookean, 0.0125, 64, 0.001, 0.5);
+  sc.outputs.reference = Reference::linear_theory;
+  MemorySink s;
+  const RunSummary r = run_simulation(sc, s);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  std::cout << "NH G=0.0125 64^3: final error " << 100 * r.linear_theory->taylor_D_final_rel
+            << " %, max " << 100 * r.linear_theory->taylor_D_max_rel << " % (" << r.wall_s << " s)\n";
+  CHECK(r.linear_theory->taylor_D_final_rel < 0.03);
+  CHECK(max_dev(s, "volume_ratio") < 0.002);
+}
+
+TEST_CASE("a 2:1 oblate ghost (beta 60, G 0.03) tank-treads at near-constant area and volume with RK2",
+          "[long][validation]") {
+  MemorySink s;
+  const RunSummary r = run_simulation(oblate_ghost(60, Integrator::rk2), s);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  REQUIRE(r.tank_treading);
+  std::cout << "oblate ES beta 60 32^3 rk2: D(10) " << last(s, "taylor_D") << ", inclination "
+            << last(s, "inclination_deg") << " deg, A/A0 " << last(s, "area_ratio") << ", V/V0 "
+            << last(s, "volume_ratio") << ", tank-treading period " << r.tank_treading->period
+            << " from " << r.tank_treading->elements << " elements (" << r.wall_s << " s)\n";
+  CHECK(max_dev(s, "volume_ratio") < 0.002);
+  CHECK(std::abs(last(s, "area_ratio") - 1) < 0.01);
+  // It tank-treads: a finite period of order 2 pi / (gamma_dot/2) and above, paper Table V: 16-23.
+  CHECK(r.tank_treading->period > 8);
+  CHECK(r.tank_treading->period < 40);
+  // Deformed from the initial 1/3 but still oblate-like, inclined below 45 degrees.
+  CHECK(last(s, "inclination_deg") < 45);
+}
+
+TEST_CASE("forward Euler drifts the tank-treading volume more than RK2 (physics.md)", "[long][validation]") {
+  Scene euler = oblate_ghost(20, Integrator::euler), rk2 = oblate_ghost(20, Integrator::rk2);
+  euler.time.end = rk2.time.end = 5.0;
+  euler.outputs.tank_treading = rk2.outputs.tank_treading = false;
+  MemorySink a, b;
+  REQUIRE(run_simulation(euler, a).status == RunSummary::Status::succeeded);
+  REQUIRE(run_simulation(rk2, b).status == RunSummary::Status::succeeded);
+  const double de = std::abs(last(a, "volume_ratio") - 1), dr = std::abs(last(b, "volume_ratio") - 1);
+  std::cout << "volume drift to gd t = 5: Euler " << 100 * de << " %, RK2 " << 100 * dr << " %\n";
+  CHECK(dr < de);
+}
