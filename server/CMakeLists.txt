@@ -1,6 +1,45 @@
-file(GLOB SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+find_package(Boost 1.81 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Embedded resources: the SQL migrations (schema/sql/NNN_*.sql, applied in order of NNN) and the
+# job JSON Schema (schema/job.schema.json, if present) are compiled into the daemon, so that it
+# never reads the source tree at run time. The globs are re-checked at build time; an edit of any
+# file re-runs this step.
+file(GLOB GHOSTFLOW_MIGRATIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/sql/*.sql)
+file(GLOB GHOSTFLOW_JOB_SCHEMA CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/job.schema.json)
+list(SORT GHOSTFLOW_MIGRATIONS)
+set(GHOSTFLOW_MIGRATION_ENTRIES "")
+set(expected_version 1)
+foreach(file IN LISTS GHOSTFLOW_MIGRATIONS)
+  get_filename_component(name ${file} NAME)
+  if(NOT name MATCHES "^([0-9]+)_[A-Za-z0-9_]+\\.sql$")
+    message(FATAL_ERROR "schema/sql/${name}: migrations are named NNN_what.sql (e.g. 002_add_owner.sql)")
+  endif()
+  math(EXPR version "${CMAKE_MATCH_1}")
+  if(NOT version EQUAL expected_version)
+    message(FATAL_ERROR "schema/sql/${name}: expected migration ${expected_version} next (versions count from 1 without gaps)")
+  endif()
+  math(EXPR expected_version "${version} + 1")
+  file(READ ${file} sql)
+  string(APPEND GHOSTFLOW_MIGRATION_ENTRIES "    {${version}, \"${name}\", R\"ghostflow_sql(${sql})ghostflow_sql\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+endforeach()
+set(GHOSTFLOW_JOB_SCHEMA_TEXT "")
+if(GHOSTFLOW_JOB_SCHEMA)
+  file(READ ${GHOSTFLOW_JOB_SCHEMA} GHOSTFLOW_JOB_SCHEMA_TEXT)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GHOSTFLOW_JOB_SCHEMA})
+endif()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_resources.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.hpp @ONLY)
+
+file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
 add_executable(ghostflowd ${SERVER_SOURCES})
-target_link_libraries(ghostflowd PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
+target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ghostflowd PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11 spdlog::spdlog
+                      Boost::headers SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 
 if(GHOSTFLOW_BUILD_BENCH)

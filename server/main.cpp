@@ -1,15 +1,39 @@
-// ghostflowd: the ghostflow daemon and its one-shot runner. Today it has `run`; `serve` (the HTTP
-// job service) will sit beside it as a second subcommand.
+// ghostflowd: the ghostflow daemon (`serve`, the HTTP job service) and its one-shot runner (`run`).
 #include "run_command.hpp"
+#include "serve_command.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <iostream>
+#include <string_view>
+#include <thread>
+
+namespace {
+
+// `ghostflowd serve ...`: argv[0] is "serve".
+int serve_main(int argc, char** argv) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  ghostflow::server::ServeOptions options;
+  CLI::App serve{"ghostflowd serve - the ghostflow HTTP job service (API under /v1, JSON everywhere)", "ghostflowd serve"};
+  ghostflow::server::add_serve_options(serve, options, cores);
+  CLI11_PARSE(serve, argc, argv);
+  if (options.print_config) {
+    std::cout << serve.config_to_str(true, true);
+    return 0;
+  }
+  ghostflow::server::resolve_thread_defaults(options, cores);
+  return ghostflow::server::serve_command(options);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   // stdout carries the result JSON and nothing else; logs go to stderr.
   spdlog::set_default_logger(spdlog::stderr_color_mt("ghostflowd"));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  if (argc > 1 && std::string_view(argv[1]) == "serve") return serve_main(argc - 1, argv + 1);
 
   CLI::App app{
       "ghostflowd - elastic capsules and red-cell ghosts in shear flow\n"
@@ -17,9 +41,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
+      "  ghostflowd serve --data ./ghostflow-data          # the job service on 127.0.0.1:8787\n"
       "  ghostflowd run schema/examples/quick.json > result.json\n"
       "  ghostflowd run - --threads 4 < job.json\n"
-      "Run 'ghostflowd run --help' for the options of a run.");
+      "Run 'ghostflowd serve --help' or 'ghostflowd run --help' for their options.");
+
+  // `serve` is parsed by its own CLI::App (serve_main), so that its --config file holds serve's
+  // options at the top level (CLI11 2.1 reads config files for the main app only). It is listed
+  // here for the overview.
+  app.add_subcommand("serve", "Run the HTTP job service: queue, workers and SQLite store in one data directory "
+                              "(see 'ghostflowd serve --help')")
+      ->allow_extras();
 
   ghostflow::server::RunOptions run_options;
   CLI::App* run = app.add_subcommand(

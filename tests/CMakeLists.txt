@@ -17,3 +17,17 @@ catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PRO
 # The JSON Schemas (tests/schema) and the command-line client (tests/cli).
 add_subdirectory(schema)
 add_subdirectory(cli)
+
+# Integration tests: the real ghostflowd on an ephemeral loopback port with a fresh data directory,
+# driven over raw HTTP (tests/integration/). One daemon per test case, so they may run in parallel.
+find_package(Boost 1.81 REQUIRED)
+find_package(Threads REQUIRED)
+file(GLOB INTEGRATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+add_executable(ghostflow_integration_tests main.cpp ${INTEGRATION_SOURCES})
+target_link_libraries(ghostflow_integration_tests PRIVATE Catch2::Catch2 Boost::headers nlohmann_json::nlohmann_json
+                      Threads::Threads)
+target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
+add_dependencies(ghostflow_integration_tests ghostflowd)
+catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
+                     PROPERTIES LABELS integration TIMEOUT 120)

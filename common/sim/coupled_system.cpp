@@ -47,8 +47,14 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   membrane_.forces(x, force_);
   ++work_.force_evaluations;
   lap(times, &PhaseTimes::forces, t0);
-  fluid_->clear_forces();
+  // Return the force arrays to zero: where last step's stencils wrote if the solver kept them
+  // (Stokes), the whole grid otherwise.
+  if (fluid_->forces_survive_solve() && located_)
+    ib_.zero_touched(fluid_->force(0), fluid_->force(1), fluid_->force(2));
+  else
+    fluid_->clear_forces();
   ib_.locate(x);
+  located_ = true;
   ib_.spread(force_, *fluid_);
   ++work_.spreads;
   if (navier_stokes()) driver_.add_plane_forces(fluid_->force(0));

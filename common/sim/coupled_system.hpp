@@ -40,6 +40,7 @@ class CoupledSystem {
   WorkCounters& work_;
   std::vector<Vec3> force_;
   std::vector<double> u_bg_;
+  bool located_ = false;  // the force arrays are zero until the first spread
 };
 
 }  // namespace ghostflow::sim

@@ -1,9 +1,8 @@
 #pragma once
 // Periodic incompressible fluid on an N^3 grid, solved with FFTW real-to-complex transforms whose
 // plans are made once per solver and reused every step.
-//  - StokesSolver:       -lap u + grad p = f, div u = 0 (reynolds = 0). Works in place: the three
-//                        force arrays become the velocity arrays, so a Stokes job holds exactly
-//                        three padded real fields and no history.
+//  - StokesSolver:       -lap u + grad p = f, div u = 0 (reynolds = 0). Holds three force and
+//                        three velocity fields and no history.
 //  - NavierStokesSolver: Re (du/dt + div(u u)) = -grad p + lap u + f, viscous term Crank-Nicolson
 //                        in Fourier space, advection explicit (divergence form), then projection.
 // The mean (k = 0) velocity is zero: the membrane and the force planes exert no net force.
@@ -24,6 +23,9 @@ class FluidSolver {
   // Force density arrays (padded real layout); zero them with clear_forces() before spreading.
   virtual double* force(int c) = 0;
   virtual void clear_forces() = 0;
+  // True when solve() leaves the force arrays as they were (only what was spread is non-zero), so
+  // the caller may clear just the cells it wrote instead of calling clear_forces().
+  virtual bool forces_survive_solve() const { return false; }
   // Solves for the velocity produced by the current forces (and, for Navier-Stokes, advances the
   // state by one time step).
   virtual void solve() = 0;

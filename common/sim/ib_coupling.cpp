@@ -39,8 +39,30 @@ void IbCoupling::locate(const Positions& x) {
   }
   for (auto& s : slabs_) s.clear();
   const int nslab = int(slabs_.size());
-  for (std::size_t n = 0; n < x.size(); ++n)
-    slabs_[std::min(st_[n].ix[0] / 4, nslab - 1)].push_back(int(n));
+  std::vector<char> mx(g.n, 0), my(g.n, 0), mz(g.n, 0);
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    const Stencil& s = st_[n];
+    slabs_[std::min(s.ix[0] / 4, nslab - 1)].push_back(int(n));
+    for (int m = 0; m < 4; ++m) mx[s.ix[m]] = my[s.iy[m]] = mz[s.iz[m]] = 1;
+  }
+  auto indices = [](const std::vector<char>& mask, std::vector<int>& out) {
+    out.clear();
+    for (int i = 0; i < int(mask.size()); ++i)
+      if (mask[i]) out.push_back(i);
+  };
+  indices(mx, touched_x_);
+  indices(my, touched_y_);
+  indices(mz, touched_z_);
+}
+
+void IbCoupling::zero_touched(double* fx, double* fy, double* fz) const {
+  const PeriodicGrid& g = grid_;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t a = 0; a < touched_x_.size(); ++a)
+    for (int iy : touched_y_) {
+      const std::size_t row = g.at(touched_x_[a], iy, 0);
+      for (int iz : touched_z_) fx[row + iz] = fy[row + iz] = fz[row + iz] = 0.0;
+    }
 }
 
 void IbCoupling::interpolate_profile_y(const std::vector<double>& profile,
@@ -57,7 +79,8 @@ void IbCoupling::spread(const std::vector<Vec3>& force, FluidSolver& fluid) cons
   spread(force, fluid.force(0), fluid.force(1), fluid.force(2));
 }
 
-void IbCoupling::spread(const std::vector<Vec3>& force, double* fx, double* fy, double* fz) const {
+void IbCoupling::spread(const std::vector<Vec3>& force, double* __restrict fx,
+                        double* __restrict fy, double* __restrict fz) const {
   const PeriodicGrid& g = grid_;
   const double inv_h3 = 1.0 / (g.h * g.h * g.h);
   for (const auto& colour : colours_) {
@@ -65,17 +88,23 @@ void IbCoupling::spread(const std::vector<Vec3>& force, double* fx, double* fy, 
     for (std::size_t c = 0; c < colour.size(); ++c) {
       for (int n : slabs_[colour[c]]) {
         const Stencil& s = st_[n];
-        const Vec3 f = force[n] * inv_h3;
+        // The z weights times the force, shared by all 16 (x, y) rows of the stencil.
+        double gx[4], gy[4], gz[4];
+        for (int k = 0; k < 4; ++k) {
+          const double w = s.wz[k] * inv_h3;
+          gx[k] = w * force[n].x();
+          gy[k] = w * force[n].y();
+          gz[k] = w * force[n].z();
+        }
         for (int a = 0; a < 4; ++a) {
           for (int b = 0; b < 4; ++b) {
             const double wab = s.wx[a] * s.wy[b];
             const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-            for (int c2 = 0; c2 < 4; ++c2) {
-              const double w = wab * s.wz[c2];
-              const std::size_t i = row + s.iz[c2];
-              fx[i] += w * f.x();
-              fy[i] += w * f.y();
-              fz[i] += w * f.z();
+            for (int k = 0; k < 4; ++k) {
+              const std::size_t i = row + s.iz[k];
+              fx[i] += wab * gx[k];
+              fy[i] += wab * gy[k];
+              fz[i] += wab * gz[k];
             }
           }
         }
@@ -88,8 +117,8 @@ void IbCoupling::interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) con
   interpolate(fluid.velocity(0), fluid.velocity(1), fluid.velocity(2), u);
 }
 
-void IbCoupling::interpolate(const double* ux, const double* uy, const double* uz,
-                             std::vector<Vec3>& u) const {
+void IbCoupling::interpolate(const double* __restrict ux, const double* __restrict uy,
+                             const double* __restrict uz, std::vector<Vec3>& u) const {
   const PeriodicGrid& g = grid_;
   u.resize(st_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static)

@@ -22,6 +22,10 @@ class IbCoupling {
   // Adds the spread node forces to the solver's force arrays.
   void spread(const std::vector<Vec3>& force, FluidSolver& fluid) const;
   void spread(const std::vector<Vec3>& force, double* fx, double* fy, double* fz) const;
+  // Zeroes every grid value the located stencils can have written (the product of the touched
+  // x, y and z index sets): after a spread, this returns the force arrays to zero at a fraction
+  // of the cost of clearing the whole grid.
+  void zero_touched(double* fx, double* fy, double* fz) const;
   void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
   void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
 
@@ -41,6 +45,7 @@ class IbCoupling {
   KernelType kernel_;
   int threads_;
   std::vector<Stencil> st_;
+  std::vector<int> touched_x_, touched_y_, touched_z_;  // grid indices some stencil covers
   // Nodes grouped by x-slab of 4 cells: slabs of the same colour never touch the same grid node,
   // so each colour is spread in parallel without atomics.
   std::vector<std::vector<int>> slabs_;

@@ -149,13 +149,24 @@ TEST_CASE("unsteady Navier-Stokes decays a Taylor-Green vortex at the analytic r
   CHECK(fd == Approx(exact).epsilon(0.01));  // second order in h: rate error h^2/12 ~ 0.3 %
 }
 
-TEST_CASE("a Stokes solver holds three fields and no history; Navier-Stokes holds its state", "[fluid]") {
+TEST_CASE("a Stokes solver holds forces and velocity and no history; Navier-Stokes holds its state", "[fluid]") {
   const PeriodicGrid g(16, 4.0);
   auto st = make_fluid_solver(g, stokes(Symbols::finite_difference));
   FluidOptions o = stokes(Symbols::finite_difference);
   o.reynolds = 0.1;
   o.dt = 0.01;
   auto ns = make_fluid_solver(g, o);
-  CHECK(st->bytes() == long(3 * g.real_size() * sizeof(double)));
-  CHECK(ns->bytes() > 3 * st->bytes());
+  CHECK(st->bytes() == long(6 * g.real_size() * sizeof(double)));  // 3 force + 3 velocity fields
+  CHECK(ns->bytes() > 2 * st->bytes());
+}
+
+TEST_CASE("the Stokes solver keeps its force arrays through the solve", "[fluid]") {
+  const PeriodicGrid g(16, 4.0);
+  auto fluid = make_fluid_solver(g, stokes(Symbols::finite_difference));
+  REQUIRE(fluid->forces_survive_solve());
+  fluid->clear_forces();
+  fluid->force(1)[g.at(3, 4, 5)] = 2.0;
+  fluid->solve();
+  CHECK(fluid->force(1)[g.at(3, 4, 5)] == 2.0);
+  CHECK(std::abs(fluid->velocity(1)[g.at(3, 4, 5)]) > 0.0);
 }

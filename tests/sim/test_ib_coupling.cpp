@@ -94,3 +94,24 @@ TEST_CASE("interpolating a constant field returns it exactly", "[ib]") {
   ib.interpolate(c.data(), c.data(), c.data(), u);
   for (const auto& v : u) CHECK((v - Vec3(2.5, 2.5, 2.5)).norm() < 1e-13);
 }
+
+TEST_CASE("zero_touched clears every value a spread wrote", "[ib]") {
+  Fixture f;
+  // Nodes in a small cluster, so the touched region is a fraction of the grid.
+  Positions cluster(f.nodes.begin(), f.nodes.begin() + 20);
+  for (auto& p : cluster) p = Vec3(1.0, 3.9, 0.1) + 0.2 * p.normalized();
+  std::vector<Vec3> forces(f.forces.begin(), f.forces.begin() + 20);
+  IbCoupling ib(f.g, KernelType::cosine, 2);
+  ib.locate(cluster);
+  std::vector<double> fx(f.g.real_size()), fy(f.g.real_size()), fz(f.g.real_size());
+  ib.spread(forces, fx.data(), fy.data(), fz.data());
+  std::size_t nonzero = 0;
+  for (double v : fx) nonzero += v != 0.0;
+  REQUIRE(nonzero > 0);
+  ib.zero_touched(fx.data(), fy.data(), fz.data());
+  for (std::size_t i = 0; i < fx.size(); ++i) {
+    CHECK(fx[i] == 0.0);
+    CHECK(fy[i] == 0.0);
+    CHECK(fz[i] == 0.0);
+  }
+}

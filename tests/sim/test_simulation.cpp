@@ -5,6 +5,7 @@
 
 #include "sim/stable_dt_estimate.hpp"
 #include "sim/strain_energy.hpp"
+#include "test_scenes.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -18,18 +19,7 @@ using namespace ghostflow::sim;
 namespace {
 
 Scene sphere(LawType law, double G, int grid, double dt, double end) {
-  Scene sc;
-  sc.name = "test";
-  sc.membrane.law = law;
-  sc.membrane.G = G;
-  sc.membrane.beta = 10;
-  sc.domain.grid = grid;
-  sc.time.dt = dt;
-  sc.time.end = end;
-  sc.numerics.threads = 2;
-  sc.numerics.planning = FftPlanning::estimate;
-  sc.outputs.every = 0.01;
-  sc.outputs.taylor = sc.outputs.volume = true;
+  Scene sc = ghostflow::test::sphere_scene(law, G, grid, dt, end);
   sc.outputs.reference = Reference::linear_theory;
   return sc;
 }
@@ -175,7 +165,8 @@ TEST_CASE("a Stokes job that asks only for taylor does only that work", "[simula
   const RunSummary r = run_simulation(sc, sink);
   REQUIRE(r.status == RunSummary::Status::succeeded);
   const long N = 16;
-  CHECK(r.work.fluid_bytes == long(3 * N * N * 2 * (N / 2 + 1) * sizeof(double)));  // no history
+  // Three force and three velocity fields, no history or advection arrays.
+  CHECK(r.work.fluid_bytes == long(6 * N * N * 2 * (N / 2 + 1) * sizeof(double)));
   CHECK(r.work.plane_force_bytes == 0);  // imposed driver: no force planes
   CHECK(r.work.histograms == 0);
   CHECK(r.work.profiles == 0);

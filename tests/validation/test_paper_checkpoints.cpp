@@ -1,6 +1,7 @@
 // Long validation runs (ctest label `long`, tag [long]): the paper's refinement checks and the
 // long tank-treading runs that the default suite is too short for. Each prints what it measured.
 #include "sim/simulation.hpp"
+#include "../sim/test_scenes.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,17 +13,11 @@ using namespace ghostflow::sim;
 namespace {
 
 Scene base(LawType law, double G, int grid, double dt, double end) {
-  Scene sc;
+  Scene sc = ghostflow::test::sphere_scene(law, G, grid, dt, end);
   sc.name = "long";
-  sc.membrane.law = law;
-  sc.membrane.G = G;
-  sc.membrane.beta = 10;
-  sc.domain.grid = grid;
-  sc.time.dt = dt;
-  sc.time.end = end;
-  sc.numerics.threads = 2;
+  sc.numerics.planning = FftPlanning::measure;
   sc.outputs.every = 0.05;
-  sc.outputs.taylor = sc.outputs.volume = sc.outputs.area = sc.outputs.inclination = true;
+  sc.outputs.area = sc.outputs.inclination = true;
   return sc;
 }
 

@@ -1,0 +1,30 @@
+#pragma once
+// What the API handlers share: the HTTP thread's store connection, the worker pool (to wake it
+// and to cancel running jobs) and the daemon's settings.
+#include "api/request_target.hpp"
+#include "api/server_limits.hpp"
+#include "jobs/worker_pool.hpp"
+#include "store/job_store.hpp"
+
+#include <optional>
+#include <string>
+
+namespace ghostflow::server {
+
+struct ApiContext {
+  JobStore& store;
+  WorkerPool& pool;
+  ServerLimits limits;
+  int workers = 1;
+  int threads_per_job = 1;
+  double started_at = 0;  // Unix seconds
+};
+
+// One routed request: its target, the job id when the path names one, and the body.
+struct ApiCall {
+  const RequestTarget& target;
+  long long id = 0;
+  const std::string& body;
+};
+
+}  // namespace ghostflow::server

@@ -1,0 +1,97 @@
+#include "api/api_router.hpp"
+
+#include "api/api_error.hpp"
+#include "api/job_endpoints.hpp"
+#include "api/output_endpoints.hpp"
+#include "api/service_endpoints.hpp"
+
+#include <charconv>
+#include <string_view>
+
+namespace ghostflow::server {
+
+namespace {
+
+using Handler = ApiResponse (*)(ApiContext&, const ApiCall&);
+
+struct Route {
+  std::string_view method;
+  std::vector<std::string_view> pattern;  // after "/v1"; "{id}" matches a job id
+  Handler handler;
+};
+
+const std::vector<Route>& routes() {
+  static const std::vector<Route> table = {
+      {"GET", {"health"}, health},
+      {"GET", {"schema"}, job_schema},
+      {"POST", {"jobs"}, submit_job},
+      {"GET", {"jobs"}, list_jobs},
+      {"GET", {"jobs", "{id}"}, get_job},
+      {"POST", {"jobs", "{id}", "cancel"}, cancel_job},
+      {"GET", {"jobs", "{id}", "result"}, job_result},
+      {"GET", {"jobs", "{id}", "series"}, job_series},
+      {"GET", {"jobs", "{id}", "histograms"}, job_histograms},
+      {"GET", {"jobs", "{id}", "profiles"}, job_profiles},
+      {"GET", {"jobs", "{id}", "events"}, job_events},
+  };
+  return table;
+}
+
+// segments[0] is "v1"; the pattern matches the rest.
+bool matches(const Route& r, const std::vector<std::string>& segments) {
+  if (segments.size() != r.pattern.size() + 1) return false;
+  for (std::size_t i = 0; i < r.pattern.size(); ++i)
+    if (r.pattern[i] != "{id}" && r.pattern[i] != segments[i + 1]) return false;
+  return true;
+}
+
+std::optional<std::string> id_segment(const Route& r, const std::vector<std::string>& segments) {
+  for (std::size_t i = 0; i < r.pattern.size(); ++i)
+    if (r.pattern[i] == "{id}") return segments[i + 1];
+  return std::nullopt;
+}
+
+std::optional<long long> parse_id(const std::string& s) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || v <= 0) return std::nullopt;
+  return v;
+}
+
+ApiResponse no_such_endpoint(const std::string& method, const std::string& target) {
+  return api_error(404, "not_found",
+                   "no endpoint " + method + " " + target + "; the API is under /v1 (GET /v1/health, /v1/jobs, ...)");
+}
+
+}  // namespace
+
+ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
+  const auto target = parse_target(request.target);
+  if (!target) return api_error(400, "bad_target", "cannot parse the request target '" + request.target + "'");
+  const auto& segments = target->segments;
+  if (segments.empty() || segments[0] != "v1") return no_such_endpoint(request.method, request.target);
+
+  std::string allowed;
+  for (const auto& route : routes()) {
+    if (!matches(route, segments)) continue;
+    if (route.method != request.method) {
+      allowed += (allowed.empty() ? "" : ", ") + std::string(route.method);
+      continue;
+    }
+    ApiCall call{*target, 0, request.body};
+    if (const auto segment = id_segment(route, segments)) {
+      const auto id = parse_id(*segment);
+      if (!id) return api_error(404, "unknown_job", "there is no job '" + *segment + "' (job ids are positive integers)");
+      call.id = *id;
+    }
+    return route.handler(ctx, call);
+  }
+  if (!allowed.empty()) {
+    auto r = api_error(405, "method_not_allowed", request.method + " is not allowed here; use " + allowed);
+    r.headers.emplace_back("Allow", allowed);
+    return r;
+  }
+  return no_such_endpoint(request.method, request.target);
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,79 @@
+#include "api/cost_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ghostflow::server {
+
+namespace {
+
+// Measured with ghostflow_bench --threads 1 (cubed sphere n = 12 and 36, grids 16..64, Stokes,
+// FFTW_MEASURE): the fluid phase takes about 3.5 ns per N^3 log2 N, and forces + spread +
+// interpolate + move about 0.42 us per node.
+constexpr double fluid_s_per_unit = 3.5e-9;
+constexpr double node_s = 4.2e-7;
+// Navier-Stokes transforms the advection products as well as the forces: about 4x the FFTs.
+constexpr double navier_stokes_fluid_factor = 4.0;
+// Parallel efficiency: t(threads) = t(1) / threads^0.7 (the fluid solve is memory bound).
+constexpr double thread_exponent = 0.7;
+// FFTW planning, in units of one fluid solve: MEASURE and PATIENT time many candidate plans.
+constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, planning_solves_patient = 400;
+// Membrane state per node (positions, velocities, forces, reference geometry, kernel stencils)
+// and per element (reference shape, law state), rounded up from the structures in common/sim.
+constexpr long long bytes_per_node = 1024, bytes_per_element = 256;
+constexpr long long double_bytes = sizeof(double);
+
+double planning_solves(sim::FftPlanning p) {
+  switch (p) {
+    case sim::FftPlanning::estimate: return planning_solves_estimate;
+    case sim::FftPlanning::measure: return planning_solves_measure;
+    case sim::FftPlanning::patient: return planning_solves_patient;
+  }
+  return planning_solves_measure;
+}
+
+}  // namespace
+
+CostEstimate estimate_cost(const sim::Scene& sc) {
+  CostEstimate c;
+  const long long N = sc.domain.grid;
+  const int n = sc.mesh.n;
+  c.steps = std::lround(sc.time.end / sc.time.dt);
+  c.nodes = 6 * n * n + 2;  // cubed sphere
+  c.elements = 12 * n * n;
+
+  // One complex-padded real array: N * N * 2 (N/2 + 1) doubles; Stokes keeps the three velocity
+  // components, Navier-Stokes also the previous velocity, advection products and forces (13).
+  const long long array_bytes = N * N * 2 * (N / 2 + 1) * double_bytes;
+  const bool navier_stokes = sc.flow.reynolds > 0;
+  c.fluid_bytes = (navier_stokes ? 13 : 3) * array_bytes;
+  if (sc.flow.driver == sim::Driver::force_planes) c.fluid_bytes += N * double_bytes;
+  c.mesh_bytes = c.nodes * bytes_per_node + c.elements * bytes_per_element;
+  c.memory_bytes = c.fluid_bytes + c.mesh_bytes;
+
+  const double speedup = std::pow(double(std::max(1, sc.numerics.threads)), thread_exponent);
+  const double fluid_s =
+      fluid_s_per_unit * double(N * N * N) * std::log2(double(N)) * (navier_stokes ? navier_stokes_fluid_factor : 1.0);
+  const double solves_per_step = sc.numerics.integrator == sim::Integrator::rk2 ? 2.0 : 1.0;
+  c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
+  c.setup_s = planning_solves(sc.numerics.planning) * fluid_s + 10 * node_s * c.nodes;
+  c.run_time_s = c.setup_s + double(c.steps) * c.step_s;
+  return c;
+}
+
+nlohmann::json to_json(const CostEstimate& c) {
+  return {{"steps", c.steps},
+          {"nodes", c.nodes},
+          {"elements", c.elements},
+          {"memory_bytes", c.memory_bytes},
+          {"fluid_bytes", c.fluid_bytes},
+          {"mesh_bytes", c.mesh_bytes},
+          {"step_s", c.step_s},
+          {"setup_s", c.setup_s},
+          {"run_time_s", c.run_time_s},
+          {"model",
+           "step_s = (3.5e-9 N^3 log2 N [x4 if reynolds > 0] + 4.2e-7 nodes) [x2 for rk2] / threads^0.7, "
+           "calibrated on one core; expect +-50 %"}};
+}
+
+}  // namespace ghostflow::server

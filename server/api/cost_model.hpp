@@ -1,0 +1,27 @@
+#pragma once
+// What a job will cost before it runs (POST /v1/jobs?dry_run=true): steps, memory and run time.
+// The run time is a simple model of the measured step cost (ghostflow_bench): the fluid solve
+// grows as N^3 log N, forces, spreading and interpolation as the number of membrane nodes.
+// Calibrated once on one core of a development machine; read it as "about", not as a promise.
+#include "sim/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace ghostflow::server {
+
+struct CostEstimate {
+  long steps = 0;
+  int nodes = 0;
+  int elements = 0;
+  long long fluid_bytes = 0;  // grid arrays of the fluid solver (and the force-plane profile)
+  long long mesh_bytes = 0;   // membrane state, forces and delta-kernel stencils
+  long long memory_bytes = 0;
+  double step_s = 0;
+  double setup_s = 0;  // FFTW planning and mesh generation
+  double run_time_s = 0;
+};
+
+CostEstimate estimate_cost(const sim::Scene& scene);
+nlohmann::json to_json(const CostEstimate& c);
+
+}  // namespace ghostflow::server

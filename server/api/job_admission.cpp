@@ -1,0 +1,64 @@
+#include "api/job_admission.hpp"
+
+#include "api/api_error.hpp"
+#include "spec/job_spec.hpp"
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+// Takes "priority" out of the job; records an error (path /priority) if it is not an integer in range.
+std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors) {
+  if (!job.is_object() || !job.contains("priority")) return std::nullopt;
+  const json p = job["priority"];
+  job.erase("priority");
+  std::string range = "[";  // built in steps: GCC 12 warns falsely (-Wrestrict) on "[" + to_string(...)
+  range += std::to_string(min_priority) + ", " + std::to_string(max_priority) + "]";
+  if (!p.is_number_integer()) {
+    errors.push_back({"/priority", "wrong_type", std::string("must be an integer in ") + range + " (got " + p.type_name() + ")"});
+    return std::nullopt;
+  }
+  const auto v = p.get<long long>();
+  if (v < min_priority || v > max_priority) {
+    errors.push_back({"/priority", "out_of_range", "must be in " + range + " (got " + std::to_string(v) + ")"});
+    return std::nullopt;
+  }
+  return int(v);
+}
+
+int threads_for(const json& job, int threads_per_job) {
+  const json::json_pointer p("/numerics/threads");
+  if (job.contains(p) && job.at(p).is_number_integer()) return std::min(job.at(p).get<int>(), threads_per_job);
+  return threads_per_job;
+}
+
+}  // namespace
+
+std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,
+                                                 const ServerLimits& limits, int threads_per_job) {
+  AdmittedJob job;
+  try {
+    job.spec = json::parse(body);
+  } catch (const json::parse_error& e) {
+    return api_error(400, "malformed_json", std::string("the request body is not JSON: ") + e.what());
+  }
+
+  std::vector<spec::SpecError> errors;
+  const auto body_priority = take_priority(job.spec, errors);
+  job.priority = query_priority ? int(*query_priority) : body_priority.value_or(0);
+  try {
+    job.scene = spec::parse_job(job.spec);
+  } catch (const spec::SpecException& e) {
+    errors.insert(errors.end(), e.errors().begin(), e.errors().end());
+  }
+  if (errors.empty()) errors = check_limits(job.scene, limits);
+  if (!errors.empty()) return spec_error_response(spec::SpecException(std::move(errors)));
+
+  job.scene.numerics.threads = threads_for(job.spec, threads_per_job);
+  job.normalised = spec::normalised_spec(job.scene, job.spec);
+  return job;
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,36 @@
+#pragma once
+// A submitted body -> a job this daemon will run, or the response refusing it: 400 when it is not
+// JSON, 422 (with JSON paths) when the spec layer or this server's limits reject it. Shared by
+// POST /v1/jobs and its dry run, so that a dry run answers exactly what a submission would.
+//
+// "priority" is the queue's business, not the spec's: it comes from ?priority=N or a top-level
+// "priority" key, which is removed before the spec layer sees the job (the query wins when both
+// are given).
+#include "api/server_limits.hpp"
+#include "http/api_message.hpp"
+#include "sim/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <variant>
+
+namespace ghostflow::server {
+
+// Queue priority: higher runs first, FIFO among equals.
+inline constexpr int min_priority = -1000, max_priority = 1000;
+
+struct AdmittedJob {
+  nlohmann::json spec;        // as submitted, without "priority"
+  sim::Scene scene;
+  nlohmann::json normalised;  // spec::normalised_spec, with the thread count this job will use
+  int priority = 0;
+};
+
+// `threads_per_job`: the daemon's FFTW threads per job; a job's numerics.threads may ask for
+// fewer, never more.
+std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,
+                                                 const ServerLimits& limits, int threads_per_job);
+
+}  // namespace ghostflow::server

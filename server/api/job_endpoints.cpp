@@ -1,0 +1,135 @@
+#include "api/job_endpoints.hpp"
+
+#include "api/api_error.hpp"
+#include "api/cost_model.hpp"
+#include "api/job_admission.hpp"
+#include "api/job_json.hpp"
+#include "store/unix_time.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <limits>
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr long long default_page = 50, max_page = 1000;
+
+// A client that gets 503 queue_full may try again after this many seconds.
+constexpr const char* queue_full_retry_after_s = "30";
+
+ApiResponse dry_run(const AdmittedJob& job) {
+  return json_response(200, {{"dry_run", true},
+                             {"spec", job.normalised},
+                             {"priority", job.priority},
+                             {"estimate", to_json(estimate_cost(job.scene))}});
+}
+
+}  // namespace
+
+ApiResponse unknown_job(long long id) {
+  return api_error(404, "unknown_job", "there is no job " + std::to_string(id) + " (GET /v1/jobs lists them)");
+}
+
+ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
+  const auto priority = integer_param(call.target, "priority", min_priority, max_priority);
+  if (const auto* refusal = std::get_if<ApiResponse>(&priority)) return *refusal;
+  const auto is_dry_run = bool_param(call.target, "dry_run");
+  if (const auto* refusal = std::get_if<ApiResponse>(&is_dry_run)) return *refusal;
+
+  auto admitted = admit_job(call.body, std::get<0>(priority), ctx.limits, ctx.threads_per_job);
+  if (const auto* refusal = std::get_if<ApiResponse>(&admitted)) return *refusal;
+  const auto& job = std::get<AdmittedJob>(admitted);
+  if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job);
+
+  const long long queued = ctx.store.count(JobStatus::queued);
+  if (queued >= ctx.limits.max_queue) {
+    auto r = api_error(503, "queue_full",
+                       "the queue holds " + std::to_string(queued) + " jobs, this server's limit (--max-queue " +
+                           std::to_string(ctx.limits.max_queue) + "); retry later");
+    r.headers.emplace_back("Retry-After", queue_full_retry_after_s);
+    return r;
+  }
+
+  // Committed before the 201 goes out: an accepted job survives any crash after this line.
+  const long long id = ctx.store.submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()});
+  ctx.pool.notify();
+  spdlog::info("job.submitted id={} name={} priority={}", id, job.scene.name, job.priority);
+  auto r = json_response(201, {{"id", std::to_string(id)}, {"status", "queued"}});
+  r.headers.emplace_back("Location", "/v1/jobs/" + std::to_string(id));
+  return r;
+}
+
+ApiResponse list_jobs(ApiContext& ctx, const ApiCall& call) {
+  std::vector<JobStatus> statuses;
+  if (const auto names = list_param(call.target, "status")) {
+    for (const auto& name : *names) {
+      const auto s = job_status_from(name);
+      if (!s) return invalid_parameter("status", "unknown status '" + name + "'; one of queued, running, succeeded, failed, cancelled (comma-separated for several)");
+      statuses.push_back(*s);
+    }
+  }
+  const auto limit = integer_param(call.target, "limit", 1, max_page);
+  if (const auto* refusal = std::get_if<ApiResponse>(&limit)) return *refusal;
+  const auto offset = integer_param(call.target, "offset", 0, std::numeric_limits<long long>::max());
+  if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
+
+  const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
+  const auto page = ctx.store.list(statuses, lim, off);
+  const double now = unix_now();
+  json jobs = json::array();
+  for (const auto& j : page.jobs) jobs.push_back(job_json(j, now));
+  return json_response(200, {{"jobs", jobs}, {"total", page.total}, {"limit", lim}, {"offset", off}});
+}
+
+ApiResponse get_job(ApiContext& ctx, const ApiCall& call) {
+  const auto job = ctx.store.find(call.id);
+  if (!job) return unknown_job(call.id);
+  return json_response(200, job_json(*job, unix_now()));
+}
+
+ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
+  const long long id = call.id;
+  // A running job: its worker stops within one step and records it as cancelled.
+  auto stopping = [&] {
+    ctx.store.add_event(id, "cancel requested");
+    spdlog::info("job.cancel_requested id={}", id);
+    auto job = ctx.store.find(id);
+    json body = job ? job_json(*job, unix_now()) : json{{"id", std::to_string(id)}};
+    body["cancel_requested"] = true;
+    return json_response(202, body);
+  };
+  if (ctx.pool.request_cancel(id)) return stopping();
+
+  const auto job = ctx.store.find(id);
+  if (!job) return unknown_job(id);
+  if (job->status == JobStatus::queued) {
+    const json error = {{"code", "cancelled"}, {"message", "cancelled before it started"}};
+    const json result = {{"id", std::to_string(id)}, {"status", "cancelled"},
+                         {"spec", json::parse(job->normalised_spec)}, {"error", error}};
+    if (ctx.store.cancel_queued(id, error.dump(), result.dump())) {
+      spdlog::info("job.cancelled id={} (was queued)", id);
+      return json_response(200, job_json(*ctx.store.find(id), unix_now()));
+    }
+    // A worker claimed it in the meantime; the claim registered its stop flag before the
+    // status changed in the store, so it is now found.
+    if (ctx.pool.request_cancel(id)) return stopping();
+  }
+  const auto now = ctx.store.find(id);
+  const std::string status = now ? to_string(now->status) : "finished";
+  return api_error(409, "wrong_state",
+                   "job " + std::to_string(id) + " has status " + status + "; only queued or running jobs can be cancelled");
+}
+
+ApiResponse job_events(ApiContext& ctx, const ApiCall& call) {
+  if (!ctx.store.find(call.id)) return unknown_job(call.id);
+  json events = json::array();
+  for (const auto& e : ctx.store.events(call.id))
+    events.push_back({{"at", iso8601(e.at)}, {"event", e.event}, {"detail", e.detail}});
+  return json_response(200, {{"id", std::to_string(call.id)}, {"events", events}});
+}
+
+}  // namespace ghostflow::server

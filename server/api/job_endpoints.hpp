@@ -1,0 +1,16 @@
+#pragma once
+// /v1/jobs: submit (and dry run), list, status, cancel, events.
+#include "api/api_context.hpp"
+
+namespace ghostflow::server {
+
+ApiResponse submit_job(ApiContext& ctx, const ApiCall& call);   // POST /v1/jobs
+ApiResponse list_jobs(ApiContext& ctx, const ApiCall& call);    // GET  /v1/jobs
+ApiResponse get_job(ApiContext& ctx, const ApiCall& call);      // GET  /v1/jobs/{id}
+ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call);   // POST /v1/jobs/{id}/cancel
+ApiResponse job_events(ApiContext& ctx, const ApiCall& call);   // GET  /v1/jobs/{id}/events
+
+// 404 for a job id that does not exist.
+ApiResponse unknown_job(long long id);
+
+}  // namespace ghostflow::server

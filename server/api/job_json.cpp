@@ -1,0 +1,43 @@
+#include "api/job_json.hpp"
+
+#include "store/unix_time.hpp"
+
+#include <cmath>
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+// Before the first flush of a run there is no stored progress: derive it from the spec.
+json initial_progress(const json& normalised) {
+  const double dt = normalised.at("time").at("dt").get<double>();
+  const double end = normalised.at("time").at("end").get<double>();
+  return {{"step", 0}, {"steps_total", std::lround(end / dt)}, {"t", 0.0}, {"t_end", end}, {"fraction", 0.0}};
+}
+
+}  // namespace
+
+json job_json(const JobRecord& job, double now) {
+  json j = {{"id", std::to_string(job.id)},
+            {"name", job.name},
+            {"status", to_string(job.status)},
+            {"priority", job.priority},
+            {"created_at", iso8601(job.created_at)},
+            {"attempts", job.attempts}};
+  if (job.started_at) j["started_at"] = iso8601(*job.started_at);
+  if (job.finished_at) j["finished_at"] = iso8601(*job.finished_at);
+  if (job.started_at) j["wall_s"] = job.finished_at.value_or(now) - *job.started_at;
+
+  json progress = job.progress ? json::parse(*job.progress, nullptr, false) : json();
+  if (!progress.is_object() || progress.empty()) progress = initial_progress(json::parse(job.normalised_spec));
+  // An ETA only means something while the job runs.
+  if (job.status != JobStatus::running) progress.erase("eta_s");
+  j["progress"] = progress;
+
+  if (job.error) j["error"] = json::parse(*job.error, nullptr, false);
+  return j;
+}
+
+}  // namespace ghostflow::server

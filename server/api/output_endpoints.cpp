@@ -1,0 +1,105 @@
+#include "api/output_endpoints.hpp"
+
+#include "api/api_error.hpp"
+#include "api/job_endpoints.hpp"
+#include "api/series_table.hpp"
+#include "store/output_tables.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+json head(const JobRecord& job) { return {{"id", std::to_string(job.id)}, {"status", to_string(job.status)}}; }
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "(none: the job records no series)" : s;
+}
+
+// The job's columns: those its spec asks for, then any other field found in the samples.
+std::vector<std::string> available_columns(const JobRecord& job, const std::vector<SampleRow>& rows) {
+  auto columns = series_columns(json::parse(job.normalised_spec));
+  if (rows.empty()) return columns;
+  const json first = json::parse(rows.front().values_json);  // named: items() must not outlive it
+  for (const auto& [key, value] : first.items())
+    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+  return columns;
+}
+
+}  // namespace
+
+ApiResponse job_result(ApiContext& ctx, const ApiCall& call) {
+  const auto job = ctx.store.find(call.id);
+  if (!job) return unknown_job(call.id);
+  const auto result = is_finished(job->status) ? ctx.store.result(call.id) : std::nullopt;
+  if (!result || result->empty()) {
+    auto r = api_error(409, "wrong_state",
+                       "job " + std::to_string(call.id) + " is " + to_string(job->status) +
+                           "; its result exists once it has finished (GET /v1/jobs/" + std::to_string(call.id) +
+                           " shows its progress, /series what it has recorded so far)");
+    return r;
+  }
+  return {200, "application/json", *result, {}};
+}
+
+ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {
+  const auto job = ctx.store.find(call.id);
+  if (!job) return unknown_job(call.id);
+
+  const std::string* format = call.target.param("format");
+  const bool csv = format && *format == "csv";
+  if (format && !csv && *format != "json") return invalid_parameter("format", "must be json or csv (got '" + *format + "')");
+  const auto after = integer_param(call.target, "after_seq", -1, std::numeric_limits<long long>::max());
+  if (const auto* refusal = std::get_if<ApiResponse>(&after)) return *refusal;
+
+  SeriesTable table;
+  table.rows = read_samples(ctx.store.db(), call.id, std::get<0>(after).value_or(-1));
+  const auto available = available_columns(*job, table.rows);
+  if (const auto fields = list_param(call.target, "fields")) {
+    for (const auto& f : *fields)
+      if (std::find(available.begin(), available.end(), f) == available.end())
+        return invalid_parameter("fields", "job " + std::to_string(call.id) + " records no series '" + f +
+                                               "'; it records: " + joined(available));
+    table.columns = *fields;
+  } else {
+    table.columns = available;
+  }
+
+  if (csv) return {200, "text/csv; charset=utf-8", to_csv(table), {}};
+  json body = head(*job);
+  body["columns"] = table.columns;
+  body["count"] = table.rows.size();
+  body["series"] = to_json(table);
+  return json_response(200, body);
+}
+
+ApiResponse job_histograms(ApiContext& ctx, const ApiCall& call) {
+  const auto job = ctx.store.find(call.id);
+  if (!job) return unknown_job(call.id);
+  json list = json::array();
+  for (const auto& h : read_histograms(ctx.store.db(), call.id))
+    list.push_back({{"t", h.t}, {"bin_width", h.bin_width}, {"centres", json::parse(h.centres)},
+                    {"weights", json::parse(h.weights)}});
+  json body = head(*job);
+  body["histograms"] = list;
+  return json_response(200, body);
+}
+
+ApiResponse job_profiles(ApiContext& ctx, const ApiCall& call) {
+  const auto job = ctx.store.find(call.id);
+  if (!job) return unknown_job(call.id);
+  json list = json::array();
+  for (const auto& p : read_profiles(ctx.store.db(), call.id))
+    list.push_back({{"t", p.t}, {"loops", json::parse(p.loops)}});
+  json body = head(*job);
+  body["profiles"] = list;
+  return json_response(200, body);
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,26 @@
+#pragma once
+// The time series of a job, from its stored samples, as columns: JSON {"seq": [...], "t": [...],
+// "taylor_D": [...], ...} or CSV with a header line "seq,t,taylor_D,...". Columns are the ones the
+// job asked for (outputs.series), in the order asked, or a chosen subset (?fields=).
+#include "store/job_record.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ghostflow::server {
+
+// The sample fields a job records, from its normalised spec: "taylor" -> "taylor_D", "element_area"
+// -> "element_area_min", "element_area_max", ...
+std::vector<std::string> series_columns(const nlohmann::json& normalised_spec);
+
+struct SeriesTable {
+  std::vector<std::string> columns;
+  std::vector<SampleRow> rows;
+};
+
+nlohmann::json to_json(const SeriesTable& table);
+std::string to_csv(const SeriesTable& table);
+
+}  // namespace ghostflow::server

@@ -1,0 +1,25 @@
+#pragma once
+// What this daemon accepts, beyond what the spec layer calls valid: the operator's limits on the
+// size of one job and of the queue (`ghostflowd serve --max-grid ...`). A refusal names the
+// limit, the option that sets it and the value given.
+#include "sim/scene.hpp"
+#include "spec/job_spec.hpp"
+#include "spec/spec_error.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace ghostflow::server {
+
+struct ServerLimits {
+  std::size_t max_body_bytes = 1 << 20;  // larger requests: 413
+  int max_grid = 256;                    // domain.grid
+  int max_mesh_n = 100;                  // capsule.mesh.n
+  double max_steps = spec::max_steps;    // time.end / time.dt (the spec layer's own bound by default)
+  long long max_queue = 1000;            // queued jobs; more: 503 queue_full
+};
+
+// Errors (with JSON paths, for a 422) of a scene that the spec layer accepted.
+std::vector<spec::SpecError> check_limits(const sim::Scene& scene, const ServerLimits& limits);
+
+}  // namespace ghostflow::server

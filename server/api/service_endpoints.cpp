@@ -1,0 +1,50 @@
+#include "api/service_endpoints.hpp"
+
+#include "api/api_error.hpp"
+#include "api/job_admission.hpp"
+#include "embedded_resources.hpp"
+#include "spec/field_reader.hpp"
+#include "store/migrations.hpp"
+#include "store/unix_time.hpp"
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+json limits_json(const ServerLimits& l) {
+  return {{"max_body_bytes", l.max_body_bytes}, {"max_grid", l.max_grid}, {"max_mesh_n", l.max_mesh_n},
+          {"max_steps", l.max_steps}, {"max_queue", l.max_queue}};
+}
+
+}  // namespace
+
+ApiResponse health(ApiContext& ctx, const ApiCall&) {
+  return json_response(200, {{"status", "ok"},
+                             {"version", GHOSTFLOW_VERSION},
+                             {"schema_version", latest_schema_version()},
+                             {"workers", ctx.workers},
+                             {"threads_per_job", ctx.threads_per_job},
+                             {"running", ctx.pool.running()},
+                             {"queued", ctx.store.count(JobStatus::queued)},
+                             {"uptime_s", unix_now() - ctx.started_at},
+                             {"limits", limits_json(ctx.limits)}});
+}
+
+ApiResponse job_schema(ApiContext& ctx, const ApiCall&) {
+  json fields = json::array();
+  for (const auto& f : spec::documented_fields()) fields.push_back(spec::to_json(f));
+  // Read by the queue, not the spec layer (see api/job_admission.hpp), but a job may carry it.
+  fields.push_back(spec::to_json(
+      spec::field("/priority", spec::FieldType::integer,
+                  "queue priority: higher runs first, FIFO among equals; or ?priority=N on POST /v1/jobs")
+          .ge(min_priority)
+          .le(max_priority)
+          .by_default(0)));
+  json body = {{"fields", fields}, {"limits", limits_json(ctx.limits)}};
+  if (!embedded::job_schema.empty()) body["json_schema"] = json::parse(embedded::job_schema, nullptr, false);
+  return json_response(200, body);
+}
+
+}  // namespace ghostflow::server

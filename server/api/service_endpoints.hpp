@@ -1,0 +1,10 @@
+#pragma once
+// /v1/health (is it up, how busy) and /v1/schema (what a job may contain).
+#include "api/api_context.hpp"
+
+namespace ghostflow::server {
+
+ApiResponse health(ApiContext& ctx, const ApiCall& call);       // GET /v1/health
+ApiResponse job_schema(ApiContext& ctx, const ApiCall& call);   // GET /v1/schema
+
+}  // namespace ghostflow::server

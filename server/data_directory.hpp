@@ -1,0 +1,38 @@
+#pragma once
+// The daemon's one data directory and what lives in it:
+//   ghostflow.db (+ -wal, -shm)  the SQLite store
+//   fftw.wisdom                  FFTW plans measured by earlier jobs
+//   snapshots/<job id>/          VTK snapshots of jobs that ask for them
+//   listen.addr                  HOST:PORT actually bound (port 0 -> the ephemeral port)
+//   ghostflowd.lock              held while a daemon runs: two daemons on one store would each
+//                                requeue the other's running jobs
+#include <filesystem>
+#include <string>
+
+namespace ghostflow::server {
+
+class DataDirectory {
+ public:
+  // Creates the directory if needed and takes the lock; throws std::runtime_error if another
+  // daemon holds it or the directory cannot be created.
+  explicit DataDirectory(std::filesystem::path root);
+  ~DataDirectory();
+  DataDirectory(const DataDirectory&) = delete;
+  DataDirectory& operator=(const DataDirectory&) = delete;
+
+  const std::filesystem::path& root() const { return root_; }
+  std::filesystem::path database() const { return root_ / "ghostflow.db"; }
+  std::filesystem::path wisdom() const { return root_ / "fftw.wisdom"; }
+  std::filesystem::path snapshots() const { return root_ / "snapshots"; }
+  std::filesystem::path listen_address() const { return root_ / "listen.addr"; }
+
+  // Written to a temporary and renamed, so a reader never sees half a line.
+  void write_listen_address(const std::string& host_port) const;
+  void remove_listen_address() const;
+
+ private:
+  std::filesystem::path root_;
+  int lock_fd_ = -1;
+};
+
+}  // namespace ghostflow::server

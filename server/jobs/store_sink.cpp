@@ -1,0 +1,111 @@
+#include "jobs/store_sink.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+double seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+StoreSink::StoreSink(JobStore& store, long long job_id, double t_end, long steps_total,
+                     std::filesystem::path snapshot_dir, std::string file_stem, const StopFlag& stop,
+                     FlushPolicy policy)
+    : RunSink(std::move(snapshot_dir), std::move(file_stem)),
+      store_(store),
+      job_id_(job_id),
+      t_end_(t_end),
+      stop_(stop),
+      policy_(policy) {
+  last_progress.steps_total = steps_total;
+}
+
+void StoreSink::on_sample(const sim::Sample& s) {
+  MemorySink::on_sample(s);
+  pending_.samples.push_back({sample_seq_++, s.t, json(s.values).dump()});
+  maybe_flush();
+}
+
+void StoreSink::on_histogram(double t, const sim::StrainHistogram& h) {
+  MemorySink::on_histogram(t, h);
+  pending_.histograms.push_back({histogram_seq_++, t, h.bin_width, json(h.centres).dump(), json(h.weights).dump()});
+  maybe_flush();
+}
+
+void StoreSink::on_profile(const sim::Profile& p) {
+  MemorySink::on_profile(p);
+  json loops = json::array();
+  for (const auto& loop : p.loops) {
+    json points = json::array();
+    for (const auto& q : loop) points.push_back({q.x(), q.y()});
+    loops.push_back(std::move(points));
+  }
+  pending_.profiles.push_back({profile_seq_++, p.t, loops.dump()});
+  maybe_flush();
+}
+
+void StoreSink::on_progress(const sim::Progress& p) {
+  MemorySink::on_progress(p);  // not RunSink's: the daemon logs per job, not per second
+  const auto now = Clock::now();
+  if (!stepping_) {
+    // The rate counts from the first step, not from construction (FFT planning comes first).
+    stepping_ = true;
+    rate_mark_ = now;
+    rate_mark_step_ = p.step;
+  }
+  dirty_ = true;
+  maybe_flush();
+}
+
+void StoreSink::update_rate(Clock::time_point now) {
+  const double window = seconds(now - rate_mark_);
+  // The rate over the last flush interval: recent speed predicts the rest of the run best. A
+  // window too short to time (a flush forced by the sample count) keeps the last rate.
+  if (window < 0.2 && steps_per_s_ > 0) return;
+  if (window > 0) steps_per_s_ = double(last_progress.step - rate_mark_step_) / window;
+  rate_mark_ = now;
+  rate_mark_step_ = last_progress.step;
+}
+
+void StoreSink::maybe_flush() {
+  const auto now = Clock::now();
+  const bool by_count = pending_.samples.size() >= policy_.batch_samples;
+  const bool by_time = seconds(now - last_flush_) >= policy_.batch_interval_s && (dirty_ || !pending_.empty());
+  if (by_count || by_time) flush();
+}
+
+void StoreSink::flush() {
+  const auto now = Clock::now();
+  if (stepping_) update_rate(now);
+  store_.write_outputs(job_id_, pending_, progress_json());
+  pending_.clear();
+  dirty_ = false;
+  last_flush_ = now;
+}
+
+OutputBatch StoreSink::take_pending() {
+  if (stepping_) update_rate(Clock::now());
+  OutputBatch out = std::move(pending_);
+  pending_.clear();
+  return out;
+}
+
+std::string StoreSink::progress_json() const {
+  const auto& p = last_progress;
+  const double fraction = p.steps_total > 0 ? double(p.step) / double(p.steps_total) : 0.0;
+  json j = {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"t_end", t_end_},
+            {"fraction", fraction}, {"wall_s", p.wall_s}};
+  if (steps_per_s_ > 0 && std::isfinite(steps_per_s_)) {
+    j["steps_per_s"] = steps_per_s_;
+    j["eta_s"] = double(p.steps_total - p.step) / steps_per_s_;
+  }
+  return j.dump();
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,62 @@
+#pragma once
+// The sink of a job run by the daemon: keeps everything in memory for the final result JSON (as
+// `ghostflowd run` does, snapshots to files included) and writes samples, histograms, profiles
+// and progress to the store in batched transactions from the worker thread, every
+// `batch_samples` samples or `batch_interval_s` seconds, whichever comes first, so that storage
+// never dominates a step. Progress JSON:
+//   {"step", "steps_total", "t" (gamma_dot t), "t_end", "fraction", "steps_per_s", "eta_s", "wall_s"}
+#include "jobs/stop_flag.hpp"
+#include "run_sink.hpp"
+#include "store/job_store.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+namespace ghostflow::server {
+
+struct FlushPolicy {
+  std::size_t batch_samples = 50;
+  double batch_interval_s = 1.0;
+};
+
+class StoreSink : public RunSink {
+ public:
+  // `t_end` and `steps_total`: the job's time.end and step count, for the progress report (the
+  // engine's first progress comes only after the first step).
+  StoreSink(JobStore& store, long long job_id, double t_end, long steps_total, std::filesystem::path snapshot_dir,
+            std::string file_stem, const StopFlag& stop, FlushPolicy policy = {});
+
+  void on_sample(const sim::Sample& s) override;
+  void on_histogram(double t, const sim::StrainHistogram& h) override;
+  void on_profile(const sim::Profile& p) override;
+  void on_progress(const sim::Progress& p) override;
+  bool cancel_requested() override { return stop_.requested(); }
+
+  // What has not been written yet, and the progress as of now: for JobStore::finish, which
+  // writes them in the same transaction as the terminal status.
+  OutputBatch take_pending();
+  std::string progress_json() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void maybe_flush();
+  void flush();
+  void update_rate(Clock::time_point now);
+
+  JobStore& store_;
+  long long job_id_;
+  double t_end_;
+  const StopFlag& stop_;
+  FlushPolicy policy_;
+  OutputBatch pending_;
+  long long sample_seq_ = 0, histogram_seq_ = 0, profile_seq_ = 0;
+  bool stepping_ = false;
+  bool dirty_ = false;  // progress has moved since the last flush
+  Clock::time_point last_flush_ = Clock::now();
+  Clock::time_point rate_mark_;
+  long rate_mark_step_ = 0;
+  double steps_per_s_ = 0;
+};
+
+}  // namespace ghostflow::server

@@ -1,0 +1,119 @@
+#include "jobs/worker_pool.hpp"
+
+#include "jobs/job_runner.hpp"
+#include "jobs/wisdom_file.hpp"
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+namespace ghostflow::server {
+
+namespace {
+
+// An idle worker looks at the queue at least this often, even if a wake-up was somehow missed.
+constexpr auto idle_poll = std::chrono::seconds(5);
+// After a store error (disk full, locked database) a worker waits this long before trying again.
+constexpr auto error_backoff = std::chrono::seconds(1);
+
+// The store failed while a job ran or while its outcome was recorded (disk full, database
+// locked for longer than busy_timeout). Try once more to end the job as failed, so it does not
+// stay `running`; if even that fails, the next start of the daemon requeues it: delayed, not lost.
+void record_store_failure(JobStore& store, const JobRecord& job, int worker, const std::string& what) {
+  spdlog::error("job.store_failed id={} worker={} error=\"{}\"", job.id, worker, what);
+  try {
+    const nlohmann::json error = {{"code", "store_error"}, {"message", "the job store failed: " + what}};
+    const nlohmann::json result = {{"id", std::to_string(job.id)}, {"status", "failed"},
+                                   {"spec", nlohmann::json::parse(job.normalised_spec)}, {"error", error}};
+    store.finish(job.id, JobStatus::failed, {}, job.progress.value_or("{}"), error.dump(), result.dump());
+  } catch (const std::exception& again) {
+    spdlog::critical("job.unrecorded id={} error=\"{}\" (left running; requeued at the next start)", job.id,
+                     again.what());
+  }
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(WorkerPoolSettings settings) : settings_(std::move(settings)) {}
+
+WorkerPool::~WorkerPool() { shutdown(); }
+
+void WorkerPool::start() {
+  for (int i = 0; i < settings_.workers; ++i) threads_.emplace_back([this, i] { work(i + 1); });
+}
+
+void WorkerPool::notify() {
+  // Taking the mutex orders this wake-up after a worker's empty claim and before its wait: none
+  // is lost.
+  std::lock_guard lock(mutex_);
+  wake_.notify_all();
+}
+
+bool WorkerPool::request_cancel(long long id) {
+  std::lock_guard lock(mutex_);
+  const auto it = running_.find(id);
+  if (it == running_.end()) return false;
+  it->second->request(StopFlag::Reason::cancel);
+  return true;
+}
+
+int WorkerPool::running() const {
+  std::lock_guard lock(mutex_);
+  return int(running_.size());
+}
+
+void WorkerPool::shutdown() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, flag] : running_) flag->request(StopFlag::Reason::shutdown);
+    wake_.notify_all();
+  }
+  for (auto& t : threads_)
+    if (t.joinable()) t.join();
+  threads_.clear();
+}
+
+std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, StopFlag& flag) {
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    try {
+      if (auto job = store.claim_next("worker " + std::to_string(index))) {
+        running_[job->id] = &flag;
+        return job;
+      }
+      wake_.wait_for(lock, idle_poll);
+    } catch (const std::exception& e) {
+      spdlog::error("worker.claim_failed worker={} error=\"{}\"", index, e.what());
+      wake_.wait_for(lock, error_backoff);
+    }
+  }
+  return std::nullopt;
+}
+
+void WorkerPool::work(int index) {
+  // A worker's commits need not survive a power cut: the outputs of a running job are discarded
+  // when it is requeued, and a lost finish only means the job runs again. Without an fsync per
+  // batch, writing samples costs next to nothing beside a step.
+  JobStore store(settings_.db_file, Durability::normal);
+  for (;;) {
+    StopFlag flag;
+    const auto job = wait_for_job(store, index, flag);
+    if (!job) return;
+    spdlog::info("job.started id={} name={} worker={} attempt={}", job->id, job->name, index, job->attempts);
+    try {
+      const RunOutcome outcome = run_job(*job, store, flag, settings_.snapshots_root);
+      spdlog::info("job.{} id={} worker={}", to_string(outcome), job->id, index);
+    } catch (const std::exception& e) {
+      record_store_failure(store, *job, index, e.what());
+    }
+    {
+      std::lock_guard lock(mutex_);
+      running_.erase(job->id);
+    }
+    save_wisdom(settings_.wisdom_file, "worker" + std::to_string(index));
+  }
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,53 @@
+#pragma once
+// The job threads. Each worker owns a store connection and loops: claim the next queued job
+// (priority, then FIFO), run it, repeat; it sleeps on a condition variable while the queue is
+// empty. A job runs on exactly one worker: the claim is one UPDATE in the store, made under the
+// pool's mutex together with the registration of the job's stop flag, so that a cancel request
+// (which takes the same mutex) always finds a running job's flag.
+#include "jobs/stop_flag.hpp"
+#include "store/job_store.hpp"
+
+#include <condition_variable>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace ghostflow::server {
+
+struct WorkerPoolSettings {
+  std::filesystem::path db_file;
+  std::filesystem::path snapshots_root;  // VTK snapshots: <root>/<job id>/
+  std::filesystem::path wisdom_file;     // FFTW wisdom, saved after each job
+  int workers = 1;
+};
+
+class WorkerPool {
+ public:
+  explicit WorkerPool(WorkerPoolSettings settings);
+  ~WorkerPool();  // shutdown()
+
+  void start();
+  // A job was queued: wake an idle worker.
+  void notify();
+  // Asks a job running here to stop (within one step). False if it is not running here.
+  bool request_cancel(long long id);
+  int running() const;
+  // Stops claiming, asks every running job to stop (they are requeued, see job_runner.hpp) and
+  // joins the workers. Idempotent.
+  void shutdown();
+
+ private:
+  void work(int index);
+  std::optional<JobRecord> wait_for_job(JobStore& store, int index, StopFlag& flag);
+
+  WorkerPoolSettings settings_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::map<long long, StopFlag*> running_;  // flags live on their worker's stack while it runs
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace ghostflow::server

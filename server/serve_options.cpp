@@ -1,0 +1,72 @@
+#include "serve_options.hpp"
+
+#include <algorithm>
+
+namespace ghostflow::server {
+
+namespace {
+
+int default_workers(unsigned cores) { return std::max(1, int(cores) / 2); }
+int default_threads(unsigned cores, int workers) { return std::max(1, int(cores) / std::max(1, workers)); }
+
+}  // namespace
+
+void resolve_thread_defaults(ServeOptions& o, unsigned cores) {
+  if (o.workers <= 0) o.workers = default_workers(cores);
+  if (o.threads_per_job <= 0) o.threads_per_job = default_threads(cores, o.workers);
+}
+
+void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
+  const std::string c = std::to_string(cores);
+  serve.set_config("--config", "", "read options from this file (TOML or INI, keys are the long option names: "
+                                   "workers = 2); flags given on the command line win; --print-config writes one");
+  serve.add_option("--listen", o.listen, "HOST:PORT to listen on; port 0 takes a free port and writes it to <data>/listen.addr")
+      ->capture_default_str();
+  serve.add_option("--data", o.data_dir, "data directory: SQLite store ghostflow.db, FFTW wisdom, snapshots")
+      ->capture_default_str();
+  serve.add_option("--workers", o.workers,
+                   "jobs run at the same time; 0: max(1, cores/2) = " + std::to_string(default_workers(cores)) +
+                       " here (cores = " + c + ")")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  serve.add_option("--threads-per-job", o.threads_per_job,
+                   "FFTW and loop threads of each job; 0: max(1, cores/workers) = " +
+                       std::to_string(default_threads(cores, default_workers(cores))) +
+                       " here with the default workers. A job's numerics.threads may ask for fewer")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  serve.add_option("--max-body", o.limits.max_body_bytes, "largest request body in bytes; larger: 413")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1024), std::size_t(1) << 30));
+  serve.add_option("--max-grid", o.limits.max_grid, "largest domain.grid accepted; larger: 422")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 512));
+  serve.add_option("--max-mesh-n", o.limits.max_mesh_n, "largest capsule.mesh.n accepted; larger: 422")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 160));
+  serve.add_option("--max-steps", o.limits.max_steps, "most time steps (time.end/time.dt) of one job; more: 422")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, spec::max_steps));
+  serve.add_option("--max-queue", o.limits.max_queue, "most queued jobs; more: 503 queue_full")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 10000000LL));
+  serve.add_option("--log-level", o.log_level, "trace, debug, info, warn or error (logs go to stderr)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  serve.add_flag("--print-config", o.print_config, "print these options (with the values given) as a config file, and exit")
+      ->configurable(false);
+  serve.footer(
+      "The daemon keeps every job, its progress and its outputs in <data>/ghostflow.db: results survive a\n"
+      "restart, and a job that was running when the daemon died runs again from the start. SIGTERM or\n"
+      "Ctrl-C stops it cleanly (running jobs are queued again for the next start).\n"
+      "\n"
+      "Examples:\n"
+      "  ghostflowd serve                                  # 127.0.0.1:8787, ./ghostflow-data\n"
+      "  ghostflowd serve --data /srv/ghostflow --workers 2 --threads-per-job 8\n"
+      "  ghostflowd serve --print-config > ghostflowd.toml; ghostflowd serve --config ghostflowd.toml\n"
+      "  curl -s localhost:8787/v1/health\n"
+      "  curl -s -X POST --data-binary @schema/examples/quick.json localhost:8787/v1/jobs\n"
+      "The API is described in the README (section API).");
+}
+
+}  // namespace ghostflow::server

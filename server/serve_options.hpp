@@ -1,0 +1,27 @@
+#pragma once
+// The options of `ghostflowd serve`, each declared once (flag, default, help) in
+// add_serve_options(); the same declarations read the --config file.
+#include "api/server_limits.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace ghostflow::server {
+
+struct ServeOptions {
+  std::string listen = "127.0.0.1:8787";
+  std::string data_dir = "ghostflow-data";
+  int workers = 0;          // 0: max(1, cores / 2)
+  int threads_per_job = 0;  // 0: max(1, cores / workers)
+  ServerLimits limits;
+  std::string log_level = "info";
+  bool print_config = false;  // print the effective options as a config file and exit
+};
+
+// `cores`: std::thread::hardware_concurrency(), shown in the help next to the defaults it gives.
+void add_serve_options(CLI::App& serve, ServeOptions& options, unsigned cores);
+// Fills in workers and threads_per_job that were left at 0.
+void resolve_thread_defaults(ServeOptions& options, unsigned cores);
+
+}  // namespace ghostflow::server

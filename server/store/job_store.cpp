@@ -1,0 +1,204 @@
+#include "store/job_store.hpp"
+
+#include "store/output_tables.hpp"
+#include "store/unix_time.hpp"
+
+namespace ghostflow::server {
+
+namespace {
+
+constexpr const char* job_columns =
+    "id, name, status, priority, spec, normalised_spec, created_at, started_at, finished_at, error, "
+    "progress, attempts";
+
+JobRecord read_job(const Statement& st) {
+  JobRecord j;
+  j.id = st.integer(0);
+  j.name = st.text(1);
+  j.status = job_status_from(st.text(2)).value_or(JobStatus::failed);
+  j.priority = int(st.integer(3));
+  j.spec = st.text(4);
+  j.normalised_spec = st.text(5);
+  j.created_at = st.real(6);
+  j.started_at = st.optional_real(7);
+  j.finished_at = st.optional_real(8);
+  j.error = st.optional_text(9);
+  j.progress = st.optional_text(10);
+  j.attempts = int(st.integer(11));
+  return j;
+}
+
+void insert_event(Database& db, long long id, double at, const std::string& event, const std::string& detail) {
+  db.prepare("INSERT INTO events (job_id, at, event, detail) VALUES (?1, ?2, ?3, ?4)")
+      .bind_all(id, at, event, detail)
+      .run();
+}
+
+// "status IN (?, ?, ...)" for the given statuses, or "1" for all of them.
+std::string status_filter(const std::vector<JobStatus>& statuses, int first_param) {
+  if (statuses.empty()) return "1";
+  std::string s = "status IN (";
+  for (std::size_t i = 0; i < statuses.size(); ++i)
+    s += (i ? ", ?" : "?") + std::to_string(first_param + int(i));
+  return s + ")";
+}
+
+void bind_statuses(Statement& st, const std::vector<JobStatus>& statuses, int first_param) {
+  for (std::size_t i = 0; i < statuses.size(); ++i) st.bind(first_param + int(i), to_string(statuses[i]));
+}
+
+void requeue_in(Database& db, long long id, double now, const std::string& event) {
+  delete_outputs(db, id);
+  db.prepare(
+        "UPDATE jobs SET status = 'queued', started_at = NULL, finished_at = NULL, progress = NULL, "
+        "error = NULL, result = NULL WHERE id = ?1")
+      .bind_all(id)
+      .run();
+  insert_event(db, id, now, event, "partial outputs discarded; the job runs again from t = 0");
+}
+
+}  // namespace
+
+JobStore::JobStore(const std::filesystem::path& db_file, Durability durability) : db_(db_file, durability) {}
+
+long long JobStore::submit(const NewJob& job) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  db_.prepare(
+         "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at) "
+         "VALUES (?1, 'queued', ?2, ?3, ?4, ?5)")
+      .bind_all(job.name, job.priority, job.spec, job.normalised_spec, now)
+      .run();
+  const long long id = db_.last_insert_rowid();
+  insert_event(db_, id, now, "submitted", "priority " + std::to_string(job.priority));
+  tx.commit();
+  return id;
+}
+
+std::optional<JobRecord> JobStore::find(long long id) {
+  auto st = db_.prepare(std::string("SELECT ") + job_columns + " FROM jobs WHERE id = ?1");
+  st.bind_all(id);
+  if (!st.step()) return std::nullopt;
+  return read_job(st);
+}
+
+std::optional<std::string> JobStore::result(long long id) {
+  auto st = db_.prepare("SELECT result FROM jobs WHERE id = ?1");
+  st.bind_all(id);
+  if (!st.step()) return std::nullopt;
+  return st.optional_text(0);
+}
+
+JobPage JobStore::list(const std::vector<JobStatus>& statuses, long long limit, long long offset) {
+  JobPage page;
+  // Count and page in one read transaction, so that `total` and the page agree.
+  db_.exec("BEGIN");
+  try {
+    auto count = db_.prepare("SELECT count(*) FROM jobs WHERE " + status_filter(statuses, 1));
+    bind_statuses(count, statuses, 1);
+    if (count.step()) page.total = count.integer(0);
+
+    const int n = int(statuses.size());
+    auto st = db_.prepare(std::string("SELECT ") + job_columns + " FROM jobs WHERE " + status_filter(statuses, 1) +
+                          " ORDER BY id DESC LIMIT ?" + std::to_string(n + 1) + " OFFSET ?" + std::to_string(n + 2));
+    bind_statuses(st, statuses, 1);
+    st.bind(n + 1, limit).bind(n + 2, offset);
+    while (st.step()) page.jobs.push_back(read_job(st));
+  } catch (...) {
+    db_.exec("ROLLBACK");
+    throw;
+  }
+  db_.exec("COMMIT");
+  return page;
+}
+
+long long JobStore::count(JobStatus s) {
+  auto st = db_.prepare("SELECT count(*) FROM jobs WHERE status = ?1");
+  st.bind_all(to_string(s));
+  return st.step() ? st.integer(0) : 0;
+}
+
+std::vector<JobEvent> JobStore::events(long long id) {
+  auto st = db_.prepare("SELECT at, event, detail FROM events WHERE job_id = ?1 ORDER BY id");
+  st.bind_all(id);
+  std::vector<JobEvent> out;
+  while (st.step()) out.push_back({st.real(0), st.text(1), st.text(2)});
+  return out;
+}
+
+void JobStore::add_event(long long id, const std::string& event, const std::string& detail) {
+  insert_event(db_, id, unix_now(), event, detail);
+}
+
+std::optional<JobRecord> JobStore::claim_next(const std::string& detail) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  auto st = db_.prepare(
+      std::string("UPDATE jobs SET status = 'running', started_at = ?1, finished_at = NULL, attempts = attempts + 1 "
+                  "WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY priority DESC, id LIMIT 1) "
+                  "RETURNING ") +
+      job_columns);
+  st.bind_all(now);
+  if (!st.step()) return std::nullopt;  // nothing queued: the transaction rolls back, harmlessly
+  JobRecord job = read_job(st);
+  st.run();  // RETURNING: the update completes when the statement is stepped to the end
+  insert_event(db_, job.id, now, "started", detail + ", attempt " + std::to_string(job.attempts));
+  tx.commit();
+  return job;
+}
+
+void JobStore::write_outputs(long long id, const OutputBatch& batch, const std::string& progress) {
+  Transaction tx(db_);
+  insert_outputs(db_, id, batch);
+  db_.prepare("UPDATE jobs SET progress = ?2 WHERE id = ?1").bind_all(id, progress).run();
+  tx.commit();
+}
+
+void JobStore::finish(long long id, JobStatus status, const OutputBatch& last, const std::string& progress,
+                      const std::optional<std::string>& error, const std::string& result) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  insert_outputs(db_, id, last);
+  db_.prepare(
+         "UPDATE jobs SET status = ?2, finished_at = ?3, progress = ?4, error = ?5, result = ?6 WHERE id = ?1")
+      .bind_all(id, to_string(status), now, progress, error, result)
+      .run();
+  insert_event(db_, id, now, to_string(status), error.value_or(""));
+  tx.commit();
+}
+
+void JobStore::requeue(long long id, const std::string& event) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  requeue_in(db_, id, now, event);
+  tx.commit();
+}
+
+std::vector<long long> JobStore::requeue_all_running(const std::string& event) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  std::vector<long long> ids;
+  {
+    auto st = db_.prepare("SELECT id FROM jobs WHERE status = 'running' ORDER BY id");
+    while (st.step()) ids.push_back(st.integer(0));
+  }
+  for (const long long id : ids) requeue_in(db_, id, now, event);
+  tx.commit();
+  return ids;
+}
+
+bool JobStore::cancel_queued(long long id, const std::string& error, const std::string& result) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  db_.prepare(
+         "UPDATE jobs SET status = 'cancelled', finished_at = ?2, error = ?3, result = ?4 "
+         "WHERE id = ?1 AND status = 'queued'")
+      .bind_all(id, now, error, result)
+      .run();
+  if (db_.changes() == 0) return false;
+  insert_event(db_, id, now, "cancelled", "before it started");
+  tx.commit();
+  return true;
+}
+
+}  // namespace ghostflow::server

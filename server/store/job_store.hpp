@@ -1,0 +1,68 @@
+#pragma once
+// The jobs table and its lifecycle, over one SQLite connection (one JobStore per thread). Every
+// change of a job's status is one transaction together with its event row and, where it applies,
+// the outputs it writes or discards, so that a crash never leaves a job half-moved.
+//
+//   submit -> queued -> claim_next -> running -> finish -> succeeded | failed | cancelled
+//                 ^                     |
+//                 +------ requeue ------+   (restart after a crash, shutdown)
+#include "store/job_record.hpp"
+#include "store/sqlite_db.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ghostflow::server {
+
+struct NewJob {
+  std::string name;
+  int priority = 0;
+  std::string spec;             // JSON as submitted
+  std::string normalised_spec;  // JSON
+};
+
+struct JobPage {
+  std::vector<JobRecord> jobs;
+  long long total = 0;  // matching jobs, all pages together
+};
+
+class JobStore {
+ public:
+  // Opens its own connection; the schema must already be migrated (see migrations.hpp).
+  explicit JobStore(const std::filesystem::path& db_file, Durability durability = Durability::full);
+
+  // Committed when it returns. Returns the new id.
+  long long submit(const NewJob& job);
+  std::optional<JobRecord> find(long long id);
+  std::optional<std::string> result(long long id);  // result JSON of a finished job
+  // Newest first; an empty `statuses` matches every job.
+  JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset);
+  long long count(JobStatus s);
+  std::vector<JobEvent> events(long long id);
+  void add_event(long long id, const std::string& event, const std::string& detail = "");
+
+  // The next queued job (highest priority, then oldest) becomes running. `detail` goes into the
+  // "started" event (which worker, which attempt).
+  std::optional<JobRecord> claim_next(const std::string& detail);
+  // Appends outputs and the latest progress of a running job.
+  void write_outputs(long long id, const OutputBatch& batch, const std::string& progress);
+  // The last outputs, the terminal status, error and result, in one transaction.
+  void finish(long long id, JobStatus status, const OutputBatch& last, const std::string& progress,
+              const std::optional<std::string>& error, const std::string& result);
+  // running -> queued, its partial outputs deleted (the engine restarts a job from t = 0).
+  void requeue(long long id, const std::string& event);
+  // Every running job -> queued, as requeue(); returns their ids. For the start of the daemon,
+  // when no job can really be running.
+  std::vector<long long> requeue_all_running(const std::string& event);
+  // queued -> cancelled; false if the job was not queued.
+  bool cancel_queued(long long id, const std::string& error, const std::string& result);
+
+  Database& db() { return db_; }
+
+ private:
+  Database db_;
+};
+
+}  // namespace ghostflow::server

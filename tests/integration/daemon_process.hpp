@@ -1,0 +1,62 @@
+#pragma once
+// The real ghostflowd binary (GHOSTFLOWD_PATH), started by the tests on an ephemeral loopback port
+// with a data directory of their own, and stopped however a test needs: SIGTERM (clean shutdown),
+// SIGKILL (a crash), or by the destructor if a test fails half-way.
+#include "http_client.hpp"
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ghostflow::test {
+
+// A fresh directory under the system temp dir, removed with everything in it at the end.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+class Daemon {
+ public:
+  // `ghostflowd serve --listen 127.0.0.1:0 --data DIR --log-level debug [--threads-per-job 1]
+  // <extra_args>`, stderr appended to DIR/daemon.log; waits (bounded) for DIR/listen.addr and
+  // reads the port from it.
+  explicit Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args = {});
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  unsigned short port() const { return port_; }
+  HttpResponse get(const std::string& target) const;
+  HttpResponse post(const std::string& target, const std::string& body = "") const;
+
+  // SIGTERM; waits for the exit and returns the exit status (-1: it had to be killed).
+  int stop();
+  // SIGKILL: the daemon dies mid-step, as in a crash or an OOM kill.
+  void kill_hard();
+  bool running() const { return pid_ > 0; }
+  std::string log() const;  // everything the daemon wrote to stderr, for failure messages
+
+ private:
+  bool wait_exit(std::chrono::milliseconds timeout, int& status);
+  std::filesystem::path data_;
+  pid_t pid_ = -1;
+  unsigned short port_ = 0;
+};
+
+// Polls `done` every `interval` until it returns true or `timeout` passes; returns its last value.
+bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout,
+                std::chrono::milliseconds interval = std::chrono::milliseconds(20));
+
+}  // namespace ghostflow::test

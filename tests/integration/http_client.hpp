@@ -1,0 +1,24 @@
+#pragma once
+// A minimal synchronous HTTP/1.1 client for the integration tests (Boost.Beast), one connection
+// per request, loopback only, with send and receive timeouts so that a hung daemon fails a test
+// instead of hanging it.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace ghostflow::test {
+
+struct HttpResponse {
+  int status = 0;
+  std::string content_type;
+  std::string body;
+  std::string header(const std::string& name) const;
+  nlohmann::json json() const;  // throws (with the body in the message) if it is not JSON
+  std::string headers_text;     // every header, "Name: value\r\n" each
+};
+
+// `method`: "GET", "POST", ...; `target`: "/v1/jobs?status=queued".
+HttpResponse http_request(unsigned short port, const std::string& method, const std::string& target,
+                          const std::string& body = "", double timeout_s = 10.0);
+
+}  // namespace ghostflow::test

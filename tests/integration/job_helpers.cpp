@@ -1,0 +1,62 @@
+#include "job_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <ctime>
+#include <fstream>
+
+namespace ghostflow::test {
+
+using json = nlohmann::json;
+
+json tiny_job(double end, const std::string& name) {
+  std::ifstream in(std::string(GHOSTFLOW_SOURCE_DIR) + "/schema/examples/quick.json");
+  json job = json::parse(in);
+  job["name"] = name;
+  job["capsule"]["mesh"]["n"] = 8;
+  job["time"]["end"] = end;
+  return job;
+}
+
+long expected_samples(double end, double every) { return std::lround(end / every) + 1; }
+
+std::string submit(const Daemon& d, const json& job, const std::string& query) {
+  const auto r = d.post("/v1/jobs" + query, job.dump());
+  INFO(r.body);
+  REQUIRE(r.status == 201);
+  return r.json().at("id").get<std::string>();
+}
+
+json job_status(const Daemon& d, const std::string& id) {
+  const auto r = d.get("/v1/jobs/" + id);
+  INFO(r.body);
+  REQUIRE(r.status == 200);
+  return r.json();
+}
+
+bool wait_for_status(const Daemon& d, const std::string& id, const std::string& status,
+                     std::chrono::milliseconds timeout) {
+  return wait_until([&] { return job_status(d, id).at("status") == status; }, timeout);
+}
+
+long stored_samples(const Daemon& d, const std::string& id) {
+  return d.get("/v1/jobs/" + id + "/series").json().at("count").get<long>();
+}
+
+bool wait_until_running(const Daemon& d, const std::string& id, long samples, std::chrono::milliseconds timeout) {
+  return wait_until([&] { return job_status(d, id).at("status") == "running" && stored_samples(d, id) >= samples; },
+                    timeout);
+}
+
+double parse_iso8601(const std::string& s) {
+  std::tm tm{};
+  int micro = 0;
+  REQUIRE(std::sscanf(s.c_str(), "%d-%d-%dT%d:%d:%d.%dZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
+                      &tm.tm_min, &tm.tm_sec, &micro) == 7);
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  return double(timegm(&tm)) + micro * 1e-6;
+}
+
+}  // namespace ghostflow::test

@@ -1,0 +1,126 @@
+// Jobs are never lost: a cancel stops a running job within a second and keeps what it produced; a
+// crash (SIGKILL) mid-job requeues it on the next start, which runs it again from t = 0 with no
+// sample lost or duplicated; a clean shutdown (SIGTERM) queues it again for the next start.
+#include "job_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace ghostflow::test;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+
+namespace {
+
+// seq 0, 1, ..., n-1 with the right t each: nothing missing, nothing twice.
+void check_complete_series(const Daemon& d, const std::string& id, double end) {
+  const json s = d.get("/v1/jobs/" + id + "/series?fields=taylor_D").json();
+  const long expected = expected_samples(end);
+  REQUIRE(s.at("count") == expected);
+  const json& seq = s.at("series").at("seq");
+  const json& t = s.at("series").at("t");
+  for (long i = 0; i < expected; ++i) {
+    REQUIRE(seq[i] == i);
+    REQUIRE(t[i].get<double>() == Approx(0.01 * double(i)).margin(1e-9));
+  }
+}
+
+std::vector<std::string> event_names(const Daemon& d, const std::string& id) {
+  std::vector<std::string> names;
+  const json body = d.get("/v1/jobs/" + id + "/events").json();  // named: the loop must not outlive it
+  for (const auto& e : body.at("events")) names.push_back(e.at("event"));
+  return names;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+}  // namespace
+
+TEST_CASE("cancelling a running job stops it within a second and keeps its partial outputs", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  const std::string id = submit(d, tiny_job(100.0, "to-cancel"));  // 50,000 steps: tens of seconds
+  REQUIRE(wait_until_running(d, id, 50, 20s));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = d.post("/v1/jobs/" + id + "/cancel");
+  INFO(r.body);
+  REQUIRE(r.status == 202);
+  CHECK(r.json().at("cancel_requested") == true);
+  REQUIRE(wait_for_status(d, id, "cancelled", 5s));
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WARN("cancel took " << elapsed << " s from request to status cancelled");
+  CHECK(elapsed < 1.0);
+
+  const json s = job_status(d, id);
+  CHECK(s.at("error").at("code") == "cancelled");
+  CHECK(s.at("progress").at("fraction").get<double>() < 1.0);
+  const json result = d.get("/v1/jobs/" + id + "/result").json();
+  CHECK(result.at("status") == "cancelled");
+  // What it recorded before the cancel stays, in the store and in the result alike.
+  const long kept = stored_samples(d, id);
+  CHECK(kept >= 50);
+  CHECK(long(result.at("series").at("t").size()) == kept);
+  CHECK(has(event_names(d, id), "cancel requested"));
+}
+
+TEST_CASE("a job running when the daemon is killed runs again after a restart, with every sample once",
+          "[integration]") {
+  TempDir dir;
+  const double end = 20.0;  // 10,000 steps: a few seconds
+  std::string id;
+  long samples_before_crash = 0;
+  {
+    Daemon d(dir.path(), {"--workers", "1"});
+    id = submit(d, tiny_job(end, "crash"));
+    REQUIRE(wait_until_running(d, id, 100, 20s));
+    samples_before_crash = stored_samples(d, id);
+    d.kill_hard();
+  }
+  WARN("SIGKILL with " << samples_before_crash << " samples stored");
+  REQUIRE(samples_before_crash < expected_samples(end));
+
+  Daemon d(dir.path(), {"--workers", "1"});
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 60s));
+  const json s = job_status(d, id);
+  CHECK(s.at("attempts") == 2);
+  check_complete_series(d, id, end);
+  CHECK(d.get("/v1/jobs/" + id + "/result").json().at("series").at("t").size() == std::size_t(expected_samples(end)));
+  const auto events = event_names(d, id);
+  CHECK(has(events, "requeued after restart"));
+  CHECK(events.back() == "succeeded");
+}
+
+TEST_CASE("SIGTERM stops the daemon cleanly and the interrupted job runs at the next start", "[integration]") {
+  TempDir dir;
+  const double end = 20.0;
+  std::string id, done;
+  {
+    Daemon d(dir.path(), {"--workers", "1"});
+    done = submit(d, tiny_job(0.02, "before"));
+    REQUIRE(wait_for_status(d, done, "succeeded", 30s));
+    id = submit(d, tiny_job(end, "interrupted"));
+    REQUIRE(wait_until_running(d, id, 50, 20s));
+    const auto t0 = std::chrono::steady_clock::now();
+    CHECK(d.stop() == 0);
+    WARN("shutdown took " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "listen.addr"));
+
+  Daemon d(dir.path(), {"--workers", "1"});
+  // Finished jobs keep their results across the restart.
+  CHECK(job_status(d, done).at("status") == "succeeded");
+  CHECK(d.get("/v1/jobs/" + done + "/result").status == 200);
+  REQUIRE(wait_for_status(d, id, "succeeded", 60s));
+  check_complete_series(d, id, end);
+  const auto events = event_names(d, id);
+  CHECK(has(events, "interrupted by shutdown"));
+  CHECK_FALSE(has(events, "requeued after restart"));  // it was queued, not left running
+}
+
+TEST_CASE("a second daemon on the same data directory refuses to start", "[integration]") {
+  TempDir dir;
+  Daemon first(dir.path(), {"--workers", "1"});
+  CHECK_THROWS_WITH(Daemon(dir.path(), {"--workers", "1"}), Catch::Contains("another ghostflowd"));
+  CHECK(first.get("/v1/health").status == 200);
+}
