@@ -71,6 +71,10 @@ TEST_CASE("a plain run's result has the fixed parts and only the asked-for ones"
   CHECK(r["mesh"] == json({{"nodes", 866}, {"elements", 1728}, {"element_area_min_max_ratio", 0.6}}));
   CHECK(r["derived"] == json({{"G", 0.05}, {"Ca", 0.15}, {"h", 0.25}}));
   CHECK(r["work"]["fluid_solves"] == 100);
+  // Every result weighs its error against its cost; without a reference it says so.
+  CHECK(r["accuracy"]["reference"] == "none");
+  CHECK(r["accuracy"]["wall_s"] == 1.5);
+  CHECK_FALSE(r["accuracy"].contains("errors"));
   for (const char* absent : {"reference", "histograms", "profiles", "snapshots", "tank_treading", "error"}) {
     INFO(absent);
     CHECK_FALSE(r.contains(absent));
@@ -98,6 +102,9 @@ TEST_CASE("requested extras appear in the documented shape", "[wire]") {
   CHECK(r["reference"]["linear_theory"]["t"] == json({0.0, 0.5}));
   CHECK(r["reference"]["linear_theory"]["taylor_D"] == json({0.0, 0.1}));
   CHECK(r["reference"]["error"]["taylor_D_final_rel"] == 0.002);
+  CHECK(r["accuracy"]["reference"] == "linear_theory");
+  CHECK(r["accuracy"]["errors"]["taylor_D_final_rel"] == 0.002);
+  CHECK(r["accuracy"]["errors"]["taylor_D_max_rel"] == 0.004);
   CHECK(r["reference"]["error"]["taylor_D_max_rel"] == 0.004);
   REQUIRE(r["histograms"].size() == 1);
   CHECK(r["histograms"][0]["t"] == 0.5);
