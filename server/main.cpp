@@ -1,4 +1,5 @@
 // ghostflowd: the ghostflow daemon (`serve`, the HTTP job service) and its one-shot runner (`run`).
+#include "fields_command.hpp"
 #include "run_command.hpp"
 #include "serve_command.hpp"
 
@@ -67,8 +68,16 @@ int main(int argc, char** argv) {
       "and still prints the partial result), 2 the job is unreadable, malformed or invalid\n"
       "(stdout then holds {\"error\": {code, message, path}, \"errors\": [...]}).");
 
+  std::string fields_format = "markdown";
+  CLI::App* fields = app.add_subcommand(
+      "fields", "Print every job-spec field with its type, default, bounds, unit and help line");
+  fields->add_option("--format", fields_format, "markdown (the README's table) or json")
+      ->check(CLI::IsMember({"markdown", "json"}))
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   if (*run) return ghostflow::server::run_command(run_options);
+  if (*fields) return ghostflow::server::fields_command(fields_format);
   return 0;
 }

@@ -1,0 +1,23 @@
+// The README's field table is the output of `ghostflowd fields`, so it cannot drift from the
+// declarations in common/spec/job_spec.cpp.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+TEST_CASE("the README's field table equals `ghostflowd fields`", "[spec][docs]") {
+  std::string table;
+  FILE* p = popen((std::string(GHOSTFLOWD_PATH) + " fields").c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) table.append(buf, n);
+  REQUIRE(pclose(p) == 0);
+  REQUIRE(table.find("| `/capsule/membrane/G` |") != std::string::npos);
+  std::ifstream readme(std::string(GHOSTFLOW_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << readme.rdbuf();
+  INFO("regenerate with: ./build/server/ghostflowd fields");
+  CHECK(text.str().find(table) != std::string::npos);
+}
