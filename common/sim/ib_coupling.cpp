@@ -28,10 +28,13 @@ void IbCoupling::locate(const Positions& x) {
     const Weights1D wx = kernel_weights(kernel_, x[n].x() * inv_h);
     const Weights1D wy = kernel_weights(kernel_, x[n].y() * inv_h);
     const Weights1D wz = kernel_weights(kernel_, x[n].z() * inv_h);
+    // One modulo per axis (positions are unwrapped and may lie far outside the box), then the
+    // four consecutive indices wrap at most once.
+    const int bx = g.wrap(wx.i0), by = g.wrap(wy.i0), bz = g.wrap(wz.i0);
     for (int m = 0; m < 4; ++m) {
-      s.ix[m] = g.wrap(wx.i0 + m);
-      s.iy[m] = g.wrap(wy.i0 + m);
-      s.iz[m] = g.wrap(wz.i0 + m);
+      s.ix[m] = bx + m < g.n ? bx + m : bx + m - g.n;
+      s.iy[m] = by + m < g.n ? by + m : by + m - g.n;
+      s.iz[m] = bz + m < g.n ? bz + m : bz + m - g.n;
       s.wx[m] = wx.w[m];
       s.wy[m] = wy.w[m];
       s.wz[m] = wz.w[m];

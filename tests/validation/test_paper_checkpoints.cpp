@@ -69,7 +69,7 @@ TEST_CASE("neo-Hookean sphere G = 0.0125 on 64^3 follows linear theory within 3%
   CHECK(max_dev(s, "volume_ratio") < 0.002);
 }
 
-TEST_CASE("a 2:1 oblate ghost (beta 60, G 0.03) tank-treads at near-constant area and volume with RK2",
+TEST_CASE("a 2:1 oblate ghost (beta 60, G 0.03) tank-treads at near-constant area with RK2",
           "[long][validation]") {
   MemorySink s;
   const RunSummary r = run_simulation(oblate_ghost(60, Integrator::rk2), s);
@@ -79,23 +79,40 @@ TEST_CASE("a 2:1 oblate ghost (beta 60, G 0.03) tank-treads at near-constant are
             << last(s, "inclination_deg") << " deg, A/A0 " << last(s, "area_ratio") << ", V/V0 "
             << last(s, "volume_ratio") << ", tank-treading period " << r.tank_treading->period
             << " from " << r.tank_treading->elements << " elements (" << r.wall_s << " s)\n";
-  CHECK(max_dev(s, "volume_ratio") < 0.002);
+  // The volume is not asserted here: on 32^3 it leaks at first order in h (next test).
   CHECK(std::abs(last(s, "area_ratio") - 1) < 0.01);
   // It tank-treads: a finite period of order 2 pi / (gamma_dot/2) and above, paper Table V: 16-23.
   CHECK(r.tank_treading->period > 8);
   CHECK(r.tank_treading->period < 40);
-  // Deformed from the initial 1/3 but still oblate-like, inclined below 45 degrees.
   CHECK(last(s, "inclination_deg") < 45);
 }
 
-TEST_CASE("forward Euler drifts the tank-treading volume more than RK2 (physics.md)", "[long][validation]") {
-  Scene euler = oblate_ghost(20, Integrator::euler), rk2 = oblate_ghost(20, Integrator::rk2);
-  euler.time.end = rk2.time.end = 5.0;
-  euler.outputs.tank_treading = rk2.outputs.tank_treading = false;
-  MemorySink a, b;
-  REQUIRE(run_simulation(euler, a).status == RunSummary::Status::succeeded);
-  REQUIRE(run_simulation(rk2, b).status == RunSummary::Status::succeeded);
-  const double de = std::abs(last(a, "volume_ratio") - 1), dr = std::abs(last(b, "volume_ratio") - 1);
-  std::cout << "volume drift to gd t = 5: Euler " << 100 * de << " %, RK2 " << 100 * dr << " %\n";
-  CHECK(dr < de);
+TEST_CASE("the oblate ghost's volume loss is the IB leak (first order in h), not the time scheme",
+          "[long][validation]") {
+  // Measured with the 2:1 oblate ghost, beta 60, G 0.03, to gamma_dot t = 2.
+  auto loss = [](int grid, Integrator integ) {
+    Scene sc = oblate_ghost(60, integ);
+    sc.domain.grid = grid;
+    sc.time.end = 2.0;
+    sc.outputs.tank_treading = false;
+    MemorySink s;
+    REQUIRE(run_simulation(sc, s).status == RunSummary::Status::succeeded);
+    return 1.0 - last(s, "volume_ratio");
+  };
+  const double e32 = loss(32, Integrator::euler), r32 = loss(32, Integrator::rk2);
+  const double e64 = loss(64, Integrator::euler);
+  const double euler_inflation = r32 - e32;  // Euler's volume minus RK2's
+  const double dt = 0.001, t = 2.0;
+  std::cout << "oblate ghost volume loss to gd t = 2: 32^3 Euler " << 100 * e32 << " %, RK2 "
+            << 100 * r32 << " %, 64^3 Euler " << 100 * e64 << " %; ratio 32/64 " << e32 / e64
+            << "; Euler - RK2 " << 100 * euler_inflation << " % (physics.md: ~0.2 dt t = "
+            << 100 * 0.2 * dt * t << " %)\n";
+  // The spread/interpolated velocity is not discretely divergence-free at the membrane: the leak
+  // halves with h.
+  CHECK(e32 > 0);
+  CHECK(e32 / e64 > 1.6);
+  CHECK(e32 / e64 < 2.8);
+  // Forward Euler inflates relative to the second-order scheme, by the order physics.md gives.
+  CHECK(euler_inflation > 0.2 * (0.2 * dt * t));
+  CHECK(euler_inflation < 3.0 * (0.2 * dt * t));
 }
