@@ -25,7 +25,11 @@ FftPair::FftPair(const PeriodicGrid& g, double* real_sample, double* complex_sam
   inv_ = fftw_plan_dft_c2r_3d(g.n, g.n, g.n, c, complex_sample, flags);
   std::memcpy(real_sample, keep_r.data(), keep_r.size() * sizeof(double));
   std::memcpy(complex_sample, keep_c.data(), keep_c.size() * sizeof(double));
-  if (!fwd_ || !inv_) throw std::runtime_error("FFTW could not create a plan for the fluid grid");
+  if (!fwd_ || !inv_) {
+    if (fwd_) fftw_destroy_plan(fwd_);
+    if (inv_) fftw_destroy_plan(inv_);
+    throw std::runtime_error("FFTW could not create a plan for the fluid grid");
+  }
 }
 
 FftPair::~FftPair() {

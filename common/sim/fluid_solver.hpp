@@ -49,6 +49,12 @@ struct FluidOptions {
 
 std::unique_ptr<FluidSolver> make_fluid_solver(const PeriodicGrid& g, const FluidOptions& o);
 
+// Bytes a solver for this grid holds (padded N^3 fields: 6 for Stokes, forces and velocity;
+// 13 for Navier-Stokes, which also keeps its state, advection terms and one product field).
+inline long fluid_solver_bytes(const PeriodicGrid& g, bool navier_stokes) {
+  return long((navier_stokes ? 13 : 6) * g.real_size() * sizeof(double));
+}
+
 // RAII owner of one padded real array allocated with fftw_malloc (aligned for SIMD plans).
 class FftwBuffer {
  public:

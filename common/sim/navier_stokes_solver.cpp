@@ -39,7 +39,7 @@ class NavierStokesSolver final : public FluidSolver {
   void clear_forces() override {
     for (auto& b : frc_) std::fill(b.data(), b.data() + b.size(), 0.0);
   }
-  long bytes() const override { return long(13 * prod_.size() * sizeof(double)); }
+  long bytes() const override { return fluid_solver_bytes(grid_, true); }
 
   void set_initial_velocity(
       const std::function<double(int, int, int, int)>& u0) override {

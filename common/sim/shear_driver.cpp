@@ -34,6 +34,7 @@ std::vector<double> unit_dipole_response(const PeriodicGrid& g, Symbols symbols)
     fh[m] = (s.lap[m] > 0 && s.keep[m]) ? fh[m] / (s.lap[m] * n) : 0.0;
   {
     std::lock_guard lock(fftw_planner_mutex());
+    fftw_plan_with_nthreads(1);
     fftw_plan p = fftw_plan_dft_c2r_1d(n, reinterpret_cast<fftw_complex*>(fh.data()), u.data(),
                                        FFTW_ESTIMATE);
     fftw_execute(p);

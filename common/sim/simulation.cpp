@@ -38,14 +38,21 @@ void fail_unstable(RunSummary& r, const Scene& sc, const TriMesh& mesh, long ste
   rep.t = t;
   rep.reason = alarm.reason;
   rep.worst_element = alarm.worst_element;
-  rep.dt_stable_estimate =
-      estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics).dt_max;
+  try {
+    rep.dt_stable_estimate =
+        estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics).dt_max;
+  } catch (const std::exception&) {
+    rep.dt_stable_estimate = 0;  // e.g. no memory for a second solver: the diagnosis still stands
+  }
   std::ostringstream msg;
   msg << alarm.reason << " at step " << step << " (gamma_dot t = " << t << ")";
   if (alarm.worst_element >= 0) msg << ", worst element " << alarm.worst_element;
-  msg << ". The linearised explicit step is stable for dt < " << rep.dt_stable_estimate
-      << " (this job has dt = " << sc.time.dt << ")";
-  if (sc.time.dt > 0.9 * rep.dt_stable_estimate)
+  if (rep.dt_stable_estimate > 0)
+    msg << ". The linearised explicit step is stable for dt < " << rep.dt_stable_estimate
+        << " (this job has dt = " << sc.time.dt << ")";
+  else
+    msg << ". The largest stable dt could not be estimated";
+  if (rep.dt_stable_estimate > 0 && sc.time.dt > 0.9 * rep.dt_stable_estimate)
     msg << ": reduce dt below about " << 0.8 * rep.dt_stable_estimate;
   else
     msg << "; dt is within the linear limit, so the membrane itself has failed (for example "

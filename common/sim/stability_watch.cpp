@@ -41,8 +41,11 @@ std::optional<Alarm> StabilityWatch::check_velocity(const std::vector<Vec3>& u) 
 
 std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
                                                      const std::vector<double>& J, long step) {
-  for (const Vec3& p : x)
+  for (const Vec3& p : x) {
     if (!p.allFinite()) return Alarm{"non-finite node position", -1};
+    // Far beyond any physical excursion, and before grid-index arithmetic could overflow.
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) return Alarm{"runaway node position", -1};
+  }
   int worst = -1;
   double worst_log = 0;
   for (std::size_t e = 0; e < J.size(); ++e) {

@@ -33,6 +33,7 @@ class StabilityWatch {
   static constexpr double kMaxTotalAreaRatio = 5.0;
   static constexpr double kSawtoothFraction = 0.5;
   static constexpr int kSawtoothSteps = 5;
+  static constexpr double kMaxCoordinate = 1e6;  // in units of a
 
  private:
   const std::vector<Triangle>* tris_;

@@ -35,7 +35,7 @@ class StokesSolver final : public FluidSolver {
   }
   // The forward transform is out of place: the force arrays still hold what was spread.
   bool forces_survive_solve() const override { return true; }
-  long bytes() const override { return long(6 * frc_[0].size() * sizeof(double)); }
+  long bytes() const override { return fluid_solver_bytes(grid_, false); }
 
   void solve() override {
     for (int c = 0; c < 3; ++c) fft_.forward(frc_[c].data(), vel_[c].data());

@@ -1,5 +1,7 @@
 #include "api/cost_model.hpp"
 
+#include "sim/fluid_solver.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,11 +44,9 @@ CostEstimate estimate_cost(const sim::Scene& sc) {
   c.nodes = 6 * n * n + 2;  // cubed sphere
   c.elements = 12 * n * n;
 
-  // One complex-padded real array: N * N * 2 (N/2 + 1) doubles; Stokes keeps the three velocity
-  // components, Navier-Stokes also the previous velocity, advection products and forces (13).
-  const long long array_bytes = N * N * 2 * (N / 2 + 1) * double_bytes;
+  // The solver's own count of its grid fields (common/sim/fluid_solver.hpp).
   const bool navier_stokes = sc.flow.reynolds > 0;
-  c.fluid_bytes = (navier_stokes ? 13 : 3) * array_bytes;
+  c.fluid_bytes = sim::fluid_solver_bytes(sim::PeriodicGrid(int(N), sc.domain.box), navier_stokes);
   if (sc.flow.driver == sim::Driver::force_planes) c.fluid_bytes += N * double_bytes;
   c.mesh_bytes = c.nodes * bytes_per_node + c.elements * bytes_per_element;
   c.memory_bytes = c.fluid_bytes + c.mesh_bytes;
