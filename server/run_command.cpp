@@ -87,16 +87,8 @@ int run_command(const RunOptions& options) {
                std::lround(scene.time.end / scene.time.dt), scene.time.dt, scene.domain.grid,
                scene.numerics.threads);
 
-  sim::RunSummary summary;
-  try {
-    summary = sim::run_simulation(scene, sink);
-  } catch (const std::exception& e) {
-    // The engine should report failures in its summary; anything thrown is a bug or a resource
-    // problem (memory, FFTW), still reported as a result so that stdout stays one JSON document.
-    summary.status = sim::RunSummary::Status::failed;
-    summary.error_code = "internal_error";
-    summary.error_message = e.what();
-  }
+  // Always a result, so that stdout stays one JSON document.
+  const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink);
 
   spdlog::info("{} after {} steps in {:.2f} s", wire::to_string(summary.status), summary.steps, summary.wall_s);
   print(wire::result_json(local_id(scene.name), spec, summary, sink, sink.snapshot_files()));

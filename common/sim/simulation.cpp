@@ -149,4 +149,16 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   return r;
 }
 
+RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept {
+  try {
+    return run_simulation(scene, sink);
+  } catch (const std::exception& e) {
+    RunSummary r;
+    r.status = RunSummary::Status::failed;
+    r.error_code = "internal_error";
+    r.error_message = e.what();
+    return r;
+  }
+}
+
 }  // namespace ghostflow::sim

@@ -66,6 +66,11 @@ struct RunSummary {
 
 RunSummary run_simulation(const Scene& scene, ResultSink& sink);
 
+// The same, for callers that must always end a job with a result: numerical failures are already
+// in the summary; anything thrown (memory, FFTW, a sink's storage, a bug) becomes a failed run
+// with code "internal_error" and the exception's message.
+RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept;
+
 // Builds the membrane mesh of a scene in its initial place in the box (centred on the zero-velocity
 // plane of the driver). Exposed for tests and the dry run.
 TriMesh build_initial_mesh(const Scene& scene);

@@ -84,16 +84,7 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop,
 
   StoreSink sink(store, job.id, scene.time.end, std::lround(scene.time.end / scene.time.dt), snapshot_dir,
                  file_stem_of(scene.name), stop);
-  sim::RunSummary summary;
-  try {
-    summary = sim::run_simulation(scene, sink);
-  } catch (const std::exception& e) {
-    // The engine reports numerical failures in its summary; anything thrown is a resource problem
-    // (memory, FFTW, the store) or a bug. It still ends the job with a result.
-    summary.status = sim::RunSummary::Status::failed;
-    summary.error_code = "internal_error";
-    summary.error_message = e.what();
-  }
+  const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink);
 
   if (summary.status == sim::RunSummary::Status::cancelled && stop.reason() == StopFlag::Reason::shutdown) {
     store.requeue(job.id, "interrupted by shutdown");

@@ -242,3 +242,13 @@ TEST_CASE("the initial mesh sits on the zero-velocity plane of the force-plane f
   CHECK(c.x() == Approx(2.0));
   CHECK(c.y() == Approx(2.0 + 0.5 * 4.0 / 32));
 }
+
+TEST_CASE("a run that throws still ends with a failed summary naming the error", "[simulation]") {
+  Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.02);
+  sc.domain.grid = 15;  // refused by the engine itself (the spec layer refuses it earlier)
+  MemorySink sink;
+  const RunSummary r = run_simulation_reporting_errors(sc, sink);
+  CHECK(r.status == RunSummary::Status::failed);
+  CHECK(r.error_code == "internal_error");
+  CHECK(r.error_message.find("even") != std::string::npos);
+}
