@@ -53,8 +53,11 @@ int serve_command(const ServeOptions& o) {
     recover(store);
     load_wisdom(data.wisdom());
 
+    // Measured before any job runs, so the timings are not disturbed; kept for later starts.
+    const CostConstants cost = load_or_calibrate(data.root());
+
     WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers});
-    ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now()};
+    ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost};
 
     boost::asio::io_context io(1);
     HttpServer http(io, endpoint, o.limits.max_body_bytes, [&ctx](const ApiRequest& r) { return handle_api(ctx, r); });

@@ -1,6 +1,7 @@
 #pragma once
 // What the API handlers share: the HTTP thread's store connection, the worker pool (to wake it
 // and to cancel running jobs) and the daemon's settings.
+#include "api/cost_calibration.hpp"
 #include "api/request_target.hpp"
 #include "api/server_limits.hpp"
 #include "jobs/worker_pool.hpp"
@@ -18,6 +19,7 @@ struct ApiContext {
   int workers = 1;
   int threads_per_job = 1;
   double started_at = 0;  // Unix seconds
+  CostConstants cost;     // this machine's step-cost constants (dry-run estimates)
 };
 
 // One routed request: its target, the job id when the path names one, and the body.

@@ -9,11 +9,6 @@ namespace ghostflow::server {
 
 namespace {
 
-// Measured with ghostflow_bench --threads 1 (cubed sphere n = 12 and 36, grids 16..64, Stokes,
-// FFTW_MEASURE): the fluid phase takes about 3.5 ns per N^3 log2 N, and forces + spread +
-// interpolate + move about 0.42 us per node.
-constexpr double fluid_s_per_unit = 3.5e-9;
-constexpr double node_s = 4.2e-7;
 // Navier-Stokes transforms the advection products as well as the forces: about 4x the FFTs.
 constexpr double navier_stokes_fluid_factor = 4.0;
 // Parallel efficiency: t(threads) = t(1) / threads^0.7 (the fluid solve is memory bound).
@@ -36,8 +31,10 @@ double planning_solves(sim::FftPlanning p) {
 
 }  // namespace
 
-CostEstimate estimate_cost(const sim::Scene& sc) {
+CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   CostEstimate c;
+  c.constants = k;
+  const double fluid_s_per_unit = k.fluid_s_per_unit, node_s = k.node_s;
   const long long N = sc.domain.grid;
   const int n = sc.mesh.n;
   c.steps = std::lround(sc.time.end / sc.time.dt);
@@ -71,9 +68,11 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
           {"run_time_s", c.run_time_s},
-          {"model",
-           "step_s = (3.5e-9 N^3 log2 N [x4 if reynolds > 0] + 4.2e-7 nodes) [x2 for rk2] / threads^0.7, "
-           "calibrated on one core; expect +-50 %"}};
+          {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2] / threads^0.7; "
+                    "expect +-50 %"},
+          {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
+                         {"node_s", c.constants.node_s},
+                         {"source", c.constants.source}}}};
 }
 
 }  // namespace ghostflow::server

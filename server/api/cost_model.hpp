@@ -2,7 +2,9 @@
 // What a job will cost before it runs (POST /v1/jobs?dry_run=true): steps, memory and run time.
 // The run time is a simple model of the measured step cost (ghostflow_bench): the fluid solve
 // grows as N^3 log N, forces, spreading and interpolation as the number of membrane nodes.
-// Calibrated once on one core of a development machine; read it as "about", not as a promise.
+// The two constants are measured on this machine at the daemon's first start (cost_calibration);
+// read the estimate as "about", not as a promise.
+#include "api/cost_calibration.hpp"
 #include "sim/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -19,9 +21,10 @@ struct CostEstimate {
   double step_s = 0;
   double setup_s = 0;  // FFTW planning and mesh generation
   double run_time_s = 0;
+  CostConstants constants;
 };
 
-CostEstimate estimate_cost(const sim::Scene& scene);
+CostEstimate estimate_cost(const sim::Scene& scene, const CostConstants& constants = {});
 nlohmann::json to_json(const CostEstimate& c);
 
 }  // namespace ghostflow::server

@@ -21,11 +21,11 @@ constexpr long long default_page = 50, max_page = 1000;
 // A client that gets 503 queue_full may try again after this many seconds.
 constexpr const char* queue_full_retry_after_s = "30";
 
-ApiResponse dry_run(const AdmittedJob& job) {
+ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost) {
   return json_response(200, {{"dry_run", true},
                              {"spec", job.normalised},
                              {"priority", job.priority},
-                             {"estimate", to_json(estimate_cost(job.scene))}});
+                             {"estimate", to_json(estimate_cost(job.scene, cost))}});
 }
 
 }  // namespace
@@ -43,7 +43,7 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   auto admitted = admit_job(call.body, std::get<0>(priority), ctx.limits, ctx.threads_per_job);
   if (const auto* refusal = std::get_if<ApiResponse>(&admitted)) return *refusal;
   const auto& job = std::get<AdmittedJob>(admitted);
-  if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job);
+  if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost);
 
   const long long queued = ctx.store.count(JobStatus::queued);
   if (queued >= ctx.limits.max_queue) {

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include <sstream>
 
 using namespace ghostflow::test;
@@ -171,8 +173,13 @@ TEST_CASE("a dry run returns the normalised spec and estimates without queueing 
   const json& e = body.at("estimate");
   CHECK(e.at("steps") == 100);
   CHECK(e.at("nodes") == 6 * 8 * 8 + 2);
-  // Stokes: three N x N x 2(N/2+1) arrays of doubles, at least.
-  CHECK(e.at("fluid_bytes").get<long long>() >= 3LL * 32 * 32 * 2 * 17 * 8);
+  // Stokes: three force and three velocity N x N x 2(N/2+1) arrays of doubles, and the planes.
+  CHECK(e.at("fluid_bytes").get<long long>() == 6LL * 32 * 32 * 2 * 17 * 8 + 32 * 8);
+  // The step-cost constants were measured on this machine at the daemon's first start, and kept.
+  CHECK(e.at("constants").at("source").get<std::string>().rfind("calibrated ", 0) == 0);
+  CHECK(e.at("constants").at("fluid_s_per_unit").get<double>() > 0);
+  CHECK(e.at("constants").at("node_s").get<double>() > 0);
+  CHECK(std::filesystem::exists(dir.path() / "cost_model.json"));
   CHECK(e.at("memory_bytes").get<long long>() > e.at("fluid_bytes").get<long long>());
   CHECK(e.at("run_time_s").get<double>() > 0);
 
