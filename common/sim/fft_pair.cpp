@@ -16,6 +16,7 @@ FftPair::FftPair(const PeriodicGrid& g, double* real_sample, double* complex_sam
   std::vector<double> keep_r(real_sample, real_sample + g.real_size());
   std::vector<double> keep_c(complex_sample, complex_sample + g.real_size());
   fftw_plan_with_nthreads(threads);
+  fftw_bound_planning_time(planning);
   const unsigned flags = fftw_flags(planning);
   auto* c = reinterpret_cast<fftw_complex*>(complex_sample);
   const int n[3] = {g.n, g.n, g.n};

@@ -18,6 +18,14 @@ unsigned fftw_flags(FftPlanning p) {
   return FFTW_MEASURE;
 }
 
+void fftw_bound_planning_time(FftPlanning p) {
+  switch (p) {
+    case FftPlanning::estimate: fftw_set_timelimit(FFTW_NO_TIMELIMIT); break;
+    case FftPlanning::measure: fftw_set_timelimit(5.0); break;
+    case FftPlanning::patient: fftw_set_timelimit(30.0); break;
+  }
+}
+
 void fftw_init_threads_once() {
   static std::once_flag once;
   std::call_once(once, [] { fftw_init_threads(); });
