@@ -1,0 +1,93 @@
+#include "sweep.hpp"
+
+#include "job_spec.hpp"
+
+#include <sstream>
+
+namespace ghostflow::spec {
+namespace {
+
+using json = nlohmann::json;
+
+std::string describe(const std::vector<std::pair<std::string, json>>& settings) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < settings.size(); ++i)
+    s << (i ? ", " : "") << settings[i].first << " = " << settings[i].second.dump();
+  return s.str();
+}
+
+}  // namespace
+
+std::string dotted_to_pointer(const std::string& dotted) {
+  std::string out;
+  std::stringstream ss(dotted);
+  std::string part;
+  while (std::getline(ss, part, '.')) out += "/" + part;
+  return out;
+}
+
+std::vector<SweepChild> expand_sweep(const json& job) {
+  if (!job.is_object() || !job.contains("sweep")) return {SweepChild{job, {}}};
+  const json& sweep = job.at("sweep");
+  std::vector<SpecError> errors;
+  if (!sweep.is_object() || sweep.empty())
+    throw SpecException({{"/sweep", "wrong_type",
+                          "must be an object of dotted paths to arrays of values, e.g. "
+                          "{\"domain.grid\": [32, 64]}"}});
+  json base = job;
+  base.erase("sweep");
+  std::vector<std::pair<std::string, const json*>> axes;
+  std::size_t count = 1;
+  for (const auto& [key, values] : sweep.items()) {
+    const std::string where = "/sweep/" + key;
+    if (key.empty() || key.find('/') != std::string::npos || key.front() == '.' || key.back() == '.') {
+      errors.push_back({where, "invalid_path", "a sweep key is a dotted path into the job, e.g. \"time.dt\""});
+      continue;
+    }
+    if (key.rfind("sweep", 0) == 0) {
+      errors.push_back({where, "invalid_path", "a sweep cannot sweep itself"});
+      continue;
+    }
+    if (!values.is_array() || values.empty()) {
+      errors.push_back({where, "wrong_type", "must be a non-empty array of the values to try"});
+      continue;
+    }
+    axes.emplace_back(key, &values);
+    count *= values.size();
+  }
+  if (errors.empty() && count > max_sweep_children)
+    errors.push_back({"/sweep", "too_many_children",
+                      "expands into " + std::to_string(count) + " jobs; the limit is " +
+                          std::to_string(max_sweep_children)});
+  if (!errors.empty()) throw SpecException(errors);
+
+  std::vector<SweepChild> children;
+  children.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    SweepChild child{base, {}};
+    std::size_t rest = k;
+    // The last axis varies fastest.
+    std::vector<std::size_t> index(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      index[a] = rest % axes[a].second->size();
+      rest /= axes[a].second->size();
+    }
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const json& value = (*axes[a].second)[index[a]];
+      child.job[json::json_pointer(dotted_to_pointer(axes[a].first))] = value;
+      child.settings.emplace_back(axes[a].first, value);
+    }
+    // Each child must be a valid job on its own; report its errors under its settings.
+    try {
+      parse_job(child.job);
+    } catch (const SpecException& e) {
+      for (const auto& err : e.errors())
+        errors.push_back({err.path, err.code, "with " + describe(child.settings) + ": " + err.message});
+    }
+    children.push_back(std::move(child));
+  }
+  if (!errors.empty()) throw SpecException(errors);
+  return children;
+}
+
+}  // namespace ghostflow::spec

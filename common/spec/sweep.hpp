@@ -1,0 +1,34 @@
+#pragma once
+// Sweeps: one submission that expands into a family of jobs, for refinement studies and parameter
+// scans. A job may carry
+//   "sweep": {"domain.grid": [32, 64], "time.dt": [0.001, 0.0005]}
+// whose keys are dotted paths into the job and whose values list the settings to try; the children
+// are the Cartesian product (here 4 jobs), each the base job with those values put in place and
+// validated by parse_job like any job. Errors name the JSON path of the sweep entry
+// ("/sweep/domain.grid/1") or of the child's field, prefixed with the child's settings.
+#include "spec_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ghostflow::spec {
+
+// Most children one sweep may expand into (a guard against a typo, not a physical limit).
+inline constexpr std::size_t max_sweep_children = 256;
+
+struct SweepChild {
+  nlohmann::json job;  // the base job with the swept values in place, without "sweep"
+  std::vector<std::pair<std::string, nlohmann::json>> settings;  // (dotted path, value) of this child
+};
+
+// Children of `job` in a fixed order (the first key varies slowest); a job without "sweep" gives
+// itself as the only child. Throws SpecException naming every problem.
+std::vector<SweepChild> expand_sweep(const nlohmann::json& job);
+
+// The dotted path as a JSON pointer: "domain.grid" -> "/domain/grid".
+std::string dotted_to_pointer(const std::string& dotted);
+
+}  // namespace ghostflow::spec

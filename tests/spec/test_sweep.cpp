@@ -1,0 +1,83 @@
+#include "spec/sweep.hpp"
+
+#include "spec/job_spec.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+using namespace ghostflow::spec;
+using json = nlohmann::json;
+
+namespace {
+json quick() {
+  std::ifstream in(std::string(GHOSTFLOW_SOURCE_DIR) + "/schema/examples/quick.json");
+  return json::parse(in);
+}
+}  // namespace
+
+TEST_CASE("a sweep expands into the Cartesian product of its settings, first key slowest", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = {{"domain.grid", {16, 32}}, {"time.dt", {0.002, 0.001, 0.0005}}};
+  const auto children = expand_sweep(job);
+  REQUIRE(children.size() == 6);
+  CHECK(children[0].job["domain"]["grid"] == 16);
+  CHECK(children[0].job["time"]["dt"] == 0.002);
+  CHECK(children[1].job["time"]["dt"] == 0.001);
+  CHECK(children[3].job["domain"]["grid"] == 32);
+  CHECK(children[5].job["time"]["dt"] == 0.0005);
+  for (const auto& c : children) {
+    CHECK_FALSE(c.job.contains("sweep"));
+    CHECK(c.settings.size() == 2);
+    CHECK(c.job["capsule"] == job["capsule"]);  // everything not swept is the base job's
+    CHECK_NOTHROW(parse_job(c.job));
+  }
+  CHECK(children[4].settings[0] == std::pair<std::string, json>{"domain.grid", 32});
+}
+
+TEST_CASE("a job without a sweep is its own only child", "[spec][sweep]") {
+  const auto children = expand_sweep(quick());
+  REQUIRE(children.size() == 1);
+  CHECK(children[0].settings.empty());
+  CHECK(children[0].job == quick());
+}
+
+TEST_CASE("a sweep may set fields the base job leaves to their defaults", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = {{"numerics.kernel", {"cosine", "peskin4"}}};
+  const auto children = expand_sweep(job);
+  REQUIRE(children.size() == 2);
+  CHECK(parse_job(children[1].job).numerics.kernel == ghostflow::sim::KernelType::peskin4);
+}
+
+TEST_CASE("bad sweeps are refused with the path of the sweep entry or of the child's field", "[spec][sweep]") {
+  auto first_error = [](const json& job) {
+    try {
+      expand_sweep(job);
+    } catch (const SpecException& e) {
+      return e.errors().front();
+    }
+    FAIL("no error");
+    return SpecError{};
+  };
+  json job = quick();
+  job["sweep"] = json::array();
+  CHECK(first_error(job).path == "/sweep");
+  job["sweep"] = {{"domain.grid", 32}};
+  CHECK(first_error(job).path == "/sweep/domain.grid");
+  job["sweep"] = {{"domain.grid", json::array()}};
+  CHECK(first_error(job).code == "wrong_type");
+  job["sweep"] = {{"domain/grid", {16}}};
+  CHECK(first_error(job).code == "invalid_path");
+  // A value that makes a child invalid: the child's field path, and the settings in the message.
+  job["sweep"] = {{"domain.grid", {16, 17}}};
+  const SpecError e = first_error(job);
+  CHECK(e.path == "/domain/grid");
+  CHECK(e.code == "odd_grid");
+  CHECK(e.message.find("domain.grid = 17") != std::string::npos);
+  // Too many children.
+  job["sweep"] = {{"time.dt", json::array()}, {"domain.grid", json::array()}};
+  for (int i = 0; i < 20; ++i) job["sweep"]["time.dt"].push_back(0.001 + 1e-5 * i);
+  for (int i = 0; i < 20; ++i) job["sweep"]["domain.grid"].push_back(16 + 2 * i);
+  CHECK(first_error(job).code == "too_many_children");
+}
