@@ -47,10 +47,13 @@ std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
     if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) return Alarm{"runaway node position", -1};
   }
   int worst = -1;
-  double worst_log = 0;
+  // The most distorted element: max(J, 1/J) orders elements as |log J| does, without a log per
+  // element per step.
+  double worst_distortion = 1.0;
   for (std::size_t e = 0; e < J.size(); ++e) {
-    const double l = std::abs(std::log(std::max(J[e], 1e-300)));
-    if (l > worst_log) worst_log = l, worst = int(e);
+    const double j = std::max(J[e], 1e-300);
+    const double d = j > 1.0 ? j : 1.0 / j;
+    if (d > worst_distortion) worst_distortion = d, worst = int(e);
   }
   if (worst >= 0 && (J[worst] < kMinAreaRatio || J[worst] > kMaxAreaRatio))
     return Alarm{"degenerate element (area ratio " + std::to_string(J[worst]) + ")", worst};
