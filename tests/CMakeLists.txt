@@ -1,11 +1,13 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-# Unit and validation tests of the engine and the spec layer. Test cases tagged [long] are the
+# Unit and validation tests of the engine, the spec layer and the wire (JSON) layer. Test cases tagged [long] are the
 # slow validation runs: registered under the ctest label `long`, which the default run excludes.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
-add_executable(ghostflow_tests main.cpp ${TEST_SOURCES})
+add_executable(ghostflow_tests main.cpp ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp)
+target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce)
 target_link_libraries(ghostflow_tests PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim Catch2::Catch2)
 target_compile_definitions(ghostflow_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
@@ -13,6 +15,12 @@ add_dependencies(ghostflow_tests ghostflowd)
 
 catch_discover_tests(ghostflow_tests TEST_SPEC "~[long]" TEST_PREFIX "unit: ")
 catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+
+# The reproduction record of the paper (README "Validation"): runs schema/examples/paper and writes
+# the Markdown table. A tool, not a test: see the README for how long it takes.
+add_executable(ghostflow_reproduce validation/reproduce/reproduce_paper.cpp validation/reproduce/paper_record.cpp)
+target_link_libraries(ghostflow_reproduce PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11)
+target_include_directories(ghostflow_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce)
 
 # The JSON Schemas (tests/schema) and the command-line client (tests/cli).
 add_subdirectory(schema)

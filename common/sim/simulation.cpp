@@ -91,6 +91,7 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   r.mesh_quality = mesh_quality(mesh);
   r.G = sc.membrane.G;
   r.Ca = sc.membrane.G / shear_modulus_in_law_units(sc.membrane);
+  r.paper = paper_values_for(sc);
 
   CoupledSystem sys(sc, mesh, r.work);
   r.h = sys.grid().h;

@@ -2,6 +2,7 @@
 // Runs one job: builds the scene (mesh, membrane, fluid, driver), steps it in time, sends the
 // diagnostics the job asked for to a ResultSink, and returns a summary.
 #include "mesh.hpp"
+#include "paper_reference.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
 #include "tank_treading.hpp"
@@ -51,6 +52,7 @@ struct RunSummary {
   std::optional<InstabilityReport> instability;
   std::optional<TankTreading> tank_treading;
   std::optional<LinearTheoryReference> linear_theory;
+  std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;
   int nodes = 0;
   int elements = 0;

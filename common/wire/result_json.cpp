@@ -1,5 +1,8 @@
 #include "result_json.hpp"
 
+#include "accuracy_json.hpp"
+#include "final_values.hpp"
+
 #include <cmath>
 #include <set>
 
@@ -124,27 +127,6 @@ const char* to_string(sim::RunSummary::Status s) {
   return "failed";
 }
 
-// The error of this run against the best reference it has, next to what it cost, so a user can
-// weigh accuracy against run time. Today the reference is linear theory (spheres); a job without
-// one says so and how to get an estimate (a refinement study).
-json accuracy_json(const sim::RunSummary& summary) {
-  json a = {{"steps", summary.steps}};
-  put_finite(a, "wall_s", summary.wall_s);
-  if (summary.linear_theory) {
-    a["reference"] = "linear_theory";
-    json errors = json::object();
-    put_finite(errors, "taylor_D_final_rel", summary.linear_theory->taylor_D_final_rel);
-    put_finite(errors, "taylor_D_max_rel", summary.linear_theory->taylor_D_max_rel);
-    a["errors"] = errors;
-    a["note"] = "linear theory is valid for G*beta << 1; on a 4a box the grid (+) and periodic-image (-) "
-                "errors partly cancel near 32^3";
-  } else {
-    a["reference"] = "none";
-    a["note"] = "no reference for this scene: compare with a finer grid, mesh or time step";
-  }
-  return a;
-}
-
 json result_json(const std::string& id, const json& normalised_spec, const sim::RunSummary& summary,
                  const sim::MemorySink& sink,
                  const std::vector<std::pair<double, std::string>>& snapshot_files) {
@@ -172,7 +154,13 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
   put_finite(runtime, "wall_s", summary.wall_s);
   put_finite(runtime, "step_ms", summary.step_ms);
   r["runtime"] = runtime;
-  r["accuracy"] = accuracy_json(summary);
+  const FinalValues final = final_values(summary, sink);
+  if (!final.values.empty()) {
+    json f = {{"t", final.t}};
+    for (const auto& [key, value] : final.values) f[key] = value;
+    r["final"] = f;
+  }
+  r["accuracy"] = accuracy_json(summary, sink, final);
 
   json mesh = {{"nodes", summary.nodes}, {"elements", summary.elements}};
   put_finite(mesh, "element_area_min_max_ratio", summary.mesh_quality.area_ratio);

@@ -4,6 +4,7 @@
 #include "api/job_endpoints.hpp"
 #include "api/output_endpoints.hpp"
 #include "api/service_endpoints.hpp"
+#include "api/sweep_endpoints.hpp"
 
 #include <charconv>
 #include <string_view>
@@ -33,6 +34,10 @@ const std::vector<Route>& routes() {
       {"GET", {"jobs", "{id}", "histograms"}, job_histograms},
       {"GET", {"jobs", "{id}", "profiles"}, job_profiles},
       {"GET", {"jobs", "{id}", "events"}, job_events},
+      {"GET", {"sweeps"}, list_sweeps},
+      {"GET", {"sweeps", "{id}"}, get_sweep},
+      {"GET", {"sweeps", "{id}", "table"}, sweep_table},
+      {"POST", {"sweeps", "{id}", "cancel"}, cancel_sweep},
   };
   return table;
 }
@@ -81,7 +86,12 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
     ApiCall call{*target, 0, request.body};
     if (const auto segment = id_segment(route, segments)) {
       const auto id = parse_id(*segment);
-      if (!id) return api_error(404, "unknown_job", "there is no job '" + *segment + "' (job ids are positive integers)");
+      if (!id) {
+        const bool sweep = route.pattern[0] == "sweeps";
+        return api_error(404, sweep ? "unknown_sweep" : "unknown_job",
+                         std::string("there is no ") + (sweep ? "sweep" : "job") + " '" + *segment +
+                             "' (ids are positive integers)");
+      }
       call.id = *id;
     }
     return route.handler(ctx, call);

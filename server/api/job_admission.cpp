@@ -36,15 +36,26 @@ int threads_for(const json& job, int threads_per_job) {
 
 }  // namespace
 
-std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,
-                                                 const ServerLimits& limits, int threads_per_job) {
-  AdmittedJob job;
+std::variant<json, ApiResponse> parse_body(const std::string& body) {
   try {
-    job.spec = json::parse(body);
+    return json::parse(body);
   } catch (const json::parse_error& e) {
     return api_error(400, "malformed_json", std::string("the request body is not JSON: ") + e.what());
   }
+}
 
+std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,
+                                                 const ServerLimits& limits, int threads_per_job) {
+  auto parsed = parse_body(body);
+  if (auto* refusal = std::get_if<ApiResponse>(&parsed)) return std::move(*refusal);
+  return admit_job_value(std::move(std::get<json>(parsed)), query_priority, limits, threads_per_job);
+}
+
+std::variant<AdmittedJob, ApiResponse> admit_job_value(json spec, std::optional<long long> query_priority,
+                                                       const ServerLimits& limits, int threads_per_job,
+                                                       const std::string& context) {
+  AdmittedJob job;
+  job.spec = std::move(spec);
   std::vector<spec::SpecError> errors;
   const auto body_priority = take_priority(job.spec, errors);
   job.priority = query_priority ? int(*query_priority) : body_priority.value_or(0);
@@ -54,7 +65,10 @@ std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::o
     errors.insert(errors.end(), e.errors().begin(), e.errors().end());
   }
   if (errors.empty()) errors = check_limits(job.scene, limits);
-  if (!errors.empty()) return spec_error_response(spec::SpecException(std::move(errors)));
+  if (!errors.empty()) {
+    for (auto& e : errors) e.message = context + e.message;
+    return spec_error_response(spec::SpecException(std::move(errors)));
+  }
 
   job.scene.numerics.threads = threads_for(job.spec, threads_per_job);
   job.normalised = spec::normalised_spec(job.scene, job.spec);

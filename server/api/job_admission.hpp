@@ -33,4 +33,13 @@ struct AdmittedJob {
 std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,
                                                  const ServerLimits& limits, int threads_per_job);
 
+// The same for a body already parsed (a sweep's children). `context` prefixes every error message
+// (e.g. "with domain.grid = 64: ").
+std::variant<AdmittedJob, ApiResponse> admit_job_value(nlohmann::json job, std::optional<long long> query_priority,
+                                                       const ServerLimits& limits, int threads_per_job,
+                                                       const std::string& context = "");
+
+// The body as JSON, or the 400 refusing it.
+std::variant<nlohmann::json, ApiResponse> parse_body(const std::string& body);
+
 }  // namespace ghostflow::server

@@ -4,6 +4,7 @@
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "api/job_json.hpp"
+#include "api/sweep_endpoints.hpp"
 #include "store/unix_time.hpp"
 
 #include <spdlog/spdlog.h>
@@ -40,7 +41,13 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   const auto is_dry_run = bool_param(call.target, "dry_run");
   if (const auto* refusal = std::get_if<ApiResponse>(&is_dry_run)) return *refusal;
 
-  auto admitted = admit_job(call.body, std::get<0>(priority), ctx.limits, ctx.threads_per_job);
+  auto body = parse_body(call.body);
+  if (auto* refusal = std::get_if<ApiResponse>(&body)) return *refusal;
+  json& spec = std::get<json>(body);
+  if (spec.is_object() && spec.contains("sweep"))
+    return submit_sweep(ctx, std::move(spec), std::get<0>(priority), std::get<0>(is_dry_run).value_or(false));
+
+  auto admitted = admit_job_value(std::move(spec), std::get<0>(priority), ctx.limits, ctx.threads_per_job);
   if (const auto* refusal = std::get_if<ApiResponse>(&admitted)) return *refusal;
   const auto& job = std::get<AdmittedJob>(admitted);
   if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost);
@@ -91,32 +98,56 @@ ApiResponse get_job(ApiContext& ctx, const ApiCall& call) {
   return json_response(200, job_json(*job, unix_now()));
 }
 
-ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
-  const long long id = call.id;
-  // A running job: its worker stops within one step and records it as cancelled.
-  auto stopping = [&] {
-    ctx.store.add_event(id, "cancel requested");
-    spdlog::info("job.cancel_requested id={}", id);
-    auto job = ctx.store.find(id);
-    json body = job ? job_json(*job, unix_now()) : json{{"id", std::to_string(id)}};
-    body["cancel_requested"] = true;
-    return json_response(202, body);
-  };
-  if (ctx.pool.request_cancel(id)) return stopping();
+namespace {
 
-  const auto job = ctx.store.find(id);
-  if (!job) return unknown_job(id);
-  if (job->status == JobStatus::queued) {
-    const json error = {{"code", "cancelled"}, {"message", "cancelled before it started"}};
-    const json result = {{"id", std::to_string(id)}, {"status", "cancelled"},
-                         {"spec", json::parse(job->normalised_spec)}, {"error", error}};
-    if (ctx.store.cancel_queued(id, error.dump(), result.dump())) {
-      spdlog::info("job.cancelled id={} (was queued)", id);
-      return json_response(200, job_json(*ctx.store.find(id), unix_now()));
-    }
+// A queued job is cancelled in the store at once, with the result a client will fetch.
+bool cancel_in_store(ApiContext& ctx, const JobRecord& job) {
+  const json error = {{"code", "cancelled"}, {"message", "cancelled before it started"}};
+  const json result = {{"id", std::to_string(job.id)}, {"status", "cancelled"},
+                       {"spec", json::parse(job.normalised_spec)}, {"error", error}};
+  if (!ctx.store.cancel_queued(job.id, error.dump(), result.dump())) return false;
+  spdlog::info("job.cancelled id={} (was queued)", job.id);
+  return true;
+}
+
+void note_requested(ApiContext& ctx, long long id) {
+  ctx.store.add_event(id, "cancel requested");
+  spdlog::info("job.cancel_requested id={}", id);
+}
+
+}  // namespace
+
+CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job) {
+  // A running job: its worker stops within one step and records it as cancelled.
+  if (ctx.pool.request_cancel(job.id)) {
+    note_requested(ctx, job.id);
+    return CancelOutcome::requested;
+  }
+  if (job.status == JobStatus::queued) {
+    if (cancel_in_store(ctx, job)) return CancelOutcome::cancelled;
     // A worker claimed it in the meantime; the claim registered its stop flag before the
     // status changed in the store, so it is now found.
-    if (ctx.pool.request_cancel(id)) return stopping();
+    if (ctx.pool.request_cancel(job.id)) {
+      note_requested(ctx, job.id);
+      return CancelOutcome::requested;
+    }
+  }
+  return CancelOutcome::already_finished;
+}
+
+ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
+  const long long id = call.id;
+  const auto job = ctx.store.find(id);
+  if (!job) return unknown_job(id);
+  switch (cancel_unfinished_job(ctx, *job)) {
+    case CancelOutcome::requested: {
+      auto now = ctx.store.find(id);
+      json body = now ? job_json(*now, unix_now()) : json{{"id", std::to_string(id)}};
+      body["cancel_requested"] = true;
+      return json_response(202, body);
+    }
+    case CancelOutcome::cancelled: return json_response(200, job_json(*ctx.store.find(id), unix_now()));
+    case CancelOutcome::already_finished: break;
   }
   const auto now = ctx.store.find(id);
   const std::string status = now ? to_string(now->status) : "finished";

@@ -10,6 +10,11 @@ ApiResponse get_job(ApiContext& ctx, const ApiCall& call);      // GET  /v1/jobs
 ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call);   // POST /v1/jobs/{id}/cancel
 ApiResponse job_events(ApiContext& ctx, const ApiCall& call);   // GET  /v1/jobs/{id}/events
 
+// Cancels one queued or running job: a queued one now (cancelled), a running one within a step
+// (requested: its worker records it).
+enum class CancelOutcome { cancelled, requested, already_finished };
+CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job);
+
 // 404 for a job id that does not exist.
 ApiResponse unknown_job(long long id);
 

@@ -37,6 +37,10 @@ json job_json(const JobRecord& job, double now) {
   j["progress"] = progress;
 
   if (job.error) j["error"] = json::parse(*job.error, nullptr, false);
+  if (job.sweep_id) {
+    j["sweep_id"] = std::to_string(*job.sweep_id);
+    j["settings"] = job.sweep_settings ? json::parse(*job.sweep_settings, nullptr, false) : json::object();
+  }
   return j;
 }
 

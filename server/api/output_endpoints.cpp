@@ -3,7 +3,9 @@
 #include "api/api_error.hpp"
 #include "api/job_endpoints.hpp"
 #include "api/series_table.hpp"
+#include "api/sweep_endpoints.hpp"
 #include "store/output_tables.hpp"
+#include "wire/sweep_table.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -45,6 +47,16 @@ ApiResponse job_result(ApiContext& ctx, const ApiCall& call) {
                            " shows its progress, /series what it has recorded so far)");
     return r;
   }
+  // A child of a finished refinement sweep also reports its error against the sweep's
+  // extrapolation (computed when asked: the sweep may finish long after this child).
+  if (job->sweep_id)
+    if (const auto table = finished_sweep_table(ctx, *job->sweep_id)) {
+      json r = json::parse(*result, nullptr, false);
+      if (r.is_object()) {
+        wire::add_richardson(r, *table, std::to_string(job->id));
+        return json_response(200, r);
+      }
+    }
   return {200, "application/json", *result, {}};
 }
 

@@ -27,6 +27,17 @@ struct JobRecord {
   std::optional<std::string> error;     // JSON {"code", "message", ...}
   std::optional<std::string> progress;  // JSON, see jobs/store_sink.hpp
   int attempts = 0;
+  std::optional<long long> sweep_id;          // the sweep this job is a child of
+  std::optional<std::string> sweep_settings;  // JSON {"domain.grid": 64, ...} of this child
+};
+
+// A sweep: one submission expanded into child jobs (see spec/sweep.hpp).
+struct SweepRecord {
+  long long id = 0;
+  std::string name;
+  std::string spec;  // JSON as submitted, with "sweep"
+  std::string axes;  // JSON [{"path", "values"}, ...]
+  double created_at = 0;
 };
 
 struct JobEvent {

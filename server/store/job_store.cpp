@@ -9,7 +9,7 @@ namespace {
 
 constexpr const char* job_columns =
     "id, name, status, priority, spec, normalised_spec, created_at, started_at, finished_at, error, "
-    "progress, attempts";
+    "progress, attempts, sweep_id, sweep_settings";
 
 JobRecord read_job(const Statement& st) {
   JobRecord j;
@@ -25,6 +25,8 @@ JobRecord read_job(const Statement& st) {
   j.error = st.optional_text(9);
   j.progress = st.optional_text(10);
   j.attempts = int(st.integer(11));
+  if (!st.is_null(12)) j.sweep_id = st.integer(12);
+  j.sweep_settings = st.optional_text(13);
   return j;
 }
 
@@ -73,6 +75,60 @@ long long JobStore::submit(const NewJob& job) {
   insert_event(db_, id, now, "submitted", "priority " + std::to_string(job.priority));
   tx.commit();
   return id;
+}
+
+SubmittedSweep JobStore::submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children) {
+  const double now = unix_now();
+  SubmittedSweep out;
+  Transaction tx(db_);
+  db_.prepare("INSERT INTO sweeps (name, spec, axes, created_at) VALUES (?1, ?2, ?3, ?4)")
+      .bind_all(sweep.name, sweep.spec, sweep.axes, now)
+      .run();
+  out.id = db_.last_insert_rowid();
+  auto insert = db_.prepare(
+      "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at, sweep_id, sweep_settings) "
+      "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?6, ?7)");
+  for (const auto& c : children) {
+    insert.bind_all(c.job.name, c.job.priority, c.job.spec, c.job.normalised_spec, now, out.id, c.settings).run();
+    insert.reset();
+    const long long id = db_.last_insert_rowid();
+    out.job_ids.push_back(id);
+    insert_event(db_, id, now, "submitted",
+                 "priority " + std::to_string(c.job.priority) + ", sweep " + std::to_string(out.id) + ": " + c.settings);
+  }
+  tx.commit();
+  return out;
+}
+
+std::optional<SweepRecord> JobStore::find_sweep(long long id) {
+  auto st = db_.prepare("SELECT id, name, spec, axes, created_at FROM sweeps WHERE id = ?1");
+  st.bind_all(id);
+  if (!st.step()) return std::nullopt;
+  return SweepRecord{st.integer(0), st.text(1), st.text(2), st.text(3), st.real(4)};
+}
+
+std::vector<JobRecord> JobStore::sweep_jobs(long long sweep_id) {
+  auto st = db_.prepare(std::string("SELECT ") + job_columns + " FROM jobs WHERE sweep_id = ?1 ORDER BY id");
+  st.bind_all(sweep_id);
+  std::vector<JobRecord> out;
+  while (st.step()) out.push_back(read_job(st));
+  return out;
+}
+
+SweepPage JobStore::list_sweeps(long long limit, long long offset) {
+  SweepPage page;
+  db_.exec("BEGIN");
+  try {
+    page.total = db_.scalar("SELECT count(*) FROM sweeps");
+    auto st = db_.prepare("SELECT id, name, spec, axes, created_at FROM sweeps ORDER BY id DESC LIMIT ?1 OFFSET ?2");
+    st.bind_all(limit, offset);
+    while (st.step()) page.sweeps.push_back({st.integer(0), st.text(1), st.text(2), st.text(3), st.real(4)});
+  } catch (...) {
+    db_.exec("ROLLBACK");
+    throw;
+  }
+  db_.exec("COMMIT");
+  return page;
 }
 
 std::optional<JobRecord> JobStore::find(long long id) {

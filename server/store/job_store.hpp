@@ -23,6 +23,26 @@ struct NewJob {
   std::string normalised_spec;  // JSON
 };
 
+// A sweep and its children, submitted together (each child's sweep settings in NewJob).
+struct NewSweep {
+  std::string name;
+  std::string spec;  // JSON as submitted
+  std::string axes;  // JSON [{"path", "values"}, ...]
+};
+struct NewChild {
+  NewJob job;
+  std::string settings;  // JSON {"domain.grid": 32, ...}
+};
+struct SubmittedSweep {
+  long long id = 0;
+  std::vector<long long> job_ids;  // in the order of the children
+};
+
+struct SweepPage {
+  std::vector<SweepRecord> sweeps;
+  long long total = 0;
+};
+
 struct JobPage {
   std::vector<JobRecord> jobs;
   long long total = 0;  // matching jobs, all pages together
@@ -35,7 +55,12 @@ class JobStore {
 
   // Committed when it returns. Returns the new id.
   long long submit(const NewJob& job);
+  // The sweep row and all its children in one transaction: all or nothing.
+  SubmittedSweep submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children);
   std::optional<JobRecord> find(long long id);
+  std::optional<SweepRecord> find_sweep(long long id);
+  std::vector<JobRecord> sweep_jobs(long long sweep_id);  // in submission order
+  SweepPage list_sweeps(long long limit, long long offset);  // newest first
   std::optional<std::string> result(long long id);  // result JSON of a finished job
   // Newest first; an empty `statuses` matches every job.
   JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset);

@@ -1,0 +1,66 @@
+#include "final_values.hpp"
+
+#include <cmath>
+
+namespace ghostflow::wire {
+
+namespace {
+
+void put(FinalValues& f, const std::string& key, double v) {
+  if (std::isfinite(v)) f.values[key] = v;
+}
+
+}  // namespace
+
+std::optional<double> strain_fraction_within(const sim::StrainHistogram& h, double bound) {
+  if (!(h.bin_width > 0)) return std::nullopt;
+  const double edges = bound / h.bin_width - 0.5;  // bins |k| <= edges lie inside the bound
+  if (std::abs(edges - std::round(edges)) > 1e-6) return std::nullopt;
+  double inside = 0;
+  for (std::size_t i = 0; i < h.centres.size() && i < h.weights.size(); ++i)
+    if (std::abs(h.centres[i]) < bound) inside += h.weights[i];
+  return inside;
+}
+
+std::optional<double> series_value_at(const sim::MemorySink& sink, const std::string& column, double t) {
+  const auto& s = sink.samples;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (t < s[i].t || t > s[i + 1].t) continue;
+    const auto a = s[i].values.find(column), b = s[i + 1].values.find(column);
+    if (a == s[i].values.end() || b == s[i + 1].values.end()) return std::nullopt;
+    const double w = s[i + 1].t > s[i].t ? (t - s[i].t) / (s[i + 1].t - s[i].t) : 0.0;
+    return a->second + w * (b->second - a->second);
+  }
+  if (!s.empty() && std::abs(s.back().t - t) < 1e-9) {
+    const auto v = s.back().values.find(column);
+    if (v != s.back().values.end()) return v->second;
+  }
+  return std::nullopt;
+}
+
+FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& sink) {
+  FinalValues f;
+  if (!sink.samples.empty()) {
+    const auto& last = sink.samples.back();
+    f.t = last.t;
+    const auto column = [&](const char* key) {
+      const auto it = last.values.find(key);
+      return it == last.values.end() ? NAN : it->second;
+    };
+    put(f, "taylor_D", column("taylor_D"));
+    put(f, "inclination_deg", column("inclination_deg"));
+    put(f, "area_change", column("area_ratio") - 1);
+    put(f, "volume_change", column("volume_ratio") - 1);
+    put(f, "element_area_max_change", column("element_area_max") - 1);
+    put(f, "element_area_min_change", column("element_area_min") - 1);
+  } else {
+    f.t = summary.final_t;
+  }
+  if (summary.tank_treading) put(f, "tank_treading_period", summary.tank_treading->period);
+  if (!sink.histograms.empty())
+    if (const auto within = strain_fraction_within(sink.histograms.back().second, 0.0075))
+      put(f, "strain_fraction_within_0.75pct", *within);
+  return f;
+}
+
+}  // namespace ghostflow::wire

@@ -1,0 +1,193 @@
+#include "api/sweep_endpoints.hpp"
+
+#include "api/api_error.hpp"
+#include "api/cost_model.hpp"
+#include "api/job_admission.hpp"
+#include "api/job_endpoints.hpp"
+#include "api/job_json.hpp"
+#include "spec/sweep.hpp"
+#include "store/unix_time.hpp"
+#include "wire/sweep_table.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <limits>
+
+namespace ghostflow::server {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr long long default_page = 50, max_page = 1000;
+
+ApiResponse unknown_sweep(long long id) {
+  return api_error(404, "unknown_sweep",
+                   "there is no sweep " + std::to_string(id) + " (GET /v1/sweeps lists them)");
+}
+
+// In the order expand_sweep varies them (the keys of the "sweep" object, first slowest).
+json axes_of(const json& sweep) {
+  json axes = json::array();
+  for (const auto& [path, values] : sweep.items()) axes.push_back({{"path", path}, {"values", values}});
+  return axes;
+}
+
+json settings_json(const spec::SweepChild& c) {
+  json s = json::object();
+  for (const auto& [path, value] : c.settings) s[path] = value;
+  return s;
+}
+
+json summary_json(const SweepRecord& sweep, const std::vector<JobRecord>& jobs) {
+  json counts = {{"queued", 0}, {"running", 0}, {"succeeded", 0}, {"failed", 0}, {"cancelled", 0}};
+  std::size_t finished = 0, queued = 0;
+  for (const auto& j : jobs) {
+    counts[to_string(j.status)] = counts[to_string(j.status)].get<long long>() + 1;
+    finished += is_finished(j.status);
+    queued += j.status == JobStatus::queued;
+  }
+  const char* status = finished == jobs.size() ? "finished" : queued == jobs.size() ? "queued" : "running";
+  return {{"id", std::to_string(sweep.id)},
+          {"name", sweep.name},
+          {"created_at", iso8601(sweep.created_at)},
+          {"axes", json::parse(sweep.axes)},
+          {"jobs_total", jobs.size()},
+          {"counts", counts},
+          {"status", status}};
+}
+
+json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRecord>& jobs) {
+  std::vector<wire::SweepChildOutcome> children;
+  const double now = unix_now();
+  for (const auto& j : jobs) {
+    wire::SweepChildOutcome c{std::to_string(j.id), to_string(j.status),
+                              j.sweep_settings ? json::parse(*j.sweep_settings) : json::object(), nullptr, {}};
+    if (j.started_at) c.wall_s = j.finished_at.value_or(now) - *j.started_at;
+    if (is_finished(j.status))
+      if (const auto r = ctx.store.result(j.id); r && !r->empty()) c.result = json::parse(*r, nullptr, false);
+    children.push_back(std::move(c));
+  }
+  return wire::sweep_table_json(std::to_string(sweep.id), sweep.name, json::parse(sweep.axes), children);
+}
+
+}  // namespace
+
+ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> query_priority, bool dry_run) {
+  body.erase("priority");  // each child takes the body's priority itself (expand_sweep copies it)
+  json original = body;
+  std::vector<spec::SweepChild> children;
+  try {
+    children = spec::expand_sweep(body);
+  } catch (const spec::SpecException& e) {
+    return spec_error_response(e);
+  }
+  // The priority travels into every child from the body; the query wins, as for a single job.
+  struct Admitted {
+    AdmittedJob job;
+    json settings;
+  };
+  std::vector<Admitted> admitted;
+  for (auto& c : children) {
+    const json settings = settings_json(c);
+    auto a = admit_job_value(c.job, query_priority, ctx.limits, ctx.threads_per_job,
+                             "with " + settings.dump() + ": ");
+    if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
+    admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings});
+  }
+  const json axes = axes_of(original.at("sweep"));
+  const std::string name = original.value("name", std::string("sweep"));
+
+  if (dry_run) {
+    json out = json::array();
+    double total = 0;
+    for (const auto& a : admitted) {
+      const CostEstimate e = estimate_cost(a.job.scene, ctx.cost);
+      total += e.run_time_s;
+      out.push_back({{"settings", a.settings}, {"spec", a.job.normalised}, {"estimate", to_json(e)}});
+    }
+    return json_response(200, {{"dry_run", true},
+                               {"axes", axes},
+                               {"children", out},
+                               {"estimate", {{"wall_s", total}, {"children", admitted.size()}}}});
+  }
+
+  const long long queued = ctx.store.count(JobStatus::queued);
+  if (queued + (long long)admitted.size() > ctx.limits.max_queue) {
+    auto r = api_error(503, "queue_full",
+                       "the sweep's " + std::to_string(admitted.size()) + " jobs would exceed this server's queue limit (" +
+                           std::to_string(queued) + " queued, --max-queue " + std::to_string(ctx.limits.max_queue) +
+                           "); retry later or submit a smaller sweep");
+    r.headers.emplace_back("Retry-After", "30");
+    return r;
+  }
+  std::vector<NewChild> rows;
+  for (const auto& a : admitted)
+    rows.push_back({{a.job.scene.name, a.job.priority, a.job.spec.dump(), a.job.normalised.dump()}, a.settings.dump()});
+  // Committed before the 201: the sweep and every child, or (on failure) none of them.
+  const SubmittedSweep s = ctx.store.submit_sweep({name, original.dump(), axes.dump()}, rows);
+  ctx.pool.notify();
+  spdlog::info("sweep.submitted id={} name={} children={}", s.id, name, s.job_ids.size());
+  json ids = json::array();
+  for (const long long id : s.job_ids) ids.push_back(std::to_string(id));
+  auto r = json_response(201, {{"sweep_id", std::to_string(s.id)}, {"jobs", ids}, {"status", "queued"}});
+  r.headers.emplace_back("Location", "/v1/sweeps/" + std::to_string(s.id));
+  return r;
+}
+
+ApiResponse list_sweeps(ApiContext& ctx, const ApiCall& call) {
+  const auto limit = integer_param(call.target, "limit", 1, max_page);
+  if (const auto* refusal = std::get_if<ApiResponse>(&limit)) return *refusal;
+  const auto offset = integer_param(call.target, "offset", 0, std::numeric_limits<long long>::max());
+  if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
+  const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
+  const auto page = ctx.store.list_sweeps(lim, off);
+  json sweeps = json::array();
+  for (const auto& s : page.sweeps) sweeps.push_back(summary_json(s, ctx.store.sweep_jobs(s.id)));
+  return json_response(200, {{"sweeps", sweeps}, {"total", page.total}, {"limit", lim}, {"offset", off}});
+}
+
+ApiResponse get_sweep(ApiContext& ctx, const ApiCall& call) {
+  const auto sweep = ctx.store.find_sweep(call.id);
+  if (!sweep) return unknown_sweep(call.id);
+  const auto jobs = ctx.store.sweep_jobs(call.id);
+  json body = summary_json(*sweep, jobs);
+  json children = json::array();
+  const double now = unix_now();
+  for (const auto& j : jobs) children.push_back(job_json(j, now));
+  body["jobs"] = children;
+  return json_response(200, body);
+}
+
+ApiResponse sweep_table(ApiContext& ctx, const ApiCall& call) {
+  const auto sweep = ctx.store.find_sweep(call.id);
+  if (!sweep) return unknown_sweep(call.id);
+  return json_response(200, table_of(ctx, *sweep, ctx.store.sweep_jobs(call.id)));
+}
+
+ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call) {
+  const auto sweep = ctx.store.find_sweep(call.id);
+  if (!sweep) return unknown_sweep(call.id);
+  long long cancelled = 0, requested = 0;
+  for (const auto& j : ctx.store.sweep_jobs(call.id)) {
+    if (is_finished(j.status)) continue;
+    switch (cancel_unfinished_job(ctx, j)) {
+      case CancelOutcome::cancelled: ++cancelled; break;
+      case CancelOutcome::requested: ++requested; break;
+      case CancelOutcome::already_finished: break;
+    }
+  }
+  spdlog::info("sweep.cancel id={} cancelled={} cancel_requested={}", call.id, cancelled, requested);
+  return json_response(200, {{"id", std::to_string(call.id)}, {"cancelled", cancelled}, {"cancel_requested", requested}});
+}
+
+std::optional<json> finished_sweep_table(ApiContext& ctx, long long sweep_id) {
+  const auto sweep = ctx.store.find_sweep(sweep_id);
+  if (!sweep) return std::nullopt;
+  const auto jobs = ctx.store.sweep_jobs(sweep_id);
+  for (const auto& j : jobs)
+    if (!is_finished(j.status)) return std::nullopt;
+  return table_of(ctx, *sweep, jobs);
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,171 @@
+#include "paper_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+namespace ghostflow::validation {
+
+namespace {
+
+using json = nlohmann::json;
+
+std::string num(double v, int digits = 4) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string signed_percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.2g %%", 100 * v);
+  return buf;
+}
+
+const json* find(const std::map<std::string, json>& results, const std::string& stem) {
+  const auto it = results.find(stem);
+  return it == results.end() ? nullptr : &it->second;
+}
+
+double wall(const json& r) { return r.value("/accuracy/wall_s"_json_pointer, -1.0); }
+
+// A series column at time t, interpolated; nothing outside the samples.
+std::optional<double> at(const json& r, const std::string& column, double t) {
+  if (!r.contains("series") || !r["series"].contains(column)) return std::nullopt;
+  const auto& ts = r["series"]["t"];
+  const auto& vs = r["series"][column];
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double a = ts[i], b = ts[i + 1];
+    if (t < a - 1e-9 || t > b + 1e-9) continue;
+    const double w = b > a ? std::clamp((t - a) / (b - a), 0.0, 1.0) : 0.0;
+    return vs[i].get<double>() + w * (vs[i + 1].get<double>() - vs[i].get<double>());
+  }
+  return std::nullopt;
+}
+
+std::optional<double> final_value(const json& r, const std::string& key) {
+  if (r.contains("final") && r["final"].contains(key)) return r["final"][key].get<double>();
+  return std::nullopt;
+}
+
+void paper_comparisons(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  for (const auto& [stem, r] : results) {
+    if (!r.contains("accuracy") || !r["accuracy"].contains("comparisons")) continue;
+    for (const auto& c : r["accuracy"]["comparisons"]) {
+      if (c["reference"] != "paper" || !c.contains("ours") || !c.contains("value")) continue;
+      const double ours = c["ours"], value = c["value"];
+      RecordRow row{c["source"], c["quantity"], num(value), num(ours), "", wall(r), stem};
+      if (c["quantity"] == "linear_theory_error") {
+        row.paper = num(100 * value, 2) + " %";
+        row.ours = num(100 * ours, 2) + " %";
+        row.difference = "";  // two errors side by side: their difference is not an error
+      } else {
+        row.difference = c.contains("rel_error") ? signed_percent((ours - value) / std::abs(value))
+                                                 : (ours - value >= 0 ? "+" : "") + num(ours - value, 2);
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+}
+
+// Table I: epsilon = (D^8a - D^4a) / D^4a at G = 0.2.
+void table_i(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  const json *box4 = find(results, "table1_box4_G0.2"), *box8 = find(results, "table1_box8_G0.2");
+  if (!box4 || !box8) return;
+  const double paper[] = {0.92, 1.05, 1.04, 0.99, 0.79};
+  for (int i = 0; i < 5; ++i) {
+    const double t = 0.25 * (i + 1);
+    const auto d4 = at(*box4, "taylor_D", t), d8 = at(*box8, "taylor_D", t);
+    if (!d4 || !d8) continue;
+    const double eps = 100 * (*d8 - *d4) / *d4;
+    rows.push_back({"Table I, gd*t " + num(t), "epsilon (%)", num(paper[i], 3), num(eps, 3),
+                    (eps - paper[i] >= 0 ? "+" : "") + num(eps - paper[i], 2) + " pp", wall(*box4) + wall(*box8),
+                    "table1_box4_G0.2 + table1_box8_G0.2"});
+  }
+}
+
+// Fig 3: halving dt on 64^3 changes D(0.292) by 0.56 % in the paper.
+void fig3_time_step(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  const json *a = find(results, "fig3_es_sphere_64_dt0.001"), *b = find(results, "fig3_es_sphere_64_dt0.0005");
+  if (!a || !b) return;
+  const auto da = final_value(*a, "taylor_D"), db = final_value(*b, "taylor_D");
+  if (!da || !db) return;
+  const double diff = std::abs(*da - *db) / *db;
+  rows.push_back({"Fig 3, dt 0.001 vs 0.0005 on 64^3", "|dD|/D at 0.292", "0.56 %", num(100 * diff, 2) + " %", "",
+                  wall(*a) + wall(*b), "fig3_es_sphere_64_dt0.001 + _dt0.0005"});
+}
+
+// Fig 9: the paper's discoid became unstable before gd*t = 5, with the area up 5.25 %.
+void fig9_discoid(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  const json* r = find(results, "fig9_biconcave_G0.583");
+  if (!r) return;
+  std::string ours = (*r)["status"].get<std::string>();
+  if (r->contains("error")) ours += " (" + (*r)["error"].value("code", std::string()) + " at gd*t " +
+                                    num((*r)["error"].value("t", -1.0), 3) + ")";
+  double area_max = 0;
+  if (r->contains("series") && (*r)["series"].contains("area_ratio"))
+    for (const auto& v : (*r)["series"]["area_ratio"]) area_max = std::max(area_max, v.get<double>() - 1);
+  rows.push_back({"Fig 9, biconcave G 0.583", "outcome by gd*t 5", "unstable (no bending)", ours, "", wall(*r),
+                  "fig9_biconcave_G0.583"});
+  rows.push_back({"Fig 9, biconcave G 0.583", "area_change, largest", "0.0525", num(area_max, 3),
+                  signed_percent((area_max - 0.0525) / 0.0525), wall(*r), "fig9_biconcave_G0.583"});
+}
+
+// A trend the paper states in words: `quantity` over the jobs in order should move one way.
+void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& results, const std::string& entry,
+           const std::string& quantity, const std::vector<std::string>& stems, bool increasing,
+           const std::string& paper_says) {
+  std::vector<double> v;
+  double w = 0;
+  for (const auto& s : stems) {
+    const json* r = find(results, s);
+    if (!r) return;
+    const auto q = final_value(*r, quantity);
+    if (!q) return;
+    v.push_back(*q);
+    w += wall(*r);
+  }
+  bool monotone = true;
+  for (std::size_t i = 1; i < v.size(); ++i) monotone = monotone && (increasing ? v[i] > v[i - 1] : v[i] < v[i - 1]);
+  std::string list;
+  for (std::size_t i = 0; i < v.size(); ++i) list += (i ? ", " : "") + num(v[i], 3);
+  rows.push_back({entry, quantity, paper_says,
+                  std::string(monotone ? (increasing ? "increases" : "decreases") : "not monotone") + ": " + list, "",
+                  w, stems.front() + " ..."});
+}
+
+}  // namespace
+
+std::vector<RecordRow> record_rows(const std::map<std::string, json>& results) {
+  std::vector<RecordRow> rows;
+  paper_comparisons(rows, results);
+  table_i(rows, results);
+  fig3_time_step(rows, results);
+  trend(rows, results, "Table II, beta 10 sphere, G 0.01 ... 0.5", "area_change",
+        {"fig4_es_sphere_G0.01", "fig4_es_sphere_G0.05", "fig4_es_sphere_G0.1", "fig4_es_sphere_G0.2",
+         "fig4_es_sphere_G0.5"},
+        true, "increases with G");
+  const std::vector<std::string> betas = {"fig7_oblate_es_beta10_64", "fig7_oblate_es_beta20_64",
+                                          "fig7_oblate_es_beta40_64", "fig7_oblate_es_beta60_64",
+                                          "fig7_oblate_es_beta80_64", "fig7_oblate_es_beta100_64"};
+  trend(rows, results, "Fig 7a, oblate ghost, beta 10 ... 100, 64^3", "taylor_D", betas, false,
+        "decreases monotonically");
+  trend(rows, results, "Table III, beta 10 ... 100, 64^3", "area_change", betas, false, "decreases monotonically");
+  trend(rows, results, "Table V, beta 10 ... 100, 64^3", "tank_treading_period", betas, false, "decreases");
+  fig9_discoid(rows, results);
+  return rows;
+}
+
+std::string record_markdown(const std::vector<RecordRow>& rows) {
+  std::ostringstream md;
+  md << "| Entry | Quantity | Paper | Ours | Difference | Our wall time |\n";
+  md << "|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    md << "| " << r.entry << " | " << r.quantity << " | " << r.paper << " | " << r.ours << " | " << r.difference
+       << " | " << (r.wall_s >= 0 ? num(r.wall_s, 3) + " s" : "") << " |\n";
+  return md.str();
+}
+
+}  // namespace ghostflow::validation
