@@ -28,6 +28,13 @@ ApiError::Detail detail_of(const json& e) {
   return {string_member(e, "code"), string_member(e, "message"), string_member(e, "path")};
 }
 
+// An id is one path segment whatever characters it holds.
+std::string segment(const std::string& id) { return boost::urls::encode(id, boost::urls::unreserved_chars); }
+
+std::vector<std::pair<std::string, std::string>> page_of(const ListQuery& q) {
+  return {{"limit", std::to_string(q.limit)}, {"offset", std::to_string(q.offset)}};
+}
+
 }  // namespace
 
 ApiError::ApiError(int s, std::vector<Detail> d)
@@ -70,8 +77,11 @@ json ApiClient::call_json(Method m, const std::string& target, const std::string
 }
 
 std::string ApiClient::job_path(const std::string& id, const std::string& tail) const {
-  // An id is one path segment whatever characters it holds.
-  return "/v1/jobs/" + boost::urls::encode(id, boost::urls::unreserved_chars) + tail;
+  return "/v1/jobs/" + segment(id) + tail;
+}
+
+std::string ApiClient::sweep_path(const std::string& id, const std::string& tail) const {
+  return "/v1/sweeps/" + segment(id) + tail;
 }
 
 json ApiClient::submit(const std::string& job_text, bool dry_run, std::optional<int> priority) const {
@@ -84,8 +94,7 @@ json ApiClient::submit(const std::string& job_text, bool dry_run, std::optional<
 json ApiClient::list(const ListQuery& q) const {
   std::vector<std::pair<std::string, std::string>> query;
   if (q.status) query.emplace_back("status", *q.status);
-  query.emplace_back("limit", std::to_string(q.limit));
-  query.emplace_back("offset", std::to_string(q.offset));
+  for (auto& p : page_of(q)) query.push_back(std::move(p));
   return call_json(Method::get, server().target("/v1/jobs", query));
 }
 
@@ -100,6 +109,18 @@ json ApiClient::result(const std::string& id) const {
 }
 
 json ApiClient::health() const { return call_json(Method::get, server().target("/v1/health")); }
+
+json ApiClient::sweeps(const ListQuery& q) const { return call_json(Method::get, server().target("/v1/sweeps", page_of(q))); }
+
+json ApiClient::sweep(const std::string& id) const { return call_json(Method::get, server().target(sweep_path(id))); }
+
+json ApiClient::sweep_table(const std::string& id) const {
+  return call_json(Method::get, server().target(sweep_path(id, "/table")));
+}
+
+json ApiClient::cancel_sweep(const std::string& id) const {
+  return call_json(Method::post, server().target(sweep_path(id, "/cancel")));
+}
 
 Download ApiClient::fetch(const std::string& id, const std::string& what, const std::string& format,
                           const std::vector<std::string>& fields) const {

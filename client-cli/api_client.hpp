@@ -12,7 +12,7 @@
 
 namespace ghostflow::cli {
 
-// The daemon answered, and said no: 400 malformed JSON, 422 invalid spec, 404 unknown job,
+// The daemon answered, and said no: 400 malformed JSON, 422 invalid spec, 404 unknown job or sweep,
 // 409 wrong state, 413 too large (or 5xx: it broke).
 struct ApiError : std::runtime_error {
   struct Detail {
@@ -41,13 +41,21 @@ class ApiClient {
  public:
   explicit ApiClient(HttpClient http) : http_(std::move(http)) {}
 
-  // {"id": ...}, or the dry-run answer (normalised spec and estimates).
+  // {"id": ...}; for a job with "sweep", {"sweep_id": ..., "jobs": [ids]}; or the dry-run answer
+  // (normalised spec and estimates; of a sweep: its axes, children and total estimate).
   nlohmann::json submit(const std::string& job_text, bool dry_run, std::optional<int> priority = {}) const;
   nlohmann::json list(const ListQuery& q) const;                           // {"jobs": [...], "total": n}
   nlohmann::json job(const std::string& id) const;                         // status and progress
   nlohmann::json cancel(const std::string& id) const;
   nlohmann::json result(const std::string& id) const;
   nlohmann::json health() const;
+
+  // Sweeps: families of jobs from one submission. `q.status` is not sent (sweeps have no such
+  // filter); limit and offset page as for jobs.
+  nlohmann::json sweeps(const ListQuery& q) const;                     // {"sweeps": [...], "total": n}
+  nlohmann::json sweep(const std::string& id) const;                   // summary, counts, "jobs"
+  nlohmann::json sweep_table(const std::string& id) const;             // per child values and errors
+  nlohmann::json cancel_sweep(const std::string& id) const;            // {"cancelled": n, "cancel_requested": m}
   // series, histograms or profiles, as JSON or CSV; `fields` selects series columns (empty: all).
   Download fetch(const std::string& id, const std::string& what, const std::string& format,
                  const std::vector<std::string>& fields = {}) const;
@@ -58,6 +66,7 @@ class ApiClient {
   HttpResponse call(Method m, const std::string& target, const std::string& body = {}) const;
   nlohmann::json call_json(Method m, const std::string& target, const std::string& body = {}) const;
   std::string job_path(const std::string& id, const std::string& tail = "") const;
+  std::string sweep_path(const std::string& id, const std::string& tail = "") const;
 
   HttpClient http_;
 };

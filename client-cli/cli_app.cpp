@@ -21,6 +21,15 @@ void add_id(CLI::App* sub, std::string& id, bool required = true) {
   if (required) opt->required();
 }
 
+void add_sweep_id(CLI::App* sub, std::string& id) {
+  sub->add_option("id", id, "sweep id (the first line submit prints for a sweep; see `ghostflow sweeps`)")->required();
+}
+
+void add_page_options(CLI::App* sub, ListQuery& q, const char* what) {
+  sub->add_option("-n,--limit", q.limit, std::string("at most this many ") + what)->check(CLI::Range(1, 1000))->capture_default_str();
+  sub->add_option("--offset", q.offset, "skip this many of the newest")->check(CLI::NonNegativeNumber);
+}
+
 void define(CLI::App& app, CliOptions& o) {
   app.require_subcommand(1);
   app.fallthrough();  // --server and --timeout may follow the subcommand too
@@ -34,12 +43,16 @@ void define(CLI::App& app, CliOptions& o) {
                          "  ghostflow submit schema/examples/quick.json --wait\n"
                          "  ghostflow list --status running\n"
                          "  ghostflow fetch ID --what series --format csv -o series.csv\n"
-                         "  ghostflow plot ID -o quick.svg\n\n") +
+                         "  ghostflow plot ID -o quick.svg\n"
+                         "  ghostflow submit refine.json --wait     # a job with \"sweep\": {\"domain.grid\": [32, 64, 128]}\n"
+                         "  ghostflow sweep SWEEP_ID\n"
+                         "  ghostflow report SWEEP_ID --tolerance 0.01 -o errors.svg\n\n") +
              exit_code::help_text);
 
-  auto* submit = app.add_subcommand("submit", "Submit a job (JSON file, or - for stdin); prints its id");
+  auto* submit = app.add_subcommand("submit", "Submit a job (JSON file, or - for stdin); prints its id (a sweep's, then its jobs')");
   submit->add_option("job", o.job_file, "job spec, see schema/job.schema.json and schema/examples")->required();
-  submit->add_flag("-w,--wait", o.submit_wait, "then follow it as `wait` does");
+  submit->add_flag("-w,--wait", o.submit_wait,
+                   "then follow it as `wait` does; a sweep: follow every child, exit 0 only if all succeeded");
   submit->add_flag("--dry-run", o.dry_run, "validate only: print the normalised spec and the estimates");
   submit->add_option("--priority", o.priority, "higher runs sooner; -1000 to 1000, default 0")->check(CLI::Range(-1000, 1000));
   add_wait_options(submit, o.wait);
@@ -47,8 +60,7 @@ void define(CLI::App& app, CliOptions& o) {
   auto* list = app.add_subcommand("list", "List jobs, newest first");
   list->add_option("--status", o.list.status, "only jobs in this state")
       ->check(CLI::IsMember({"queued", "running", "succeeded", "failed", "cancelled"}));
-  list->add_option("-n,--limit", o.list.limit, "at most this many jobs")->check(CLI::Range(1, 1000))->capture_default_str();
-  list->add_option("--offset", o.list.offset, "skip this many of the newest")->check(CLI::NonNegativeNumber);
+  add_page_options(list, o.list, "jobs");
   list->add_flag("--json", o.as_json, "print the daemon's JSON instead of a table");
 
   auto* status = app.add_subcommand("status", "Show a job's state and progress");
@@ -85,6 +97,30 @@ void define(CLI::App& app, CliOptions& o) {
   plot->add_option("-o,--output", o.output, "SVG file to write")->required();
   plot->callback([&o] {
     if (o.id.empty() == o.input.empty()) throw CLI::ValidationError("id", "give a job id or --input FILE (one of them)");
+  });
+
+  auto* sweeps = app.add_subcommand("sweeps", "List sweeps (jobs submitted with \"sweep\"), newest first");
+  add_page_options(sweeps, o.list, "sweeps");
+  sweeps->add_flag("--json", o.as_json, "print the daemon's JSON instead of a table");
+
+  auto* sweep = app.add_subcommand("sweep", "Show a sweep's jobs: settings, status, progress or wall time");
+  add_sweep_id(sweep, o.id);
+  sweep->add_flag("--json", o.as_json, "print the daemon's JSON");
+  sweep->add_flag("--cancel", o.cancel_sweep, "cancel every child still queued or running; prints how many");
+
+  auto* report = app.add_subcommand("report", "Compare a sweep's jobs: a quantity, its error, the cheapest run within a tolerance");
+  add_sweep_id(report, o.id);
+  report->add_option("--quantity", o.report.quantity,
+                     "the final value to compare, one the sweep reports: taylor_D, inclination_deg, area_change, ...")
+      ->capture_default_str();
+  report->add_option("--tolerance", o.report.tolerance, "relative error a run must meet to count (0.01 = 1 %)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  report->add_option("-o,--output", o.output, "also draw the error against wall time (log-log) to this SVG file");
+  report->add_flag("--json", o.as_json, "print the daemon's table JSON instead");
+  report->add_flag("--markdown", o.markdown, "print the table as GitHub Markdown");
+  report->callback([&o] {
+    if (o.as_json && o.markdown) throw CLI::ValidationError("--markdown", "give --json or --markdown, not both");
   });
 }
 

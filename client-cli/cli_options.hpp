@@ -2,6 +2,7 @@
 // Everything the command line can say, as plain data: filled by cli_app.cpp, read by the commands.
 #include "api_client.hpp"
 #include "server_url.hpp"
+#include "sweep_table_view.hpp"
 
 #include <optional>
 #include <string>
@@ -20,19 +21,22 @@ struct CliOptions {
   std::string server = default_server_url;  // --server, else GHOSTFLOW_URL (CLI11 reads it)
   double timeout_s = 30;               // per HTTP exchange stage
 
-  std::string id;                      // status, wait, fetch, cancel, plot
+  std::string id;                      // status, wait, fetch, cancel, plot; sweep, report: a sweep id
   std::string job_file;                // submit: a path, or "-" for stdin
   bool submit_wait = false;
   bool dry_run = false;
   std::optional<int> priority;         // submit: higher runs sooner (the daemon's default: 0)
   WaitOptions wait;
-  ListQuery list;
-  bool as_json = false;                // list, status: print the daemon's JSON as is
+  ListQuery list;                      // list, sweeps (the latter without status)
+  bool as_json = false;                // list, status, sweeps, sweep, report: the daemon's JSON as is
   std::string what = "result";         // fetch: result | series | histograms | profiles
   std::string format = "json";         // fetch: json | csv
   std::vector<std::string> fields;     // fetch series: columns to keep
-  std::string output;                  // fetch, plot: file to write; "" is stdout (fetch)
+  std::string output;                  // fetch, plot, report: file to write; "" is stdout (fetch)
   std::string input;                   // plot: a local result JSON instead of a job id
+  bool cancel_sweep = false;           // sweep --cancel
+  ReportOptions report;                // report: --quantity, --tolerance
+  bool markdown = false;               // report: a GitHub Markdown table
 };
 
 }  // namespace ghostflow::cli

@@ -22,9 +22,15 @@ int cmd_wait(const ApiClient& api, const CliOptions& o);
 int cmd_fetch(const ApiClient& api, const CliOptions& o);
 int cmd_cancel(const ApiClient& api, const CliOptions& o);
 int cmd_plot(const ApiClient& api, const CliOptions& o);
+int cmd_sweeps(const ApiClient& api, const CliOptions& o);
+int cmd_sweep(const ApiClient& api, const CliOptions& o);
+int cmd_report(const ApiClient& api, const CliOptions& o);
 
 // Follows job `id` until it is final (or max_wait runs out), then prints its summary.
 int wait_for_job(const ApiClient& api, const std::string& id, const WaitOptions& w);
+// Follows every child of sweep `id` until none is queued or running, then prints the children;
+// exit 0 only if all of them succeeded.
+int wait_for_sweep(const ApiClient& api, const std::string& id, const WaitOptions& w);
 
 // Whole file, or stdin for "-".
 std::string read_input(const std::string& file);

@@ -10,4 +10,8 @@ namespace ghostflow::cli {
 // and how many more there are when the page does not hold them all.
 std::string jobs_table(const nlohmann::json& answer, int offset = 0);
 
+// A job's PROGRESS cell: "42.0 % ETA 12 s" while it runs, "100.0 %" once it succeeded, "-" when
+// nothing is known.
+std::string progress_cell(const nlohmann::json& job);
+
 }  // namespace ghostflow::cli

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   using Command = int (*)(const ApiClient&, const CliOptions&);
   static const std::map<std::string, Command> commands{
       {"submit", cmd_submit}, {"list", cmd_list},     {"status", cmd_status}, {"wait", cmd_wait},
-      {"fetch", cmd_fetch},   {"cancel", cmd_cancel}, {"plot", cmd_plot},
+      {"fetch", cmd_fetch},   {"cancel", cmd_cancel}, {"plot", cmd_plot},     {"sweeps", cmd_sweeps},
+      {"sweep", cmd_sweep},   {"report", cmd_report},
   };
   try {
     const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));

@@ -1,15 +1,17 @@
 #pragma once
 // Axis ranges and ticks a person would draw by hand: steps of 1, 2 or 5 times a power of ten,
-// the range widened to whole steps, labels with just enough decimals to tell ticks apart.
+// the range widened to whole steps, labels with just enough decimals to tell ticks apart; or, for
+// data spanning orders of magnitude (errors, costs), a logarithmic axis from decade to decade.
 #include <string>
 #include <vector>
 
 namespace ghostflow::cli {
 
 struct Axis {
-  double lo = 0, hi = 1, step = 0.2;
-  std::vector<double> ticks;  // lo, lo + step, ..., hi
+  double lo = 0, hi = 1, step = 0.2;  // a log axis: decades between ticks (1 when 1-2-5)
+  std::vector<double> ticks;  // lo, lo + step, ..., hi (a log axis: lo, 2 lo, 5 lo, ... or decades)
   int decimals = 1;
+  bool log = false;
   std::string label(double v) const;  // a tick's text
 };
 
@@ -17,10 +19,22 @@ struct Axis {
 // non-finite ends) gets a small one around the value so that a flat curve still shows.
 Axis nice_axis(double lo, double hi, int target_ticks = 6);
 
+// A logarithmic axis covering [lo, hi]. Up to two decades wide, it ends on and ticks at 1, 2 and
+// 5 times powers of ten; wider, it runs from decade to decade with a tick at each (every few when
+// there are many). Both ends must be positive and finite; otherwise the axis is 1 to 10, so that
+// a plot with nothing to show still draws.
+Axis log_axis(double lo, double hi);
+
 // Linear map from data to drawing coordinates (the y map runs downwards in SVG).
 struct Scale {
   double d0, d1, r0, r1;
   double operator()(double v) const { return r0 + (v - d0) * (r1 - r0) / (d1 - d0); }
+};
+
+// The same in log10 of the data, for a log axis: equal ratios take equal distances.
+struct LogScale {
+  double d0, d1, r0, r1;
+  double operator()(double v) const;
 };
 
 }  // namespace ghostflow::cli

@@ -58,6 +58,10 @@ void SvgWriter::rect(double x, double y, double w, double h, const std::string& 
        << attrs << "/>\n";
 }
 
+void SvgWriter::circle(double cx, double cy, double r, const std::string& attrs) {
+  out_ << "<circle cx=\"" << px(cx) << "\" cy=\"" << px(cy) << "\" r=\"" << px(r) << '"' << attrs << "/>\n";
+}
+
 void SvgWriter::text(double x, double y, const std::string& content, const std::string& attrs) {
   out_ << "<text x=\"" << px(x) << "\" y=\"" << px(y) << '"' << attrs << '>' << xml_escape(content) << "</text>\n";
 }

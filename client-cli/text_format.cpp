@@ -42,4 +42,11 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+std::string format_seconds(double seconds) {
+  char buf[32];
+  if (std::isfinite(seconds) && std::abs(seconds) >= 1000) std::snprintf(buf, sizeof buf, "%.0f", seconds);
+  else std::snprintf(buf, sizeof buf, "%.3g", seconds);
+  return buf;
+}
+
 }  // namespace ghostflow::cli

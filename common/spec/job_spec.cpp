@@ -27,6 +27,9 @@ const FieldDoc domain = declare(field("/domain", F::object, "the periodic box an
 const FieldDoc numerics = declare(field("/numerics", F::object, "discretisation choices"));
 const FieldDoc time = declare(field("/time", F::object, "time step and duration, in units of 1/gamma_dot").mandatory());
 const FieldDoc outputs = declare(field("/outputs", F::object, "what to compute and keep; nothing else is computed"));
+// Read by expand_sweep (sweep.hpp), never by parse_job: one Scene is one job, so a job that still
+// carries "sweep" is refused here with this help as the reason.
+const FieldDoc sweep = declare(field("/sweep", F::object, "dotted paths to arrays of values, e.g. {\"domain.grid\": [32, 64]}: the daemon runs one child job per combination; not for `ghostflowd run`"));
 
 const FieldDoc shape = declare(field("/capsule/shape", F::object, "undeformed shape").mandatory());
 const FieldDoc shape_type = declare(field("/capsule/shape/type", F::string, "sphere, oblate spheroid or Evans-Fung biconcave discoid")

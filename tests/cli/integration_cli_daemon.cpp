@@ -151,3 +151,36 @@ TEST_CASE("without a daemon the client names the URL and suggests ghostflowd ser
   CHECK_THAT(r.err, Catch::Contains("cannot reach the daemon at " + url));
   CHECK_THAT(r.err, Catch::Contains("ghostflowd serve"));
 }
+
+TEST_CASE("a refinement sweep is submitted, followed and reported as a table and an error plot",
+          "[cli][integration]") {
+  Daemon daemon;
+  const std::string sweep_job = GHOSTFLOW_SOURCE_DIR "/schema/examples/sweep_grid_refinement.json";
+  const CliRun submit = daemon.cli({"submit", sweep_job, "--wait", "--poll", "0.1", "-q"}, 120s);
+  show(submit);
+  REQUIRE(submit.exit_code == 0);
+  const std::string sweep_id = trim(submit.out.substr(0, submit.out.find('\n')));
+  CHECK_THAT(submit.out, Catch::Contains("3 succeeded"));
+
+  const CliRun md = daemon.cli({"report", sweep_id, "--markdown", "--tolerance", "0.5"});
+  show(md);
+  REQUIRE(md.exit_code == 0);
+  CHECK_THAT(md.out, Catch::Contains("| ID | domain.grid | STATUS |"));
+  CHECK_THAT(md.out, Catch::Contains("richardson"));
+  // A tolerance every run meets: the cheapest is the coarsest grid.
+  CHECK_THAT(md.out, Catch::Contains("cheapest run within 0.5: job"));
+  CHECK_THAT(md.out, Catch::Contains("(grid 16)"));
+
+  const auto svg_file = daemon.data_dir() / "errors.svg";
+  const CliRun plot = daemon.cli({"report", sweep_id, "-o", svg_file.string()});
+  show(plot);
+  REQUIRE(plot.exit_code == 0);
+  const std::string svg = read(svg_file);
+  std::size_t markers = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++markers;
+  CHECK(markers == 3);
+
+  const CliRun unknown = daemon.cli({"report", "999"});
+  CHECK(unknown.exit_code != 0);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown_sweep"));
+}

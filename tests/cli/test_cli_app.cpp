@@ -137,3 +137,60 @@ TEST_CASE("help exits 0 and names the exit statuses; no subcommand is a usage er
   CHECK(parse({"frobnicate"}).code == exit_code::usage);
   CHECK(parse({"--timeout", "-1", "list"}).code == exit_code::usage);
 }
+
+TEST_CASE("sweeps pages like list; sweep takes an id and --cancel", "[cli][args]") {
+  const auto s = parse({"sweeps", "-n", "5", "--offset", "10", "--json"});
+  REQUIRE(s.code == parsed_ok);
+  CHECK(s.options.command == "sweeps");
+  CHECK(s.options.list.limit == 5);
+  CHECK(s.options.list.offset == 10);
+  CHECK(s.options.as_json);
+  CHECK(parse({"sweeps", "-n", "0"}).code == exit_code::usage);
+  CHECK(parse({"sweeps", "--status", "running"}).code == exit_code::usage);  // sweeps have no status filter
+
+  const auto one = parse({"sweep", "3", "--cancel"});
+  REQUIRE(one.code == parsed_ok);
+  CHECK(one.options.command == "sweep");
+  CHECK(one.options.id == "3");
+  CHECK(one.options.cancel_sweep);
+  CHECK_FALSE(parse({"sweep", "3"}).options.cancel_sweep);
+  CHECK(parse({"sweep"}).code == exit_code::usage);
+}
+
+TEST_CASE("report needs a sweep id, a positive tolerance, and one output format", "[cli][args]") {
+  const auto d = parse({"report", "3"});
+  REQUIRE(d.code == parsed_ok);
+  CHECK(d.options.command == "report");
+  CHECK(d.options.id == "3");
+  CHECK(d.options.report.quantity == "taylor_D");
+  CHECK(d.options.report.tolerance == 0.01);
+  CHECK(d.options.output == "");
+  CHECK_FALSE(d.options.markdown);
+
+  const auto r = parse({"report", "3", "--quantity", "area_change", "--tolerance", "0.002", "-o", "errors.svg", "--markdown"});
+  REQUIRE(r.code == parsed_ok);
+  CHECK(r.options.report.quantity == "area_change");
+  CHECK(r.options.report.tolerance == 0.002);
+  CHECK(r.options.output == "errors.svg");
+  CHECK(r.options.markdown);
+
+  const auto no_id = parse({"report"});
+  CHECK(no_id.code == exit_code::usage);
+  CHECK_THAT(no_id.err, Catch::Contains("id"));
+  CHECK(parse({"report", "3", "--tolerance", "0"}).code == exit_code::usage);
+  CHECK(parse({"report", "3", "--tolerance", "-0.01"}).code == exit_code::usage);
+  CHECK(parse({"report", "3", "--tolerance", "tight"}).code == exit_code::usage);
+  CHECK(parse({"report", "3", "--json", "--markdown"}).code == exit_code::usage);
+  CHECK(parse({"report", "3", "--json", "-o", "e.svg"}).code == parsed_ok);
+}
+
+TEST_CASE("help lists the sweep commands and shows a report example", "[cli][args]") {
+  const auto h = parse({"--help"});
+  CHECK_THAT(h.out, Catch::Contains("sweeps"));
+  CHECK_THAT(h.out, Catch::Contains("report"));
+  CHECK_THAT(h.out, Catch::Contains("ghostflow report SWEEP_ID --tolerance 0.01 -o errors.svg"));
+  const auto r = parse({"report", "--help"});
+  CHECK(r.code == exit_code::ok);
+  CHECK_THAT(r.out, Catch::Contains("--tolerance"));
+  CHECK_THAT(r.out, Catch::Contains("--markdown"));
+}

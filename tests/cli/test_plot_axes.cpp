@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using ghostflow::cli::nice_axis;
@@ -54,4 +55,57 @@ TEST_CASE("a scale maps data to drawing coordinates, upside down for y", "[cli][
   CHECK(y(0) == 300);
   CHECK(y(1) == 100);
   CHECK(y(0.5) == 200);
+}
+
+TEST_CASE("a short log axis ends and ticks on 1-2-5 values, a long one on decades", "[cli][plot]") {
+  using ghostflow::cli::log_axis;
+  const auto short_axis = log_axis(2.5, 30);  // within 2 .. 50, not stretched to 1 .. 100
+  CHECK(short_axis.log);
+  CHECK(short_axis.lo == Approx(2));
+  CHECK(short_axis.hi == Approx(50));
+  REQUIRE(short_axis.ticks.size() == 5);
+  const double expected[] = {2, 5, 10, 20, 50};
+  for (std::size_t i = 0; i < 5; ++i) CHECK(short_axis.ticks[i] == Approx(expected[i]));
+  CHECK(short_axis.label(0.02) == "0.02");
+  CHECK(short_axis.label(1e-5) == "1e-05");
+
+  // Exact 1-2-5 values stay themselves despite log10's rounding.
+  const auto exact = log_axis(10, 100);
+  CHECK(exact.lo == Approx(10));
+  CHECK(exact.hi == Approx(100));
+  CHECK(exact.ticks.size() == 4);  // 10 20 50 100
+
+  const auto decades = log_axis(0.003, 0.2);  // 0.001 .. 1: three decades, powers of ten only
+  REQUIRE(decades.ticks.size() == 4);
+  CHECK(decades.ticks.front() == Approx(0.001));
+  CHECK(decades.ticks.back() == Approx(1));
+  CHECK(decades.lo == Approx(0.001));
+  CHECK(decades.hi == Approx(1));
+
+  const auto wide = log_axis(1e-9, 1e3);  // twelve decades: every other one
+  CHECK(wide.ticks.size() == 7);
+  CHECK(wide.hi >= 1e3);
+  CHECK(wide.lo <= 1e-9);
+
+  // One value gets a range around it, not an axis that starts or ends on it.
+  const auto single = log_axis(1000, 1000);
+  CHECK(single.lo < 1000);
+  CHECK(single.hi > 1000);
+  CHECK(std::find_if(single.ticks.begin(), single.ticks.end(), [](double t) { return std::abs(t - 1000) < 1e-6; }) !=
+        single.ticks.end());
+}
+
+TEST_CASE("a log axis of nothing positive falls back to 1 .. 10, and a log scale maps ratios", "[cli][plot]") {
+  using ghostflow::cli::log_axis;
+  using ghostflow::cli::LogScale;
+  for (const auto& [lo, hi] : {std::pair{0.0, 1.0}, std::pair{-1.0, 5.0}, std::pair{double(NAN), 2.0}}) {
+    const auto a = log_axis(lo, hi);
+    CHECK(a.lo == Approx(1));
+    CHECK(a.hi == Approx(10));
+  }
+  const LogScale s{0.001, 1, 300, 0};
+  CHECK(s(0.001) == Approx(300));
+  CHECK(s(1) == Approx(0));
+  CHECK(s(0.01) == Approx(200));  // one decade of three
+  CHECK(s(0.1) - s(0.01) == Approx(s(0.01) - s(0.001)));
 }

@@ -4,9 +4,11 @@
 // checks the same files against job.schema.json.)
 #include "schema_files.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/sweep.hpp"
 
 #include <catch2/catch.hpp>
 
+using ghostflow::spec::expand_sweep;
 using ghostflow::spec::parse_job;
 using ghostflow::spec::SpecException;
 using ghostflow::test::job_files;
@@ -20,7 +22,10 @@ TEST_CASE("every valid example job is accepted by the spec layer", "[schema]") {
     INFO(f.filename().string());
     std::string errors;
     try {
-      parse_job(load_json(f));
+      // A sweep is valid when each of its children is (expand_sweep parses every one).
+      const auto job = load_json(f);
+      if (job.contains("sweep")) CHECK(expand_sweep(job).size() > 1);
+      else parse_job(job);
     } catch (const SpecException& e) {
       errors = e.what();
     }

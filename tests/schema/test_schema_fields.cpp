@@ -141,6 +141,11 @@ TEST_CASE("job.schema.json refuses unknown keys in every object, as the spec lay
     if (f.type != FieldType::object) continue;
     INFO(f.path);
     const json node = node_at(f.path);
+    if (f.path == "/sweep") {
+      // Its keys are dotted paths into the job, not fields: the schema bounds their form instead.
+      CHECK(node.contains("propertyNames"));
+      continue;
+    }
     bool closed = node.contains("additionalProperties") && node["additionalProperties"] == false;
     if (!closed && node.contains("allOf")) {
       int branches = 0, closed_branches = 0;

@@ -1,6 +1,7 @@
 // The job-spec layer: examples parse, defaults fill in, physical units convert, and every bad spec
 // is refused with an error that names the JSON path of the offending value.
 #include "spec/job_spec.hpp"
+#include "spec/sweep.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -60,7 +61,10 @@ TEST_CASE("every example job in schema/examples parses", "[spec]") {
     const json job = json::parse(in);
     std::string what;
     try {
-      parse_job(job);
+      if (job.contains("sweep"))
+        ghostflow::spec::expand_sweep(job);  // a sweep parses when every child does
+      else
+        parse_job(job);
     } catch (const SpecException& e) {
       what = e.what();
     }
