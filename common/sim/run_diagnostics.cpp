@@ -35,8 +35,11 @@ RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneModel& membrane, c
   A0_ = membrane.reference_area();
 }
 
+// A tank-treading period needs a steady shape, so a job asking for one also follows the
+// inclination (one section per sample) to know whether the capsule tumbles.
 bool RunDiagnostics::wants_section() const {
-  return sc_.outputs.taylor || sc_.outputs.inclination || sc_.outputs.reference != Reference::none;
+  return sc_.outputs.taylor || sc_.outputs.inclination || sc_.outputs.reference != Reference::none ||
+         sc_.outputs.tank_treading;
 }
 
 std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x,
@@ -58,6 +61,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       if (o.inclination) s.values["inclination_deg"] = shape.inclination_deg;
       sample_times_.push_back(t);
       sample_D_.push_back(shape.taylor_D);
+      orientation_.add(t, shape.inclination_deg);
     }
     if (o.area) s.values["area_ratio"] = surface_area(x, tris) / A0_;
     if (o.volume) s.values["volume_ratio"] = enclosed_volume(x, tris) / V0_;
@@ -75,7 +79,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
     if (o.energy) s.values["energy"] = membrane_.energy(x);
     for (const auto& [k, v] : s.values)
       if (!std::isfinite(v)) return "non-finite " + k;
-    sink.on_sample(s);
+    if (!s.values.empty()) sink.on_sample(s);
   }
   if (histogram_steps_.count(step)) {
     element_areas(x, tris, areas_);

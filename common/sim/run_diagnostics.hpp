@@ -3,6 +3,7 @@
 // for the outputs it asked for: time-series samples, strain histograms, shear-plane profiles, VTK
 // snapshots, and the tank-treading period at the end.
 #include "membrane_model.hpp"
+#include "orientation_tracker.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
@@ -24,6 +25,8 @@ class RunDiagnostics {
   std::optional<TankTreading> tank_treading(const Positions& x_end, double dt) const;
   const std::vector<double>& sample_times() const { return sample_times_; }
   const std::vector<double>& sample_taylor() const { return sample_D_; }
+  // How the capsule moved (from the inclination at every sample), when sections were cut.
+  std::optional<MotionSummary> motion() const { return orientation_.summary(); }
 
  private:
   bool wants_section() const;
@@ -38,6 +41,7 @@ class RunDiagnostics {
   std::optional<Positions> x_tank_;
   std::vector<double> sample_times_, sample_D_;
   std::vector<double> areas_;
+  OrientationTracker orientation_;
 };
 
 }  // namespace ghostflow::sim

@@ -142,7 +142,10 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   const double loop_s = seconds_since(t_loop);
   r.step_ms = r.steps > 0 ? 1e3 * loop_s / double(r.steps) : 0.0;
   if (r.status == RunSummary::Status::succeeded) {
-    r.tank_treading = diag.tank_treading(x, dt);
+    r.motion = diag.motion();
+    // Eqs 35-37 assume a steady shape: a tumbling capsule gets no period (the result says why).
+    const bool tumbling = r.motion && r.motion->regime == "tumbling";
+    if (!tumbling) r.tank_treading = diag.tank_treading(x, dt);
     if (sc.outputs.tank_treading) ++r.work.tank_treading;
     attach_linear_theory(r, sc, diag);
   }

@@ -2,6 +2,7 @@
 // Runs one job: builds the scene (mesh, membrane, fluid, driver), steps it in time, sends the
 // diagnostics the job asked for to a ResultSink, and returns a summary.
 #include "mesh.hpp"
+#include "orientation_tracker.hpp"
 #include "paper_reference.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
@@ -50,7 +51,8 @@ struct RunSummary {
   std::string error_code;      // "numerical_instability", "cancelled", ...
   std::string error_message;
   std::optional<InstabilityReport> instability;
-  std::optional<TankTreading> tank_treading;
+  std::optional<TankTreading> tank_treading;  // only for a capsule that did not tumble
+  std::optional<MotionSummary> motion;         // whenever the run cut shear-plane sections
   std::optional<LinearTheoryReference> linear_theory;
   std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;

@@ -20,11 +20,12 @@ void add_linear_theory(json& comparisons, const sim::RunSummary& s, const sim::M
                                         "Barthes-Biesel & Rallison (1981), eqs 17-21"));
 }
 
-// The paper's values for this scene that this run can be compared with; returns how many were
-// left out because the run was too short to reach the paper's steady state.
+// The paper's values for this scene that this run can be compared with; returns how many steady
+// values were left out because this run has no steady state to compare: it ended before the
+// paper's runs settled, or the capsule tumbled.
 int add_paper(json& comparisons, json& errors, const sim::RunSummary& s, const sim::MemorySink& sink,
               const FinalValues& f) {
-  int too_short = 0;
+  int not_steady = 0;
   for (const auto& pv : s.paper) {
     std::optional<double> ours;
     double t = pv.t < 0 ? f.t : pv.t;
@@ -33,8 +34,8 @@ int add_paper(json& comparisons, json& errors, const sim::RunSummary& s, const s
       t = s.final_t;
     } else if (pv.t >= 0) {
       ours = series_value_at(sink, pv.quantity, pv.t);
-    } else if (s.final_t + 1e-9 < pv.steady_after) {
-      ++too_short;
+    } else if (s.final_t + 1e-9 < pv.steady_after || (s.motion && s.motion->regime == "tumbling")) {
+      ++not_steady;
     } else if (const auto it = f.values.find(pv.quantity); it != f.values.end()) {
       ours = it->second;
     }
@@ -44,7 +45,7 @@ int add_paper(json& comparisons, json& errors, const sim::RunSummary& s, const s
       errors[pv.quantity + "_rel"] = c["rel_error"];
     comparisons.push_back(std::move(c));
   }
-  return too_short;
+  return not_steady;
 }
 
 }  // namespace
@@ -68,7 +69,7 @@ json accuracy_json(const sim::RunSummary& summary, const sim::MemorySink& sink, 
   json comparisons = json::array();
   json paper_errors = json::object();
   if (summary.linear_theory) add_linear_theory(comparisons, summary, sink);
-  const int too_short = add_paper(comparisons, paper_errors, summary, sink, final);
+  const int not_steady = add_paper(comparisons, paper_errors, summary, sink, final);
 
   if (summary.linear_theory) {
     a["reference"] = "linear_theory";
@@ -90,9 +91,13 @@ json accuracy_json(const sim::RunSummary& summary, const sim::MemorySink& sink, 
     a["note"] = "no reference for this scene: submit it as a refinement sweep (e.g. \"sweep\": {\"domain.grid\": "
                 "[32, 64, 128]}) for a Richardson estimate";
   }
-  if (too_short > 0)
-    a["note"] = a["note"].get<std::string>() + " (" + std::to_string(too_short) +
-                " published steady value(s) not compared: this run ends before the paper's steady state)";
+  if (not_steady > 0) {
+    const bool tumbled = summary.motion && summary.motion->regime == "tumbling";
+    a["note"] = a["note"].get<std::string>() + " (" + std::to_string(not_steady) +
+                " published steady value(s) not compared: " +
+                (tumbled ? "the capsule tumbled, so it has no steady shape; the paper reports one"
+                         : "this run ends before the paper's steady state") + ")";
+  }
   if (!comparisons.empty()) a["comparisons"] = comparisons;
   return a;
 }

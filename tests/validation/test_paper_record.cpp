@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 using ghostflow::validation::record_markdown;
 using ghostflow::validation::record_rows;
@@ -72,6 +73,28 @@ TEST_CASE("the Markdown table has a header, a separator and one line per row", "
   const std::string md = record_markdown(rows);
   CHECK(std::count(md.begin(), md.end(), '\n') == 4);
   CHECK_THAT(md, Catch::Contains("|---|"));
-  CHECK_THAT(md, Catch::Contains("| Fig 6 | taylor_D | 0.3865 | 0.38 | -1.7 % | 12.5 s |"));
-  CHECK_THAT(md, Catch::Contains("| Fig 9 | outcome | unstable | succeeded |  |  |"));
+  CHECK_THAT(md, Catch::Contains("| Fig 6 | taylor_D | 0.3865 | 0.38 | -1.7 % | 12.5 s | x |"));
+  CHECK_THAT(md, Catch::Contains("| Fig 9 | outcome | unstable | succeeded |  |  | y |"));
+}
+
+TEST_CASE("a ghost that tumbles gets a motion row, and its 'steady' values are not compared", "[paper_record]") {
+  std::vector<double> t, theta, D;
+  for (int i = 0; i <= 200; ++i) {
+    t.push_back(0.05 * i);
+    const double a = std::remainder(45 - 20 * 0.05 * i, 180.0);  // clockwise, 20 deg per unit time
+    theta.push_back(a <= -90 ? a + 180 : a);
+    D.push_back(0.3);
+  }
+  json r = result_with_D(t, D, 100);
+  r["series"]["inclination_deg"] = theta;
+  r["accuracy"]["comparisons"] = json::array({{{"reference", "paper"}, {"quantity", "tank_treading_period"},
+                                               {"t", 10.0}, {"ours", 24.3}, {"value", 18.7}, {"rel_error", 0.3},
+                                               {"source", "Table V, beta 60, 64^3"}}});
+  const auto rows = record_rows({{"fig7_oblate_es_beta60_64", r}});
+  const RecordRow* motion = row(rows, "Fig 7d / Table V, oblate_es_beta60_64");
+  REQUIRE(motion);
+  CHECK_THAT(motion->ours, Catch::StartsWith("tumbling (1 flip by gd*t 10"));
+  const RecordRow* period = row(rows, "Table V, beta 60, 64^3");
+  REQUIRE(period);
+  CHECK(period->difference == "n/a: tumbles");
 }

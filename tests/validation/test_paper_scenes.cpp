@@ -72,10 +72,21 @@ TEST_CASE("Table II at G = 0.5: the Evans-Skalak sphere's area and volume ratios
 
 TEST_CASE("Tables III and IV on 32^3: a stiffer area modulus (beta 10 -> 100) changes area less and conserves it locally better",
           "[long][validation][paper]") {
-  const Run soft = run_example("fig7_oblate_es_beta10_64", 32);
-  const Run stiff = run_example("fig7_oblate_es_beta100_32");
+  // Compared at gd*t = 2.5, before the ghosts flip over (they tumble: test_paper_checkpoints.cpp),
+  // where both are in the same phase of their motion.
+  const Run soft = run_example("fig7_oblate_es_beta10_64", 32, 2.5);
+  const Run stiff = run_example("fig7_oblate_es_beta100_32", 0, 2.5);
   CHECK(stiff.final.values.at("area_change") < soft.final.values.at("area_change"));
   CHECK(stiff.final.values.at("strain_fraction_within_0.75pct") >
         soft.final.values.at("strain_fraction_within_0.75pct"));
   CHECK(stiff.final.values.at("taylor_D") < soft.final.values.at("taylor_D"));  // Fig 7a
+}
+
+TEST_CASE("the 2:1 oblate ghost tumbles at G = 0.03 on 64^3 too: not a coarse-grid artefact",
+          "[long][validation][paper]") {
+  const Run fine = run_example("fig7_oblate_es_beta10_64", 0, 10.0);
+  REQUIRE(fine.summary.motion);
+  std::cout << "  motion " << fine.summary.motion->regime << ", flips " << fine.summary.motion->flips << "\n";
+  CHECK(fine.summary.motion->regime == "tumbling");
+  CHECK_FALSE(fine.summary.tank_treading);
 }

@@ -1,5 +1,7 @@
 #include "paper_record.hpp"
 
+#include "sim/orientation_tracker.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,8 +52,33 @@ std::optional<double> final_value(const json& r, const std::string& key) {
   return std::nullopt;
 }
 
+// How the capsule moved: the result's "motion" block, or (results written before it existed) the
+// same classification run over its inclination series.
+std::optional<sim::MotionSummary> motion_of(const json& r) {
+  if (r.contains("motion")) {
+    sim::MotionSummary m;
+    m.regime = r["motion"].value("regime", "");
+    m.flips = r["motion"].value("flips", 0);
+    m.rotation_deg = r["motion"].value("rotation_deg", 0.0);
+    if (r["motion"].contains("flip_period")) m.flip_period = r["motion"]["flip_period"].get<double>();
+    return m;
+  }
+  if (!r.contains("series") || !r["series"].contains("inclination_deg")) return std::nullopt;
+  sim::OrientationTracker tracker;
+  const auto& t = r["series"]["t"];
+  const auto& a = r["series"]["inclination_deg"];
+  for (std::size_t i = 0; i < t.size() && i < a.size(); ++i) tracker.add(t[i], a[i]);
+  return tracker.summary();
+}
+
+bool tumbles(const json& r) {
+  const auto m = motion_of(r);
+  return m && m->regime == "tumbling";
+}
+
 void paper_comparisons(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
   for (const auto& [stem, r] : results) {
+    const bool tumbling = tumbles(r);
     if (!r.contains("accuracy") || !r["accuracy"].contains("comparisons")) continue;
     for (const auto& c : r["accuracy"]["comparisons"]) {
       if (c["reference"] != "paper" || !c.contains("ours") || !c.contains("value")) continue;
@@ -61,6 +88,11 @@ void paper_comparisons(std::vector<RecordRow>& rows, const std::map<std::string,
         row.paper = num(100 * value, 2) + " %";
         row.ours = num(100 * ours, 2) + " %";
         row.difference = "";  // two errors side by side: their difference is not an error
+      } else if (tumbling && !c.contains("t")) {
+        row.difference = "n/a: tumbles";
+      } else if (tumbling && c.value("t", 0.0) >= r.value("/final/t"_json_pointer, 0.0) - 1e-9 &&
+                 c["source"].get<std::string>().rfind("Fig 5", 0) != 0) {
+        row.difference = "n/a: tumbles";  // a "steady" value read at the end of a tumbling run
       } else {
         row.difference = c.contains("rel_error") ? signed_percent((ours - value) / std::abs(value))
                                                  : (ours - value >= 0 ? "+" : "") + num(ours - value, 2);
@@ -119,9 +151,11 @@ void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& resu
            const std::string& paper_says) {
   std::vector<double> v;
   double w = 0;
+  std::vector<std::string> tumbling;
   for (const auto& s : stems) {
     const json* r = find(results, s);
     if (!r) return;
+    if (tumbles(*r)) tumbling.push_back(s);
     const auto q = final_value(*r, quantity);
     if (!q) return;
     v.push_back(*q);
@@ -131,9 +165,31 @@ void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& resu
   for (std::size_t i = 1; i < v.size(); ++i) monotone = monotone && (increasing ? v[i] > v[i - 1] : v[i] < v[i - 1]);
   std::string list;
   for (std::size_t i = 0; i < v.size(); ++i) list += (i ? ", " : "") + num(v[i], 3);
-  rows.push_back({entry, quantity, paper_says,
-                  std::string(monotone ? (increasing ? "increases" : "decreases") : "not monotone") + ": " + list, "",
-                  w, stems.front() + " ..."});
+  std::string ours = std::string(monotone ? (increasing ? "increases" : "decreases") : "not monotone") + ": " + list;
+  if (!tumbling.empty())
+    ours = "n/a: " + std::to_string(tumbling.size()) + " of " + std::to_string(stems.size()) +
+           " tumble (values at the end are a phase of the flip, not steady): " + list;
+  rows.push_back({entry, quantity, paper_says, ours, "", w, stems.front() + " ..."});
+}
+
+// Fig 7d and Table V: the paper's ghosts tank-tread at a steady inclination.
+void motions(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  for (const auto& [stem, r] : results) {
+    if (stem.rfind("fig7_", 0) != 0) continue;
+    const auto m = motion_of(r);
+    if (!m) continue;
+    std::string ours = m->regime;
+    if (m->regime == "tumbling") {
+      ours += " (" + std::to_string(m->flips) + " flip" + (m->flips == 1 ? "" : "s") + " by gd*t " +
+              num(r.value("/final/t"_json_pointer, 0.0), 3);
+      if (m->flip_period) ours += ", a half turn every " + num(*m->flip_period, 3);
+      ours += ")";
+    } else if (const auto th = final_value(r, "inclination_deg")) {
+      ours += ", inclination " + num(*th, 3) + " deg";
+    }
+    rows.push_back({"Fig 7d / Table V, " + stem.substr(5), "motion", "tank-treading, steady inclination", ours, "",
+                    wall(r), stem});
+  }
 }
 
 }  // namespace
@@ -154,17 +210,18 @@ std::vector<RecordRow> record_rows(const std::map<std::string, json>& results) {
         "decreases monotonically");
   trend(rows, results, "Table III, beta 10 ... 100, 64^3", "area_change", betas, false, "decreases monotonically");
   trend(rows, results, "Table V, beta 10 ... 100, 64^3", "tank_treading_period", betas, false, "decreases");
+  motions(rows, results);
   fig9_discoid(rows, results);
   return rows;
 }
 
 std::string record_markdown(const std::vector<RecordRow>& rows) {
   std::ostringstream md;
-  md << "| Entry | Quantity | Paper | Ours | Difference | Our wall time |\n";
-  md << "|---|---|---|---|---|---|\n";
+  md << "| Entry | Quantity | Paper | Ours | Difference | Our wall time | Job |\n";
+  md << "|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     md << "| " << r.entry << " | " << r.quantity << " | " << r.paper << " | " << r.ours << " | " << r.difference
-       << " | " << (r.wall_s >= 0 ? num(r.wall_s, 3) + " s" : "") << " |\n";
+       << " | " << (r.wall_s >= 0 ? num(r.wall_s, 3) + " s" : "") << " | " << r.job << " |\n";
   return md.str();
 }
 

@@ -1,0 +1,44 @@
+#pragma once
+// Follows the inclination of the shear-plane section over a run and says how the capsule moves:
+// steady (the long axis has settled), settling (still turning towards its angle), swinging (it
+// oscillates about a mean) or tumbling (it turns
+// past the velocity-gradient direction, as a 2:1 oblate capsule with a stress-free oblate
+// reference shape does at low capillary number; Dupont et al., J. Fluid Mech. 2016).
+//
+// A tumbling capsule has no steady shape: its "equilibrium" values and the tank-treading period of
+// eqs 35-37 (which assume a steady shape) mean nothing, and the run says so instead of reporting
+// them. The long axis is a line, so angles are unwrapped modulo 180 degrees; samples must be close
+// enough that the axis turns by less than 90 degrees between them (a tumbling capsule turns at most
+// at about gamma_dot/2: 29 degrees per unit of gamma_dot*t).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ghostflow::sim {
+
+struct MotionSummary {
+  std::string regime;                 // "tumbling", "swinging", "settling" (still turning towards
+                                      // its angle at the end), "steady"
+  double rotation_deg = 0;            // net turn of the long axis over the run (negative: clockwise)
+  int flips = 0;                      // times the axis passed the velocity-gradient direction
+  std::optional<double> flip_period;  // gamma_dot*t between successive flips (a half turn)
+  double late_min_deg = 0, late_max_deg = 0;  // inclination range over the last half of the run
+};
+
+class OrientationTracker {
+ public:
+  void add(double t, double inclination_deg);
+  // Nothing before two samples.
+  std::optional<MotionSummary> summary() const;
+
+  // A range below this over the last half is "steady" (the section's own noise is ~1 degree).
+  static constexpr double steady_range_deg = 2.0;
+  // A change of direction counts when the angle comes back by more than this.
+  static constexpr double reversal_deg = 0.5;
+
+ private:
+  std::vector<double> t_, unwrapped_;
+  std::vector<double> flip_times_;
+};
+
+}  // namespace ghostflow::sim

@@ -1,0 +1,56 @@
+// The motion regime from the inclination series: tumbling past the gradient direction (with its
+// half-turn period), swinging about a mean, settling towards it, or steady.
+#include "sim/orientation_tracker.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace ghostflow::sim;
+
+namespace {
+
+// The inclination as the section reports it: the long axis's angle folded into (-90, 90].
+double folded(double deg) {
+  double a = std::remainder(deg, 180.0);
+  return a <= -90 ? a + 180 : a;
+}
+
+}  // namespace
+
+TEST_CASE("a body turning clockwise at a steady rate tumbles, with the half-turn period", "[orientation]") {
+  OrientationTracker tr;
+  const double rate = -20;  // degrees per unit time: a half turn takes 9
+  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, folded(45 + rate * 0.05 * i));
+  const auto m = tr.summary();
+  REQUIRE(m);
+  CHECK(m->regime == "tumbling");
+  CHECK(m->rotation_deg == Approx(-400));
+  CHECK(m->flips == 2);  // passes -90 at t = 6.75 and -270 at t = 15.75
+  REQUIRE(m->flip_period);
+  CHECK(*m->flip_period == Approx(9.0).margin(1e-9));
+}
+
+TEST_CASE("an axis that settles exponentially is steady at the end, still settling earlier", "[orientation]") {
+  OrientationTracker settled, early;
+  for (int i = 0; i <= 200; ++i) settled.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i));  // to t = 10
+  for (int i = 0; i <= 40; ++i) early.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i));     // to t = 2
+  CHECK(settled.summary()->regime == "steady");
+  CHECK(settled.summary()->flips == 0);
+  CHECK(early.summary()->regime == "settling");
+}
+
+TEST_CASE("an oscillation about a mean is swinging", "[orientation]") {
+  OrientationTracker tr;
+  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, 20 + 6 * std::sin(0.05 * i));
+  const auto m = tr.summary();
+  CHECK(m->regime == "swinging");
+  CHECK(m->late_max_deg - m->late_min_deg > 10);
+  CHECK(m->flips == 0);
+}
+
+TEST_CASE("one sample says nothing", "[orientation]") {
+  OrientationTracker tr;
+  tr.add(0, 45);
+  CHECK_FALSE(tr.summary());
+}
