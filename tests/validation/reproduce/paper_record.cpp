@@ -166,9 +166,12 @@ void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& resu
   std::string list;
   for (std::size_t i = 0; i < v.size(); ++i) list += (i ? ", " : "") + num(v[i], 3);
   std::string ours = std::string(monotone ? (increasing ? "increases" : "decreases") : "not monotone") + ": " + list;
-  if (!tumbling.empty())
-    ours = "n/a: " + std::to_string(tumbling.size()) + " of " + std::to_string(stems.size()) +
-           " tumble (values at the end are a phase of the flip, not steady): " + list;
+  // Ghosts that all tumble, in step (their flips come at the same gd*t), are compared in the same
+  // phase of their motion; a mix of tumbling and steady runs cannot be compared at all.
+  if (tumbling.size() == stems.size())
+    ours += " (all tumble, in step: compared at the same gd*t, not at a steady state)";
+  else if (!tumbling.empty())
+    ours = "n/a: " + std::to_string(tumbling.size()) + " of " + std::to_string(stems.size()) + " tumble: " + list;
   rows.push_back({entry, quantity, paper_says, ours, "", w, stems.front() + " ..."});
 }
 

@@ -5,6 +5,8 @@
 //
 //   ghostflow_reproduce --examples schema/examples/paper --results DIR [--max-grid 64]
 //                       [--threads 2] [--reuse] [--only SUBSTRING] [-o record.md]
+// --reuse reads the results already in DIR (and runs only the jobs that have none), so the record
+// can be rewritten without running anything again.
 #include "paper_record.hpp"
 
 #include "sim/simulation.hpp"
@@ -19,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -63,41 +66,46 @@ int main(int argc, char** argv) {
 
   std::map<std::string, json> results;
   std::vector<std::string> skipped;
-  double total_wall = 0;
   for (const auto& file : files) {
     const std::string stem = file.stem().string();
     const fs::path saved = fs::path(results_dir) / (stem + ".result.json");
-    if (!only.empty() && stem.find(only) == std::string::npos) {
-      if (reuse && fs::exists(saved)) results[stem] = read_json(saved);
-      continue;
-    }
-    if (reuse && fs::exists(saved)) {
-      results[stem] = read_json(saved);
-      std::cerr << stem << ": reused " << saved << "\n";
-      continue;
-    }
     const json job = read_json(file);
     ghostflow::sim::Scene scene = ghostflow::spec::parse_job(job);
     if (scene.domain.grid > max_grid) {
       skipped.push_back(stem + " (" + std::to_string(scene.domain.grid) + "^3)");
       continue;
     }
+    const bool selected = only.empty() || stem.find(only) != std::string::npos;
+    if (reuse && fs::exists(saved)) {  // --only then picks what runs again when it has no result yet
+      results[stem] = read_json(saved);
+      std::cerr << stem << ": reused " << saved << "\n";
+      continue;
+    }
+    if (!selected) continue;
     scene.numerics.threads = threads;
     std::cerr << stem << ": running " << scene.domain.grid << "^3 to gd*t " << scene.time.end << " ..." << std::flush;
     ghostflow::sim::MemorySink sink;
     const auto summary = ghostflow::sim::run_simulation_reporting_errors(scene, sink);
     const json result = ghostflow::wire::result_json(stem, ghostflow::spec::normalised_spec(scene, job), summary, sink, {});
     std::ofstream(saved) << result.dump() << "\n";
-    total_wall += summary.wall_s;
     std::cerr << " " << ghostflow::wire::to_string(summary.status) << " in " << summary.wall_s << " s\n";
     results[stem] = result;
   }
 
+  // The header describes the runs in the record (reused ones included), not this invocation.
+  double total_wall = 0;
+  std::set<int> thread_counts;
+  for (const auto& [stem, r] : results) {
+    total_wall += r.value("/accuracy/wall_s"_json_pointer, 0.0);
+    thread_counts.insert(r.value("/spec/numerics/threads"_json_pointer, 0));
+  }
+  std::string threads_text;
+  for (const int t : thread_counts) threads_text += (threads_text.empty() ? "" : "/") + std::to_string(t);
+
   std::ostringstream md;
-  md << "Reproduction record, " << utc_date() << ": `ghostflow_reproduce --max-grid " << max_grid << " --threads "
-     << threads << "` on " << std::thread::hardware_concurrency() << " hardware threads; " << results.size()
-     << " jobs";
-  if (total_wall > 0) md << ", " << std::lround(total_wall) << " s of runs";
+  md << "Reproduction record, " << utc_date() << ": `ghostflow_reproduce --max-grid " << max_grid << "`, "
+     << results.size() << " jobs of schema/examples/paper, " << threads_text << " thread(s) per job on a machine with "
+     << std::thread::hardware_concurrency() << " hardware threads, " << std::lround(total_wall) << " s of runs";
   md << ". Difference: relative (ours - paper)/|paper|, or absolute where the paper's value is 0 or a percentage.\n\n";
   md << ghostflow::validation::record_markdown(ghostflow::validation::record_rows(results));
   if (!skipped.empty()) {
