@@ -33,13 +33,21 @@ endif()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_resources.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.hpp @ONLY)
 
+# The job store (SQLite, migrations embedded) is a library of its own, so that tests/store can
+# test it without a daemon.
+file(GLOB STORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
+add_library(ghostflow_store STATIC ${STORE_SOURCES})
+target_include_directories(ghostflow_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ghostflow_store PUBLIC SQLite::SQLite3 PRIVATE spdlog::spdlog)
+
 file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
+list(FILTER SERVER_SOURCES EXCLUDE REGEX "/store/")
 add_executable(ghostflowd ${SERVER_SOURCES})
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ghostflowd PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11 spdlog::spdlog
-                      Boost::headers SQLite::SQLite3 Threads::Threads)
+target_link_libraries(ghostflowd PRIVATE ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
+                      spdlog::spdlog Boost::headers SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 
 if(GHOSTFLOW_BUILD_BENCH)

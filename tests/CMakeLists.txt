@@ -16,6 +16,13 @@ add_dependencies(ghostflow_tests ghostflowd)
 catch_discover_tests(ghostflow_tests TEST_SPEC "~[long]" TEST_PREFIX "unit: ")
 catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 
+# The job store (server/store) against real SQLite files, without a daemon.
+file(GLOB STORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
+add_executable(ghostflow_store_tests main.cpp ${STORE_TEST_SOURCES})
+target_link_libraries(ghostflow_store_tests PRIVATE ghostflow_store Catch2::Catch2)
+target_compile_definitions(ghostflow_store_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
+
 # The reproduction record of the paper (README "Validation"): runs schema/examples/paper and writes
 # the Markdown table. A tool, not a test: see the README for how long it takes.
 add_executable(ghostflow_reproduce validation/reproduce/reproduce_paper.cpp validation/reproduce/paper_record.cpp)

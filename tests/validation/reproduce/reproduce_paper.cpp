@@ -70,6 +70,10 @@ int main(int argc, char** argv) {
     const std::string stem = file.stem().string();
     const fs::path saved = fs::path(results_dir) / (stem + ".result.json");
     const json job = read_json(file);
+    if (job.contains("sweep")) {  // a sweep is many jobs: submit it to the daemon instead
+      std::cerr << stem << ": a sweep, skipped\n";
+      continue;
+    }
     ghostflow::sim::Scene scene = ghostflow::spec::parse_job(job);
     if (scene.domain.grid > max_grid) {
       skipped.push_back(stem + " (" + std::to_string(scene.domain.grid) + "^3)");

@@ -1,0 +1,76 @@
+// Migrations: a new database comes up at the latest version; one made by an older ghostflowd
+// (version 1, with jobs in it) is brought up to date without losing them; a newer one is refused.
+#include "store/job_store.hpp"
+#include "store/migrations.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <unistd.h>
+#include <fstream>
+#include <sstream>
+
+using namespace ghostflow::server;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempFile {
+  fs::path path;
+  TempFile() {
+    path = fs::temp_directory_path() / ("ghostflow-store-" + std::to_string(::getpid()) + "-" +
+                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".db");
+    fs::remove(path);
+  }
+  ~TempFile() {
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
+  }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a new database is migrated to the latest version, sweeps included", "[store]") {
+  TempFile f;
+  Database db(f.path);
+  CHECK(migrate(db) == latest_schema_version());
+  CHECK(latest_schema_version() >= 2);
+  CHECK(db.scalar("PRAGMA user_version") == latest_schema_version());
+  CHECK(db.scalar("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'sweeps'") == 1);
+  CHECK(migrate(db) == latest_schema_version());  // running it again changes nothing
+}
+
+TEST_CASE("a version-1 database keeps its jobs through the upgrade", "[store]") {
+  TempFile f;
+  {
+    Database db(f.path);
+    db.exec(read(fs::path(GHOSTFLOW_SOURCE_DIR) / "schema/sql/001_initial.sql"));
+    db.exec("PRAGMA user_version = 1");
+    db.exec(
+        "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at) "
+        "VALUES ('old', 'queued', 3, '{}', '{}', 1.0)");
+  }
+  Database db(f.path);
+  migrate(db);
+  JobStore store(f.path);
+  const auto job = store.find(1);
+  REQUIRE(job);
+  CHECK(job->name == "old");
+  CHECK(job->priority == 3);
+  CHECK_FALSE(job->sweep_id);
+  CHECK(store.list_sweeps(10, 0).total == 0);
+}
+
+TEST_CASE("a database from a newer ghostflowd is refused, not downgraded", "[store]") {
+  TempFile f;
+  Database db(f.path);
+  db.exec("PRAGMA user_version = 99");
+  CHECK_THROWS_WITH(migrate(db), Catch::Contains("newer than this ghostflowd knows"));
+}
