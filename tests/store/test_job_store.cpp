@@ -2,29 +2,21 @@
 // order with their settings, and their children live the lives of ordinary jobs.
 #include "store/job_store.hpp"
 #include "store/migrations.hpp"
+#include "temp_db.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 
-#include <unistd.h>
 
 using namespace ghostflow::server;
-namespace fs = std::filesystem;
 
 namespace {
 
-struct MigratedStore {
-  fs::path path;
+// A fresh database, migrated to the latest version.
+struct MigratedStore : ghostflow::test::TempDb {
   MigratedStore() {
-    path = fs::temp_directory_path() / ("ghostflow-jobstore-" + std::to_string(::getpid()) + "-" +
-                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".db");
-    fs::remove(path);
     Database db(path);
     migrate(db);
-  }
-  ~MigratedStore() {
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
   }
 };
 

@@ -2,12 +2,11 @@
 // (version 1, with jobs in it) is brought up to date without losing them; a newer one is refused.
 #include "store/job_store.hpp"
 #include "store/migrations.hpp"
+#include "temp_db.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -15,18 +14,6 @@ using namespace ghostflow::server;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempFile {
-  fs::path path;
-  TempFile() {
-    path = fs::temp_directory_path() / ("ghostflow-store-" + std::to_string(::getpid()) + "-" +
-                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".db");
-    fs::remove(path);
-  }
-  ~TempFile() {
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
-  }
-};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -38,7 +25,7 @@ std::string read(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("a new database is migrated to the latest version, sweeps included", "[store]") {
-  TempFile f;
+  ghostflow::test::TempDb f;
   Database db(f.path);
   CHECK(migrate(db) == latest_schema_version());
   CHECK(latest_schema_version() >= 2);
@@ -48,7 +35,7 @@ TEST_CASE("a new database is migrated to the latest version, sweeps included", "
 }
 
 TEST_CASE("a version-1 database keeps its jobs through the upgrade", "[store]") {
-  TempFile f;
+  ghostflow::test::TempDb f;
   {
     Database db(f.path);
     db.exec(read(fs::path(GHOSTFLOW_SOURCE_DIR) / "schema/sql/001_initial.sql"));
@@ -69,7 +56,7 @@ TEST_CASE("a version-1 database keeps its jobs through the upgrade", "[store]") 
 }
 
 TEST_CASE("a database from a newer ghostflowd is refused, not downgraded", "[store]") {
-  TempFile f;
+  ghostflow::test::TempDb f;
   Database db(f.path);
   db.exec("PRAGMA user_version = 99");
   CHECK_THROWS_WITH(migrate(db), Catch::Contains("newer than this ghostflowd knows"));
