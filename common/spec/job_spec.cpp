@@ -98,7 +98,7 @@ const FieldDoc profiles = declare(field("/outputs/profiles", F::object, "shear-p
 const FieldDoc profile_times = declare(field("/outputs/profiles/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
 const FieldDoc snapshots = declare(field("/outputs/snapshots", F::object, "VTK snapshots of the membrane"));
 const FieldDoc snapshot_times = declare(field("/outputs/snapshots/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
-const FieldDoc tank_treading = declare(field("/outputs/tank_treading", F::boolean, "tank-treading period at the end of the run (eqs 35-37)").by_default(false));
+const FieldDoc tank_treading = declare(field("/outputs/tank_treading", F::boolean, "tank-treading period at the end of the run (eqs 35-37); none if the capsule tumbled (see the result's motion block)").by_default(false));
 
 }  // namespace doc
 

@@ -168,7 +168,10 @@ void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& resu
   std::string ours = std::string(monotone ? (increasing ? "increases" : "decreases") : "not monotone") + ": " + list;
   // Ghosts that all tumble, in step (their flips come at the same gd*t), are compared in the same
   // phase of their motion; a mix of tumbling and steady runs cannot be compared at all.
-  if (tumbling.size() == stems.size())
+  if (!tumbling.empty() && quantity == "tank_treading_period")
+    ours = "n/a: " + std::to_string(tumbling.size()) + " of " + std::to_string(stems.size()) +
+           " tumble, and eqs 35-37 need a steady shape";
+  else if (tumbling.size() == stems.size())
     ours += " (all tumble, in step: compared at the same gd*t, not at a steady state)";
   else if (!tumbling.empty())
     ours = "n/a: " + std::to_string(tumbling.size()) + " of " + std::to_string(stems.size()) + " tumble: " + list;
