@@ -9,7 +9,14 @@ namespace {
 
 using json = nlohmann::json;
 
-// Takes "priority" out of the job; records an error (path /priority) if it is not an integer in range.
+int threads_for(const json& job, int threads_per_job) {
+  const json::json_pointer p("/numerics/threads");
+  if (job.contains(p) && job.at(p).is_number_integer()) return std::min(job.at(p).get<int>(), threads_per_job);
+  return threads_per_job;
+}
+
+}  // namespace
+
 std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors) {
   if (!job.is_object() || !job.contains("priority")) return std::nullopt;
   const json p = job["priority"];
@@ -27,14 +34,6 @@ std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors
   }
   return int(v);
 }
-
-int threads_for(const json& job, int threads_per_job) {
-  const json::json_pointer p("/numerics/threads");
-  if (job.contains(p) && job.at(p).is_number_integer()) return std::min(job.at(p).get<int>(), threads_per_job);
-  return threads_per_job;
-}
-
-}  // namespace
 
 std::variant<json, ApiResponse> parse_body(const std::string& body) {
   try {

@@ -9,12 +9,14 @@
 #include "api/server_limits.hpp"
 #include "http/api_message.hpp"
 #include "sim/scene.hpp"
+#include "spec/spec_error.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace ghostflow::server {
 
@@ -38,6 +40,10 @@ std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::o
 std::variant<AdmittedJob, ApiResponse> admit_job_value(nlohmann::json job, std::optional<long long> query_priority,
                                                        const ServerLimits& limits, int threads_per_job,
                                                        const std::string& context = "");
+
+// Takes "priority" out of a job; records an error (path /priority) if it is not an integer in
+// [min_priority, max_priority]. Nothing when the job has none.
+std::optional<int> take_priority(nlohmann::json& job, std::vector<spec::SpecError>& errors);
 
 // The body as JSON, or the 400 refusing it.
 std::variant<nlohmann::json, ApiResponse> parse_body(const std::string& body);

@@ -74,7 +74,12 @@ json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRe
 }  // namespace
 
 ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> query_priority, bool dry_run) {
-  body.erase("priority");  // each child takes the body's priority itself (expand_sweep copies it)
+  // The priority is the queue's, not the spec's: out of the body before the children are
+  // parsed, then given to every child (the query's wins, as for a single job).
+  std::vector<spec::SpecError> priority_errors;
+  const auto body_priority = take_priority(body, priority_errors);
+  if (!priority_errors.empty()) return spec_error_response(spec::SpecException(std::move(priority_errors)));
+  if (!query_priority && body_priority) query_priority = *body_priority;
   json original = body;
   std::vector<spec::SweepChild> children;
   try {
@@ -82,7 +87,6 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   } catch (const spec::SpecException& e) {
     return spec_error_response(e);
   }
-  // The priority travels into every child from the body; the query wins, as for a single job.
   struct Admitted {
     AdmittedJob job;
     json settings;

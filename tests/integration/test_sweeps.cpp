@@ -29,7 +29,9 @@ TEST_CASE("a time-step sweep runs as three jobs and tabulates their Richardson e
   TempDir dir;
   Daemon d(dir.path(), {"--workers", "1", "--threads-per-job", "1"});
 
-  const auto r = d.post("/v1/jobs", dt_sweep(0.1).dump());
+  json body = dt_sweep(0.1);
+  body["priority"] = 7;  // the queue's business: every child gets it, no child's spec keeps it
+  const auto r = d.post("/v1/jobs", body.dump());
   INFO(r.body);
   REQUIRE(r.status == 201);
   const std::string sweep_id = r.json().at("sweep_id");
@@ -40,6 +42,7 @@ TEST_CASE("a time-step sweep runs as three jobs and tabulates their Richardson e
   const json child = job_status(d, coarse_id);
   CHECK(child.at("sweep_id") == sweep_id);
   CHECK(child.at("settings") == json{{"time.dt", 0.002}});
+  CHECK(child.at("priority") == 7);
 
   REQUIRE(wait_for_sweep(d, sweep_id, 60s));
   const json sweep = d.get("/v1/sweeps/" + sweep_id).json();
@@ -93,6 +96,13 @@ TEST_CASE("a sweep with one invalid child is refused whole, naming the child, an
   const auto r2 = d.post("/v1/jobs", bad_axis.dump());
   REQUIRE(r2.status == 422);
   CHECK(r2.json().at("error").at("path") == "/sweep/time.dt");
+
+  json bad_priority = tiny_job(0.1);
+  bad_priority["sweep"] = {{"time.dt", {0.002, 0.001}}};
+  bad_priority["priority"] = "high";
+  const auto r3 = d.post("/v1/jobs", bad_priority.dump());
+  REQUIRE(r3.status == 422);
+  CHECK(r3.json().at("error").at("path") == "/priority");
 
   CHECK(total(d, "/v1/jobs") == 0);
   CHECK(total(d, "/v1/sweeps") == 0);
