@@ -5,8 +5,8 @@
 
 namespace ghostflow::sim {
 
-void OrientationTracker::add(double t, double inclination_deg) {
-  if (!std::isfinite(inclination_deg)) return;
+void OrientationTracker::add(double t, double inclination_deg, double taylor_D) {
+  if (!std::isfinite(inclination_deg) || !(taylor_D >= min_defined_D)) return;
   if (unwrapped_.empty()) {
     t_.push_back(t);
     unwrapped_.push_back(inclination_deg);

@@ -27,7 +27,10 @@ struct MotionSummary {
 
 class OrientationTracker {
  public:
-  void add(double t, double inclination_deg);
+  // `taylor_D` of the same section: below min_defined_D the section is a circle to rounding and
+  // its "long axis" is noise (a sphere at t = 0), so the sample is not used.
+  void add(double t, double inclination_deg, double taylor_D);
+  static constexpr double min_defined_D = 1e-3;
   // Nothing before two samples.
   std::optional<MotionSummary> summary() const;
 

@@ -18,7 +18,12 @@ struct PaperScene {
   double box = 4.0;
   ReferenceRadius radius = ReferenceRadius::equal_volume;
   std::vector<PaperValue> values;
+  std::optional<double> tilt_deg = std::nullopt;  // where the value depends on the initial angle
 };
+
+// The paper's flows are Stokes-like (Re ~ 5e-4 for ghosts); its quadratic law is eq 15 with the
+// neo-Hookean coefficients of eq 23.
+constexpr double max_paper_reynolds = 1e-2;
 
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
 
@@ -26,6 +31,11 @@ bool matches(const PaperScene& p, const Scene& s) {
   if (s.shape.type != p.shape || s.membrane.law != p.law || !same(s.membrane.G, p.G)) return false;
   if (p.beta && !same(s.membrane.beta, *p.beta)) return false;
   if (s.domain.grid != p.grid || s.mesh.n != p.mesh_n || !same(s.domain.box, p.box)) return false;
+  if (s.flow.reynolds > max_paper_reynolds) return false;
+  if (p.tilt_deg && !same(s.shape.tilt_deg, *p.tilt_deg)) return false;
+  if (p.law == LawType::quadratic &&
+      !(std::abs(s.membrane.alpha[0]) < 1e-12 && same(s.membrane.alpha[1], 2.0 / 3) && same(s.membrane.alpha[2], 1.0 / 3)))
+    return false;
   // The paper's spheroids are 2:1 oblate; a sphere's reference radius is the same either way.
   if (p.shape == ShapeType::spheroid && (!same(s.shape.aspect, 0.5) || s.shape.reference_radius != p.radius))
     return false;
@@ -79,13 +89,13 @@ void add_tables_iii_to_v(std::vector<PaperScene>& t) {
 void add_figs_5_6(std::vector<PaperScene>& t) {
   constexpr double d64 = 0.3865, steady = 1.0;  // D levels off by gd*t ~ 0.8 (Fig 6)
   t.push_back({ShapeType::spheroid, LawType::quadratic, 0.025, std::nullopt, 64, 36, 4.0, ReferenceRadius::equal_volume,
-               {{"taylor_D", d64, -1, "Fig 6, steady D on 64^3", steady}}});
+               {{"taylor_D", d64, -1, "Fig 6, steady D on 64^3", steady}}, 45.0});
   t.push_back({ShapeType::spheroid, LawType::quadratic, 0.025, std::nullopt, 32, 36, 4.0, ReferenceRadius::equal_volume,
-               {{"taylor_D", d64 * (1 - 0.031), -1, "Fig 6, 32^3: 3.1 % below 0.3865", steady}}});
+               {{"taylor_D", d64 * (1 - 0.031), -1, "Fig 6, 32^3: 3.1 % below 0.3865", steady}}, 45.0});
   t.push_back({ShapeType::spheroid, LawType::quadratic, 0.025, std::nullopt, 64, 100, 4.0, ReferenceRadius::equal_volume,
-               {{"taylor_D", d64 * (1 + 0.0015), -1, "Fig 6, 60,002-node mesh: 0.15 % above 0.3865", steady}}});
+               {{"taylor_D", d64 * (1 + 0.0015), -1, "Fig 6, 60,002-node mesh: 0.15 % above 0.3865", steady}}, 45.0});
   t.push_back({ShapeType::spheroid, LawType::quadratic, 0.1, std::nullopt, 64, 36, 4.0, ReferenceRadius::equal_volume,
-               {{"taylor_D", 0.45, 0.7, "Fig 5, G 0.1 at gd*t 0.7 (boundary elements: 0.50)"}}});
+               {{"taylor_D", 0.45, 0.7, "Fig 5, G 0.1 at gd*t 0.7 (boundary elements: 0.50)"}}, 45.0});
 }
 
 // Figs 2 and 3: the paper's own difference of D from linear theory at the end of the run.

@@ -9,11 +9,12 @@ namespace {
 
 // Distinct h, coarse to fine, each with the mean q of its levels.
 std::vector<RefinementLevel> distinct_levels(std::vector<RefinementLevel> levels) {
+  // Unusable levels go first: a NaN h would break the ordering the sort relies on.
+  std::erase_if(levels, [](const RefinementLevel& l) { return !(l.h > 0) || !std::isfinite(l.h) || !std::isfinite(l.q); });
   std::sort(levels.begin(), levels.end(), [](const auto& a, const auto& b) { return a.h > b.h; });
   std::vector<RefinementLevel> out;
   std::vector<int> count;
   for (const auto& l : levels) {
-    if (!(l.h > 0) || !std::isfinite(l.q)) continue;
     if (!out.empty() && std::abs(out.back().h - l.h) <= 1e-12 * l.h) {
       out.back().q += l.q;
       ++count.back();

@@ -61,7 +61,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       if (o.inclination) s.values["inclination_deg"] = shape.inclination_deg;
       sample_times_.push_back(t);
       sample_D_.push_back(shape.taylor_D);
-      orientation_.add(t, shape.inclination_deg);
+      orientation_.add(t, shape.inclination_deg, shape.taylor_D);
     }
     if (o.area) s.values["area_ratio"] = surface_area(x, tris) / A0_;
     if (o.volume) s.values["volume_ratio"] = enclosed_volume(x, tris) / V0_;

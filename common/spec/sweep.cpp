@@ -2,6 +2,7 @@
 
 #include "job_spec.hpp"
 
+#include <cctype>
 #include <sstream>
 
 namespace ghostflow::spec {
@@ -14,6 +15,41 @@ std::string describe(const std::vector<std::pair<std::string, json>>& settings) 
   for (std::size_t i = 0; i < settings.size(); ++i)
     s << (i ? ", " : "") << settings[i].first << " = " << settings[i].second.dump();
   return s.str();
+}
+
+// A segment of a sweep path names an object member: a letter or underscore, then letters, digits
+// and underscores. No array indices ("outputs.series.3" would resize the array to fit) and none of
+// JSON Pointer's escapes.
+bool is_member_name(const std::string& segment) {
+  if (segment.empty() || std::isdigit(static_cast<unsigned char>(segment[0]))) return false;
+  for (const char c : segment)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+// Why `dotted` cannot be set in `base`, or "" when it can: each segment a member name, and every
+// segment but the last an object (or absent, to be created) in the base job.
+std::string path_problem(const json& base, const std::string& dotted) {
+  std::stringstream ss(dotted);
+  std::string segment;
+  const json* node = &base;
+  std::vector<std::string> segments;
+  while (std::getline(ss, segment, '.')) segments.push_back(segment);
+  if (segments.empty() || dotted.back() == '.') return "a sweep key is a dotted path into the job, e.g. \"time.dt\"";
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (!is_member_name(segments[i]))
+      return "'" + segments[i] + "' is not a field name (letters, digits and _; no array indices)";
+    if (i + 1 == segments.size() || !node) break;
+    const auto it = node->find(segments[i]);
+    if (it == node->end()) {
+      node = nullptr;  // created as an object when the child is built
+    } else if (!it->is_object()) {
+      return "'" + segments[i] + "' is a " + it->type_name() + " in the job, not an object with fields";
+    } else {
+      node = &*it;
+    }
+  }
+  return "";
 }
 
 }  // namespace
@@ -40,12 +76,12 @@ std::vector<SweepChild> expand_sweep(const json& job) {
   std::size_t count = 1;
   for (const auto& [key, values] : sweep.items()) {
     const std::string where = "/sweep/" + key;
-    if (key.empty() || key.find('/') != std::string::npos || key.front() == '.' || key.back() == '.') {
-      errors.push_back({where, "invalid_path", "a sweep key is a dotted path into the job, e.g. \"time.dt\""});
+    if (key == "sweep" || key.rfind("sweep.", 0) == 0) {
+      errors.push_back({where, "invalid_path", "a sweep cannot sweep itself"});
       continue;
     }
-    if (key.rfind("sweep", 0) == 0) {
-      errors.push_back({where, "invalid_path", "a sweep cannot sweep itself"});
+    if (const std::string problem = path_problem(job, key); !problem.empty()) {
+      errors.push_back({where, "invalid_path", problem});
       continue;
     }
     if (!values.is_array() || values.empty()) {
@@ -53,12 +89,12 @@ std::vector<SweepChild> expand_sweep(const json& job) {
       continue;
     }
     axes.emplace_back(key, &values);
-    count *= values.size();
+    // Checked at each factor: the product of many axes would overflow long before it is formed.
+    count = count > max_sweep_children ? count : count * values.size();
   }
   if (errors.empty() && count > max_sweep_children)
     errors.push_back({"/sweep", "too_many_children",
-                      "expands into " + std::to_string(count) + " jobs; the limit is " +
-                          std::to_string(max_sweep_children)});
+                      "expands into more than " + std::to_string(max_sweep_children) + " jobs (the limit)"});
   if (!errors.empty()) throw SpecException(errors);
 
   std::vector<SweepChild> children;

@@ -43,7 +43,9 @@ json own_accuracy(const json& result) {
       std::string q = key;
       if (q == "taylor_D_final_rel") q = "taylor_D";
       else if (q.size() > 4 && q.ends_with("_rel")) q = q.substr(0, q.size() - 4);
-      else continue;  // taylor_D_max_rel: a maximum over time, not a final value
+      // Only errors of final values (taylor_D_max_rel is a maximum over time: left out).
+      const auto& known = sweep_quantities();
+      if (std::find(known.begin(), known.end(), q) == known.end()) continue;
       out["errors"][q] = value;
     }
   return out;
@@ -53,7 +55,15 @@ struct Child {
   std::size_t row;
   const SweepChildOutcome* outcome;
   const json* values;
+  double final_t = 0;  // gd*t of the final values
 };
+
+// A child's setting of a swept path (null if it has none: a row stored without settings).
+const json& setting(const Child* c, const std::string& path) {
+  static const json none;
+  const auto it = c->outcome->settings.find(path);
+  return it == c->outcome->settings.end() ? none : *it;
+}
 
 std::string describe_axes(const std::vector<std::string>& axes) {
   std::string s;
@@ -92,7 +102,7 @@ json sweep_table_json(const std::string& sweep_id, const std::string& name, cons
       if (c.result.contains("/accuracy/wall_s"_json_pointer)) row["wall_s"] = c.result["accuracy"]["wall_s"];
       if (c.result.contains("/accuracy/steps"_json_pointer)) row["steps"] = c.result["accuracy"]["steps"];
       if (c.result.contains("error")) row["error"] = c.result["error"];
-      if (c.status == "succeeded" && c.result.contains("final")) {
+      if (c.status == "succeeded" && c.result.contains("final") && c.result["final"].is_object()) {
         json values = c.result["final"];
         values.erase("t");
         row["values"] = values;
@@ -102,9 +112,10 @@ json sweep_table_json(const std::string& sweep_id, const std::string& name, cons
     rows.push_back(row);
     if (!rows.back().contains("values")) continue;
     json others = json::object();
-    for (const auto& [path, value] : c.settings.items())
+    const json settings = c.settings.is_object() ? c.settings : json::object();  // named: items() must not outlive it
+    for (const auto& [path, value] : settings.items())
       if (std::find(refinement.begin(), refinement.end(), path) == refinement.end()) others[path] = value;
-    groups[others.dump()].push_back({i, &c, nullptr});
+    groups[others.dump()].push_back({i, &c, nullptr, c.result.value("/final/t"_json_pointer, 0.0)});
     group_settings[others.dump()] = others;
   }
   for (auto& [key, members] : groups)
@@ -118,14 +129,19 @@ json sweep_table_json(const std::string& sweep_id, const std::string& name, cons
       for (const auto& m : members)
         if (m.values->contains(q)) have.push_back(&m);
       if (have.size() < 2 || refinement.empty()) continue;
+      // Final values are only comparable at one time (a dt sweep whose end is not a multiple of
+      // every dt would stop its children at different times).
+      bool same_time = true;
+      for (const auto* c : have) same_time = same_time && std::abs(c->final_t - have.front()->final_t) < 1e-9;
+      if (!same_time) continue;
       std::map<std::string, double> finest;  // smallest h of each refinement axis
       for (const auto& axis : refinement) {
         finest[axis] = INFINITY;
-        for (const auto* c : have) finest[axis] = std::min(finest[axis], h_of(axis, c->outcome->settings[axis]));
+        for (const auto* c : have) finest[axis] = std::min(finest[axis], h_of(axis, setting(c, axis)));
       }
       const auto at_finest = [&](const Child* c, const std::string& except) {
         for (const auto& axis : refinement)
-          if (axis != except && h_of(axis, c->outcome->settings[axis]) != finest[axis]) return false;
+          if (axis != except && h_of(axis, setting(c, axis)) != finest[axis]) return false;
         return true;
       };
       const Child* best = nullptr;
@@ -134,21 +150,24 @@ json sweep_table_json(const std::string& sweep_id, const std::string& name, cons
       if (!best) continue;
       const double q_best = (*best->values)[q];
       double q_star = q_best;
-      bool corrected = false;
+      std::size_t corrected = 0;  // axes with an extrapolation: all of them, or no estimate
+      json q_orders = json::object();
       for (const auto& axis : refinement) {
         std::vector<sim::RefinementLevel> line;
         for (const auto* c : have)
-          if (at_finest(c, axis)) line.push_back({h_of(axis, c->outcome->settings[axis]), (*c->values)[q].get<double>()});
+          if (at_finest(c, axis)) line.push_back({h_of(axis, setting(c, axis)), (*c->values)[q].get<double>()});
         const auto e = sim::richardson(line, formal_order(axis, best->outcome->result));
         if (!e) continue;
         q_star += e->extrapolated - q_best;
-        corrected = true;
+        ++corrected;
         json o = {{"used", e->order_used}, {"levels", e->levels}};
         if (e->order_observed) o["observed"] = *e->order_observed;
-        orders[axis][q] = o;
+        q_orders[axis] = o;
       }
-      if (!corrected || !std::isfinite(q_star)) continue;
+      // An axis left without levels (a failed child) would leave its error out of q* unseen.
+      if (corrected != refinement.size() || !std::isfinite(q_star)) continue;
       extrapolated[q] = q_star;
+      for (const auto& [axis, o] : q_orders.items()) orders[axis][q] = o;
       for (const auto* c : have) {
         json& row = rows[c->row];
         row["extrapolated"][q] = q_star;

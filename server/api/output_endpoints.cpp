@@ -7,6 +7,8 @@
 #include "store/output_tables.hpp"
 #include "wire/sweep_table.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -49,13 +51,17 @@ ApiResponse job_result(ApiContext& ctx, const ApiCall& call) {
   }
   // A child of a finished refinement sweep also reports its error against the sweep's
   // extrapolation (computed when asked: the sweep may finish long after this child).
-  if (job->sweep_id)
-    if (const auto table = finished_sweep_table(ctx, *job->sweep_id)) {
-      json r = json::parse(*result, nullptr, false);
-      if (r.is_object()) {
-        wire::add_richardson(r, *table, std::to_string(job->id));
-        return json_response(200, r);
+  // The stored result is served whatever happens in this extra: it must never be lost to it.
+  if (job->sweep_id) try {
+      if (const auto table = finished_sweep_table(ctx, *job->sweep_id)) {
+        json r = json::parse(*result, nullptr, false);
+        if (r.is_object()) {
+          wire::add_richardson(r, *table, std::to_string(job->id));
+          return json_response(200, r);
+        }
       }
+    } catch (const std::exception& e) {
+      spdlog::warn("job.result id={} sweep comparison skipped: {}", job->id, e.what());
     }
   return {200, "application/json", *result, {}};
 }

@@ -33,26 +33,35 @@ json axes_of(const json& sweep) {
   return axes;
 }
 
+// "domain.grid = 64, time.dt = 0.001": as expand_sweep names a child in its errors.
+std::string describe(const spec::SweepChild& c) {
+  std::string s;
+  for (const auto& [path, value] : c.settings) s += (s.empty() ? "" : ", ") + path + " = " + value.dump();
+  return s;
+}
+
 json settings_json(const spec::SweepChild& c) {
   json s = json::object();
   for (const auto& [path, value] : c.settings) s[path] = value;
   return s;
 }
 
-json summary_json(const SweepRecord& sweep, const std::vector<JobRecord>& jobs) {
+json summary_json(const SweepRecord& sweep, const std::vector<std::pair<JobStatus, long long>>& by_status) {
   json counts = {{"queued", 0}, {"running", 0}, {"succeeded", 0}, {"failed", 0}, {"cancelled", 0}};
-  std::size_t finished = 0, queued = 0;
-  for (const auto& j : jobs) {
-    counts[to_string(j.status)] = counts[to_string(j.status)].get<long long>() + 1;
-    finished += is_finished(j.status);
-    queued += j.status == JobStatus::queued;
+  long long total = 0, finished = 0, queued = 0;
+  for (const auto& [status, n] : by_status) {
+    counts[to_string(status)] = n;
+    total += n;
+    if (is_finished(status)) finished += n;
+    if (status == JobStatus::queued) queued += n;
   }
-  const char* status = finished == jobs.size() ? "finished" : queued == jobs.size() ? "queued" : "running";
+  const char* status = finished == total ? "finished" : queued == total ? "queued" : "running";
+  json axes = json::parse(sweep.axes, nullptr, false);
   return {{"id", std::to_string(sweep.id)},
           {"name", sweep.name},
           {"created_at", iso8601(sweep.created_at)},
-          {"axes", json::parse(sweep.axes)},
-          {"jobs_total", jobs.size()},
+          {"axes", axes.is_array() ? axes : json::array()},
+          {"jobs_total", total},
           {"counts", counts},
           {"status", status}};
 }
@@ -62,13 +71,16 @@ json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRe
   const double now = unix_now();
   for (const auto& j : jobs) {
     wire::SweepChildOutcome c{std::to_string(j.id), to_string(j.status),
-                              j.sweep_settings ? json::parse(*j.sweep_settings) : json::object(), nullptr, {}};
+                              j.sweep_settings ? json::parse(*j.sweep_settings, nullptr, false) : json::object(),
+                              nullptr, {}};
     if (j.started_at) c.wall_s = j.finished_at.value_or(now) - *j.started_at;
     if (is_finished(j.status))
       if (const auto r = ctx.store.result(j.id); r && !r->empty()) c.result = json::parse(*r, nullptr, false);
     children.push_back(std::move(c));
   }
-  return wire::sweep_table_json(std::to_string(sweep.id), sweep.name, json::parse(sweep.axes), children);
+  json axes = json::parse(sweep.axes, nullptr, false);
+  if (!axes.is_array()) axes = json::array();
+  return wire::sweep_table_json(std::to_string(sweep.id), sweep.name, axes, children);
 }
 
 }  // namespace
@@ -95,12 +107,13 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   for (auto& c : children) {
     const json settings = settings_json(c);
     auto a = admit_job_value(c.job, query_priority, ctx.limits, ctx.threads_per_job,
-                             "with " + settings.dump() + ": ");
+                             "with " + describe(c) + ": ");
     if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
     admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings});
   }
   const json axes = axes_of(original.at("sweep"));
-  const std::string name = original.value("name", std::string("sweep"));
+  const std::string name =
+      original.contains("name") && original["name"].is_string() ? original["name"].get<std::string>() : "sweep";
 
   if (dry_run) {
     json out = json::array();
@@ -147,7 +160,7 @@ ApiResponse list_sweeps(ApiContext& ctx, const ApiCall& call) {
   const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
   const auto page = ctx.store.list_sweeps(lim, off);
   json sweeps = json::array();
-  for (const auto& s : page.sweeps) sweeps.push_back(summary_json(s, ctx.store.sweep_jobs(s.id)));
+  for (const auto& s : page.sweeps) sweeps.push_back(summary_json(s, ctx.store.sweep_counts(s.id)));
   return json_response(200, {{"sweeps", sweeps}, {"total", page.total}, {"limit", lim}, {"offset", off}});
 }
 
@@ -155,7 +168,7 @@ ApiResponse get_sweep(ApiContext& ctx, const ApiCall& call) {
   const auto sweep = ctx.store.find_sweep(call.id);
   if (!sweep) return unknown_sweep(call.id);
   const auto jobs = ctx.store.sweep_jobs(call.id);
-  json body = summary_json(*sweep, jobs);
+  json body = summary_json(*sweep, ctx.store.sweep_counts(call.id));
   json children = json::array();
   const double now = unix_now();
   for (const auto& j : jobs) children.push_back(job_json(j, now));
@@ -173,14 +186,18 @@ ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call) {
   const auto sweep = ctx.store.find_sweep(call.id);
   if (!sweep) return unknown_sweep(call.id);
   long long cancelled = 0, requested = 0;
-  for (const auto& j : ctx.store.sweep_jobs(call.id)) {
-    if (is_finished(j.status)) continue;
-    switch (cancel_unfinished_job(ctx, j)) {
-      case CancelOutcome::cancelled: ++cancelled; break;
-      case CancelOutcome::requested: ++requested; break;
-      case CancelOutcome::already_finished: break;
+  // Queued children first: stopping a running one frees its worker, which would otherwise claim
+  // the next queued child of this very sweep before the loop reached it.
+  const auto jobs = ctx.store.sweep_jobs(call.id);
+  for (const bool queued_pass : {true, false})
+    for (const auto& j : jobs) {
+      if (is_finished(j.status) || (j.status == JobStatus::queued) != queued_pass) continue;
+      switch (cancel_unfinished_job(ctx, j)) {
+        case CancelOutcome::cancelled: ++cancelled; break;
+        case CancelOutcome::requested: ++requested; break;
+        case CancelOutcome::already_finished: break;
+      }
     }
-  }
   spdlog::info("sweep.cancel id={} cancelled={} cancel_requested={}", call.id, cancelled, requested);
   return json_response(200, {{"id", std::to_string(call.id)}, {"cancelled", cancelled}, {"cancel_requested", requested}});
 }

@@ -115,6 +115,15 @@ std::vector<JobRecord> JobStore::sweep_jobs(long long sweep_id) {
   return out;
 }
 
+std::vector<std::pair<JobStatus, long long>> JobStore::sweep_counts(long long sweep_id) {
+  auto st = db_.prepare("SELECT status, count(*) FROM jobs WHERE sweep_id = ?1 GROUP BY status");
+  st.bind_all(sweep_id);
+  std::vector<std::pair<JobStatus, long long>> out;
+  while (st.step())
+    if (const auto status = job_status_from(st.text(0))) out.emplace_back(*status, st.integer(1));
+  return out;
+}
+
 SweepPage JobStore::list_sweeps(long long limit, long long offset) {
   SweepPage page;
   db_.exec("BEGIN");

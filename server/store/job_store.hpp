@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ghostflow::server {
@@ -60,6 +61,8 @@ class JobStore {
   std::optional<JobRecord> find(long long id);
   std::optional<SweepRecord> find_sweep(long long id);
   std::vector<JobRecord> sweep_jobs(long long sweep_id);  // in submission order
+  // How many of a sweep's children are in each status (statuses with none are absent).
+  std::vector<std::pair<JobStatus, long long>> sweep_counts(long long sweep_id);
   SweepPage list_sweeps(long long limit, long long offset);  // newest first
   std::optional<std::string> result(long long id);  // result JSON of a finished job
   // Newest first; an empty `statuses` matches every job.

@@ -97,6 +97,13 @@ TEST_CASE("a sweep with one invalid child is refused whole, naming the child, an
   REQUIRE(r2.status == 422);
   CHECK(r2.json().at("error").at("path") == "/sweep/time.dt");
 
+  // A path that would index an array (and resize it to fit) is refused before anything is built.
+  json huge_index = tiny_job(0.1);
+  huge_index["sweep"] = {{"outputs.series.300000000", {"taylor"}}};
+  const auto r4 = d.post("/v1/jobs", huge_index.dump());
+  REQUIRE(r4.status == 422);
+  CHECK(r4.json().at("error").at("path") == "/sweep/outputs.series.300000000");
+
   json bad_priority = tiny_job(0.1);
   bad_priority["sweep"] = {{"time.dt", {0.002, 0.001}}};
   bad_priority["priority"] = "high";

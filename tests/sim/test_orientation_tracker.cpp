@@ -21,7 +21,7 @@ double folded(double deg) {
 TEST_CASE("a body turning clockwise at a steady rate tumbles, with the half-turn period", "[orientation]") {
   OrientationTracker tr;
   const double rate = -20;  // degrees per unit time: a half turn takes 9
-  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, folded(45 + rate * 0.05 * i));
+  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, folded(45 + rate * 0.05 * i), 0.3);
   const auto m = tr.summary();
   REQUIRE(m);
   CHECK(m->regime == "tumbling");
@@ -33,8 +33,8 @@ TEST_CASE("a body turning clockwise at a steady rate tumbles, with the half-turn
 
 TEST_CASE("an axis that settles exponentially is steady at the end, still settling earlier", "[orientation]") {
   OrientationTracker settled, early;
-  for (int i = 0; i <= 200; ++i) settled.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i));  // to t = 10
-  for (int i = 0; i <= 40; ++i) early.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i));     // to t = 2
+  for (int i = 0; i <= 200; ++i) settled.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i), 0.3);  // to t = 10
+  for (int i = 0; i <= 40; ++i) early.add(0.05 * i, 15 + 30 * std::exp(-0.05 * i), 0.3);     // to t = 2
   CHECK(settled.summary()->regime == "steady");
   CHECK(settled.summary()->flips == 0);
   CHECK(early.summary()->regime == "settling");
@@ -42,7 +42,7 @@ TEST_CASE("an axis that settles exponentially is steady at the end, still settli
 
 TEST_CASE("an oscillation about a mean is swinging", "[orientation]") {
   OrientationTracker tr;
-  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, 20 + 6 * std::sin(0.05 * i));
+  for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, 20 + 6 * std::sin(0.05 * i), 0.3);
   const auto m = tr.summary();
   CHECK(m->regime == "swinging");
   CHECK(m->late_max_deg - m->late_min_deg > 10);
@@ -51,6 +51,17 @@ TEST_CASE("an oscillation about a mean is swinging", "[orientation]") {
 
 TEST_CASE("one sample says nothing", "[orientation]") {
   OrientationTracker tr;
-  tr.add(0, 45);
+  tr.add(0, 45, 0.3);
   CHECK_FALSE(tr.summary());
+}
+
+TEST_CASE("a circular section's angle is noise and is not followed", "[orientation]") {
+  // A sphere at t = 0: D ~ 1e-15 and an arbitrary angle (-80 here); then the sheared sphere at 45.
+  OrientationTracker tr;
+  tr.add(0, -80, 1e-15);
+  for (int i = 1; i <= 100; ++i) tr.add(0.05 * i, 45 - 0.01 * i, 0.02);
+  const auto m = tr.summary();
+  REQUIRE(m);
+  CHECK(m->flips == 0);
+  CHECK(m->regime != "tumbling");
 }

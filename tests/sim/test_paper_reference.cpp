@@ -66,10 +66,22 @@ TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3; Fig 5's D(0.7)
   s.shape.type = ShapeType::spheroid;
   s.shape.aspect = 0.5;
   s.shape.reference_radius = ReferenceRadius::equal_volume;
+  s.shape.tilt_deg = 45;
   s.membrane.law = LawType::quadratic;
   s.membrane.G = 0.025;
   s.domain.grid = 64;
   CHECK(find(paper_values_for(s), "taylor_D")->value == Approx(0.3865));
+  {
+    Scene other = s;
+    other.membrane.alpha = {0, 1.0, 0.5};  // not the neo-Hookean coefficients of eq 23
+    CHECK(paper_values_for(other).empty());
+    other = s;
+    other.shape.tilt_deg = 0;  // the transient, and the paper's run, started at 45 degrees
+    CHECK(paper_values_for(other).empty());
+    other = s;
+    other.flow.reynolds = 0.5;  // not the paper's Stokes-like flow
+    CHECK(paper_values_for(other).empty());
+  }
   s.domain.grid = 32;
   CHECK(find(paper_values_for(s), "taylor_D")->value == Approx(0.3865 * 0.969));
   s.domain.grid = 64;

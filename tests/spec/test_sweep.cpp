@@ -81,3 +81,34 @@ TEST_CASE("bad sweeps are refused with the path of the sweep entry or of the chi
   for (int i = 0; i < 20; ++i) job["sweep"]["domain.grid"].push_back(16 + 2 * i);
   CHECK(first_error(job).code == "too_many_children");
 }
+
+TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no escapes", "[spec][sweep]") {
+  const auto refused = [](const std::string& key) {
+    json job = quick();
+    job["sweep"] = {{key, {1}}};
+    try {
+      expand_sweep(job);
+    } catch (const SpecException& e) {
+      return e.errors().front().path == "/sweep/" + key && e.errors().front().code == "invalid_path";
+    }
+    return false;
+  };
+  CHECK(refused("outputs.series.300000000"));  // would resize the array to fit the index
+  CHECK(refused("outputs.series.0"));
+  CHECK(refused("time.dt.x"));                 // through a number
+  CHECK(refused("a~b"));
+  CHECK(refused("time..dt"));
+  CHECK(refused("sweep.x"));
+}
+
+TEST_CASE("many small axes cannot overflow the child count past its limit", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = json::object();
+  for (int i = 0; i < 64; ++i) job["sweep"]["numerics.axis" + std::to_string(i)] = {1, 2};  // 2^64 children
+  try {
+    expand_sweep(job);
+    FAIL("expanded");
+  } catch (const SpecException& e) {
+    CHECK(e.errors().front().code == "too_many_children");
+  }
+}

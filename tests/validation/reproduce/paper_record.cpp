@@ -67,7 +67,9 @@ std::optional<sim::MotionSummary> motion_of(const json& r) {
   sim::OrientationTracker tracker;
   const auto& t = r["series"]["t"];
   const auto& a = r["series"]["inclination_deg"];
-  for (std::size_t i = 0; i < t.size() && i < a.size(); ++i) tracker.add(t[i], a[i]);
+  const json D = r["series"].value("taylor_D", json::array());
+  for (std::size_t i = 0; i < t.size() && i < a.size(); ++i)
+    tracker.add(t[i], a[i], i < D.size() ? D[i].get<double>() : 1.0);
   return tracker.summary();
 }
 
