@@ -23,6 +23,7 @@ struct MotionSummary {
   int flips = 0;                      // times the axis passed the velocity-gradient direction
   std::optional<double> flip_period;  // gamma_dot*t between successive flips (a half turn)
   double late_min_deg = 0, late_max_deg = 0;  // inclination range over the last half of the run
+  bool tumbling() const { return regime == "tumbling"; }
 };
 
 class OrientationTracker {

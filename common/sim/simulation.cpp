@@ -144,9 +144,10 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   if (r.status == RunSummary::Status::succeeded) {
     r.motion = diag.motion();
     // Eqs 35-37 assume a steady shape: a tumbling capsule gets no period (the result says why).
-    const bool tumbling = r.motion && r.motion->regime == "tumbling";
-    if (!tumbling) r.tank_treading = diag.tank_treading(x, dt);
-    if (sc.outputs.tank_treading) ++r.work.tank_treading;
+    if (sc.outputs.tank_treading && !r.tumbled()) {
+      r.tank_treading = diag.tank_treading(x, dt);
+      ++r.work.tank_treading;
+    }
     attach_linear_theory(r, sc, diag);
   }
   r.wall_s = seconds_since(t_start);

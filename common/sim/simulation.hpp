@@ -66,6 +66,8 @@ struct RunSummary {
   double step_ms = 0;
   double final_t = 0;
   WorkCounters work;
+  // A tumbling capsule has no steady shape: no tank-treading period, no "steady" values.
+  bool tumbled() const { return motion && motion->tumbling(); }
 };
 
 RunSummary run_simulation(const Scene& scene, ResultSink& sink);

@@ -10,13 +10,6 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string describe(const std::vector<std::pair<std::string, json>>& settings) {
-  std::ostringstream s;
-  for (std::size_t i = 0; i < settings.size(); ++i)
-    s << (i ? ", " : "") << settings[i].first << " = " << settings[i].second.dump();
-  return s.str();
-}
-
 // A segment of a sweep path names an object member: a letter or underscore, then letters, digits
 // and underscores. No array indices ("outputs.series.3" would resize the array to fit) and none of
 // JSON Pointer's escapes.
@@ -53,6 +46,13 @@ std::string path_problem(const json& base, const std::string& dotted) {
 }
 
 }  // namespace
+
+std::string describe_settings(const SweepChild& child) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < child.settings.size(); ++i)
+    s << (i ? ", " : "") << child.settings[i].first << " = " << child.settings[i].second.dump();
+  return s.str();
+}
 
 std::string dotted_to_pointer(const std::string& dotted) {
   std::string out;
@@ -118,7 +118,7 @@ std::vector<SweepChild> expand_sweep(const json& job) {
       parse_job(child.job);
     } catch (const SpecException& e) {
       for (const auto& err : e.errors())
-        errors.push_back({err.path, err.code, "with " + describe(child.settings) + ": " + err.message});
+        errors.push_back({err.path, err.code, "with " + describe_settings(child) + ": " + err.message});
     }
     children.push_back(std::move(child));
   }

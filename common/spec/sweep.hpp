@@ -28,6 +28,9 @@ struct SweepChild {
 // itself as the only child. Throws SpecException naming every problem.
 std::vector<SweepChild> expand_sweep(const nlohmann::json& job);
 
+// "domain.grid = 64, time.dt = 0.001": how a child is named in error messages.
+std::string describe_settings(const SweepChild& child);
+
 // The dotted path as a JSON pointer: "domain.grid" -> "/domain/grid".
 std::string dotted_to_pointer(const std::string& dotted);
 

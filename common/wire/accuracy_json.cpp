@@ -34,7 +34,7 @@ int add_paper(json& comparisons, json& errors, const sim::RunSummary& s, const s
       t = s.final_t;
     } else if (pv.t >= 0) {
       ours = series_value_at(sink, pv.quantity, pv.t);
-    } else if (s.final_t + 1e-9 < pv.steady_after || (s.motion && s.motion->regime == "tumbling")) {
+    } else if (s.final_t + 1e-9 < pv.steady_after || s.tumbled()) {
       ++not_steady;
     } else if (const auto it = f.values.find(pv.quantity); it != f.values.end()) {
       ours = it->second;
@@ -92,10 +92,9 @@ json accuracy_json(const sim::RunSummary& summary, const sim::MemorySink& sink, 
                 "[32, 64, 128]}) for a Richardson estimate";
   }
   if (not_steady > 0) {
-    const bool tumbled = summary.motion && summary.motion->regime == "tumbling";
     a["note"] = a["note"].get<std::string>() + " (" + std::to_string(not_steady) +
                 " published steady value(s) not compared: " +
-                (tumbled ? "the capsule tumbled, so it has no steady shape; the paper reports one"
+                (summary.tumbled() ? "the capsule tumbled, so it has no steady shape; the paper reports one"
                          : "this run ends before the paper's steady state") + ")";
   }
   if (!comparisons.empty()) a["comparisons"] = comparisons;

@@ -144,19 +144,18 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
       if (finite(t)) snaps.push_back({{"t", t}, {"file", file}});
     r["snapshots"] = snaps;
   }
-  const bool tumbled = summary.motion && summary.motion->regime == "tumbling";
   if (summary.motion) {
+    // Finite by construction: the tracker takes only finite angles.
     const auto& m = *summary.motion;
-    json motion = {{"regime", m.regime}, {"flips", m.flips}};
-    put_finite(motion, "rotation_deg", m.rotation_deg);
-    if (m.flip_period) put_finite(motion, "flip_period", *m.flip_period);
-    motion["late_inclination_deg"] = json::array();
-    if (finite(m.late_min_deg) && finite(m.late_max_deg))
-      motion["late_inclination_deg"] = {m.late_min_deg, m.late_max_deg};
-    if (!motion.contains("rotation_deg")) motion["rotation_deg"] = 0.0;
+    json motion = {{"regime", m.regime},
+                   {"flips", m.flips},
+                   {"rotation_deg", m.rotation_deg},
+                   {"late_inclination_deg", {m.late_min_deg, m.late_max_deg}}};
+    if (m.flip_period) motion["flip_period"] = *m.flip_period;
     r["motion"] = motion;
   }
-  if (tumbled && summary.work.tank_treading > 0)
+  const json::json_pointer asked_tt("/outputs/tank_treading");
+  if (summary.tumbled() && normalised_spec.contains(asked_tt) && normalised_spec.at(asked_tt) == true)
     r["tank_treading"] = {{"note", "no period: the capsule tumbled (its long axis passed the velocity-gradient "
                                    "direction " + std::to_string(summary.motion->flips) +
                                    " time(s)), and eqs 35-37 assume a steady shape; see \"motion\""}};

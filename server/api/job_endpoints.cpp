@@ -31,6 +31,17 @@ ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost) {
 
 }  // namespace
 
+std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long adding) {
+  const long long queued = ctx.store.count(JobStatus::queued);
+  if (queued + adding <= ctx.limits.max_queue) return std::nullopt;
+  auto r = api_error(503, "queue_full",
+                     "the queue holds " + std::to_string(queued) + " jobs; " + std::to_string(adding) +
+                         " more would pass this server's limit (--max-queue " + std::to_string(ctx.limits.max_queue) +
+                         "); retry later" + (adding > 1 ? " or submit a smaller sweep" : ""));
+  r.headers.emplace_back("Retry-After", queue_full_retry_after_s);
+  return r;
+}
+
 ApiResponse unknown_job(long long id) {
   return api_error(404, "unknown_job", "there is no job " + std::to_string(id) + " (GET /v1/jobs lists them)");
 }
@@ -52,14 +63,7 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   const auto& job = std::get<AdmittedJob>(admitted);
   if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost);
 
-  const long long queued = ctx.store.count(JobStatus::queued);
-  if (queued >= ctx.limits.max_queue) {
-    auto r = api_error(503, "queue_full",
-                       "the queue holds " + std::to_string(queued) + " jobs, this server's limit (--max-queue " +
-                           std::to_string(ctx.limits.max_queue) + "); retry later");
-    r.headers.emplace_back("Retry-After", queue_full_retry_after_s);
-    return r;
-  }
+  if (auto refusal = refuse_if_queue_full(ctx, 1)) return *refusal;
 
   // Committed before the 201 goes out: an accepted job survives any crash after this line.
   const long long id = ctx.store.submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()});

@@ -2,6 +2,8 @@
 // /v1/jobs: submit (and dry run), list, status, cancel, events.
 #include "api/api_context.hpp"
 
+#include <optional>
+
 namespace ghostflow::server {
 
 ApiResponse submit_job(ApiContext& ctx, const ApiCall& call);   // POST /v1/jobs
@@ -14,6 +16,9 @@ ApiResponse job_events(ApiContext& ctx, const ApiCall& call);   // GET  /v1/jobs
 // (requested: its worker records it).
 enum class CancelOutcome { cancelled, requested, already_finished };
 CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job);
+
+// 503 queue_full (with Retry-After) when `adding` more jobs would pass this server's queue limit.
+std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long adding);
 
 // 404 for a job id that does not exist.
 ApiResponse unknown_job(long long id);

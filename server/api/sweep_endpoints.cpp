@@ -33,13 +33,6 @@ json axes_of(const json& sweep) {
   return axes;
 }
 
-// "domain.grid = 64, time.dt = 0.001": as expand_sweep names a child in its errors.
-std::string describe(const spec::SweepChild& c) {
-  std::string s;
-  for (const auto& [path, value] : c.settings) s += (s.empty() ? "" : ", ") + path + " = " + value.dump();
-  return s;
-}
-
 json settings_json(const spec::SweepChild& c) {
   json s = json::object();
   for (const auto& [path, value] : c.settings) s[path] = value;
@@ -92,7 +85,6 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   const auto body_priority = take_priority(body, priority_errors);
   if (!priority_errors.empty()) return spec_error_response(spec::SpecException(std::move(priority_errors)));
   if (!query_priority && body_priority) query_priority = *body_priority;
-  json original = body;
   std::vector<spec::SweepChild> children;
   try {
     children = spec::expand_sweep(body);
@@ -107,13 +99,13 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   for (auto& c : children) {
     const json settings = settings_json(c);
     auto a = admit_job_value(c.job, query_priority, ctx.limits, ctx.threads_per_job,
-                             "with " + describe(c) + ": ");
+                             "with " + spec::describe_settings(c) + ": ");
     if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
     admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings});
   }
-  const json axes = axes_of(original.at("sweep"));
+  const json axes = axes_of(body.at("sweep"));
   const std::string name =
-      original.contains("name") && original["name"].is_string() ? original["name"].get<std::string>() : "sweep";
+      body.contains("name") && body["name"].is_string() ? body["name"].get<std::string>() : "sweep";
 
   if (dry_run) {
     json out = json::array();
@@ -129,20 +121,12 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
                                {"estimate", {{"wall_s", total}, {"children", admitted.size()}}}});
   }
 
-  const long long queued = ctx.store.count(JobStatus::queued);
-  if (queued + (long long)admitted.size() > ctx.limits.max_queue) {
-    auto r = api_error(503, "queue_full",
-                       "the sweep's " + std::to_string(admitted.size()) + " jobs would exceed this server's queue limit (" +
-                           std::to_string(queued) + " queued, --max-queue " + std::to_string(ctx.limits.max_queue) +
-                           "); retry later or submit a smaller sweep");
-    r.headers.emplace_back("Retry-After", "30");
-    return r;
-  }
+  if (auto refusal = refuse_if_queue_full(ctx, (long long)admitted.size())) return *refusal;
   std::vector<NewChild> rows;
   for (const auto& a : admitted)
     rows.push_back({{a.job.scene.name, a.job.priority, a.job.spec.dump(), a.job.normalised.dump()}, a.settings.dump()});
   // Committed before the 201: the sweep and every child, or (on failure) none of them.
-  const SubmittedSweep s = ctx.store.submit_sweep({name, original.dump(), axes.dump()}, rows);
+  const SubmittedSweep s = ctx.store.submit_sweep({name, body.dump(), axes.dump()}, rows);
   ctx.pool.notify();
   spdlog::info("sweep.submitted id={} name={} children={}", s.id, name, s.job_ids.size());
   json ids = json::array();

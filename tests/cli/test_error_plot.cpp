@@ -3,14 +3,12 @@
 // line between the runs that meet it and those that do not, and no broken axis for an error of 0.
 #include "error_plot.hpp"
 
+#include "svg_check.hpp"
+
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
-#include <unistd.h>
 
 using namespace ghostflow::cli;
 using json = nlohmann::json;
@@ -74,24 +72,12 @@ Box frame_of(const std::string& svg) {
   return {x, y, x + std::stod(m[3]), y + std::stod(m[4])};
 }
 
-// Parsed by a real XML parser (Python's): the file opens in any viewer.
-bool well_formed(const std::string& svg) {
-  static int calls = 0;
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("ghostflow_test_error_plot_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".svg");
-  std::ofstream(file) << svg;
-  const std::string cmd = "/usr/bin/python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' " +
-                          file.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::filesystem::remove(file);
-  return rc == 0;
-}
 
 }  // namespace
 
 TEST_CASE("one marker per succeeded child with an error, labelled with its settings", "[cli][report][plot]") {
   const std::string svg = error_plot_svg(fixture(), {"taylor_D", 0.01});
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   const auto m = markers(svg);
   CHECK(m.size() == 3);  // not 14 (no error), 15 (failed), 16 (running)
   CHECK(count(svg, "<circle") == 3);
@@ -155,7 +141,7 @@ TEST_CASE("an error of 0 is drawn on the bottom edge, not lost or turned into Na
   json t = fixture();
   t["rows"][2]["accuracy"]["errors"]["taylor_D"] = 0.0;
   const std::string svg = error_plot_svg(t, {"taylor_D", 0.01});
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK_THAT(svg, !Catch::Contains("nan"));
   CHECK_THAT(svg, !Catch::Contains("inf"));
   const auto m = markers(svg);
@@ -170,7 +156,7 @@ TEST_CASE("a sweep with no errors to plot still draws axes, the tolerance and a 
   json t = fixture();
   for (auto& row : t["rows"]) row.erase("accuracy");
   const std::string svg = error_plot_svg(t, {"taylor_D", 0.01});
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK(markers(svg).empty());
   CHECK(count(svg, "class=\"tolerance\"") == 1);
   CHECK_THAT(svg, Catch::Contains("no succeeded run has an error of taylor_D"));
@@ -182,6 +168,6 @@ TEST_CASE("names from the sweep are escaped", "[cli][report][plot]") {
   json t = fixture();
   t["name"] = "<D & \"dt\">";
   const std::string svg = error_plot_svg(t, {"taylor_D", 0.01});
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK_THAT(svg, Catch::Contains("&lt;D &amp; &quot;dt&quot;&gt;"));
 }

@@ -3,14 +3,12 @@
 // and a legend.
 #include "result_plot.hpp"
 
+#include "svg_check.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <regex>
-#include <unistd.h>
 
 using ghostflow::cli::result_plot_svg;
 using json = nlohmann::json;
@@ -49,25 +47,12 @@ int points_of(const std::string& svg, const std::string& panel, const std::strin
   return count(m[1].str(), ",");
 }
 
-// Parsed by a real XML parser (Python's, in Debian's python3): the file opens in any viewer.
-bool well_formed(const std::string& svg) {
-  // Unique per process and call: ctest -j runs test cases side by side.
-  static int calls = 0;
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("ghostflow_test_plot_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".svg");
-  std::ofstream(file) << svg;
-  const std::string cmd = "/usr/bin/python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' " +
-                          file.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::filesystem::remove(file);
-  return rc == 0;
-}
 
 }  // namespace
 
 TEST_CASE("a result plots as two panels with the linear-theory reference and a legend", "[cli][plot]") {
   const std::string svg = result_plot_svg(small_result(true));
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK(count(svg, "class=\"panel\"") == 2);
   CHECK(points_of(svg, "taylor", "simulation") == 5);
   CHECK(points_of(svg, "taylor", "linear-theory") == 3);
@@ -84,7 +69,7 @@ TEST_CASE("a result plots as two panels with the linear-theory reference and a l
 
 TEST_CASE("without a reference there is no linear-theory curve or legend entry", "[cli][plot]") {
   const std::string svg = result_plot_svg(small_result(false));
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK(points_of(svg, "taylor", "linear-theory") == -1);
   CHECK(count(svg, "linear theory") == 0);
 }
@@ -93,10 +78,10 @@ TEST_CASE("a series the job did not record draws as an empty panel that says so"
   json r = small_result(false);
   r["series"].erase("inclination_deg");
   const std::string svg = result_plot_svg(r);
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK(points_of(svg, "inclination", "simulation") == -1);
   CHECK_THAT(svg, Catch::Contains("add &quot;inclination&quot; to outputs.series"));
-  CHECK(well_formed(result_plot_svg(json::object())));  // nothing at all still draws
+  CHECK(ghostflow::test::svg_well_formed(result_plot_svg(json::object())));  // nothing at all still draws
 }
 
 TEST_CASE("text from the job is escaped, a failed run is marked, and non-objects are refused", "[cli][plot]") {
@@ -104,7 +89,7 @@ TEST_CASE("text from the job is escaped, a failed run is marked, and non-objects
   r["spec"]["name"] = "<G & \"beta\">";
   r["status"] = "failed";
   const std::string svg = result_plot_svg(r);
-  CHECK(well_formed(svg));
+  CHECK(ghostflow::test::svg_well_formed(svg));
   CHECK_THAT(svg, Catch::Contains("&lt;G &amp; &quot;beta&quot;&gt;"));
   CHECK_THAT(svg, Catch::Contains("(failed)"));
   CHECK_THROWS_AS(result_plot_svg(json::array()), std::invalid_argument);

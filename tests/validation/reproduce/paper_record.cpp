@@ -75,7 +75,7 @@ std::optional<sim::MotionSummary> motion_of(const json& r) {
 
 bool tumbles(const json& r) {
   const auto m = motion_of(r);
-  return m && m->regime == "tumbling";
+  return m && m->tumbling();
 }
 
 void paper_comparisons(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
@@ -90,10 +90,7 @@ void paper_comparisons(std::vector<RecordRow>& rows, const std::map<std::string,
         row.paper = num(100 * value, 2) + " %";
         row.ours = num(100 * ours, 2) + " %";
         row.difference = "";  // two errors side by side: their difference is not an error
-      } else if (tumbling && !c.contains("t")) {
-        row.difference = "n/a: tumbles";
-      } else if (tumbling && c.value("t", 0.0) >= r.value("/final/t"_json_pointer, 0.0) - 1e-9 &&
-                 c["source"].get<std::string>().rfind("Fig 5", 0) != 0) {
+      } else if (tumbling && c.value("t", 0.0) >= r.value("/final/t"_json_pointer, 0.0) - 1e-9) {
         row.difference = "n/a: tumbles";  // a "steady" value read at the end of a tumbling run
       } else {
         row.difference = c.contains("rel_error") ? signed_percent((ours - value) / std::abs(value))
@@ -187,7 +184,7 @@ void motions(std::vector<RecordRow>& rows, const std::map<std::string, json>& re
     const auto m = motion_of(r);
     if (!m) continue;
     std::string ours = m->regime;
-    if (m->regime == "tumbling") {
+    if (m->tumbling()) {
       ours += " (" + std::to_string(m->flips) + " flip" + (m->flips == 1 ? "" : "s") + " by gd*t " +
               num(r.value("/final/t"_json_pointer, 0.0), 3);
       if (m->flip_period) ours += ", a half turn every " + num(*m->flip_period, 3);
