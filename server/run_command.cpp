@@ -3,6 +3,7 @@
 #include "run_sink.hpp"
 #include "sim/simulation.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/json_input.hpp"
 #include "wire/result_json.hpp"
 
 #include <nlohmann/json.hpp>
@@ -25,7 +26,7 @@ constexpr int exit_failed = 1;
 constexpr int exit_invalid = 2;
 
 // Everything on stdout is JSON, so scripts can read it whatever happened.
-void print(const json& j) { std::cout << j.dump(2) << std::endl; }
+void print(const json& j) { std::cout << j.dump(2, ' ', false, json::error_handler_t::replace) << std::endl; }
 
 int refuse(const std::string& code, const std::string& message) {
   print({{"error", {{"code", code}, {"message", message}}}});
@@ -58,12 +59,9 @@ int run_command(const RunOptions& options) {
   const auto text = read_text(options.job_file);
   if (!text) return refuse("unreadable_job", "cannot read job file '" + options.job_file + "'");
 
-  json job;
-  try {
-    job = json::parse(*text);
-  } catch (const json::parse_error& e) {
-    return refuse("malformed_json", e.what());
-  }
+  auto parsed = spec::parse_json_input(*text, "the job file");
+  if (const auto* error = std::get_if<spec::JsonInputError>(&parsed)) return refuse(error->code, error->message);
+  const json job = std::move(std::get<json>(parsed));
 
   sim::Scene scene;
   try {

@@ -87,6 +87,8 @@ nlohmann::json to_json(const FieldDoc& d) {
   if (d.max) j[d.max->exclusive ? "exclusive_maximum" : "maximum"] = d.max->value;
   if (!d.choices.empty()) j["enum"] = d.choices;
   if (!d.unit.empty()) j["unit"] = d.unit;
+  if (d.max_items) j["max_items"] = d.max_items;
+  if (d.max_length) j["max_length"] = d.max_length;
   return j;
 }
 
@@ -111,7 +113,7 @@ FieldReader::FieldReader(const nlohmann::json& object, std::string path,
     : object_(object.is_object() ? &object : nullptr), path_(std::move(path)), errors_(&errors) {}
 
 void FieldReader::error(const std::string& path, std::string code, std::string message) {
-  errors_->push_back({path, std::move(code), std::move(message)});
+  report(*errors_, {path, std::move(code), std::move(message)});
 }
 
 bool FieldReader::has(const FieldDoc& f) const {
@@ -157,13 +159,25 @@ bool FieldReader::check_choice(const std::string& path, const FieldDoc& f, const
     error(path, "wrong_type", "must be a string (got " + json_type_name(v) + ")");
     return false;
   }
-  if (f.choices.empty()) return true;
   const auto s = v.get<std::string>();
+  if (f.max_length && s.size() > f.max_length) {
+    error(path, "too_long", "must be at most " + std::to_string(f.max_length) + " bytes long (got " +
+                                std::to_string(s.size()) + ")");
+    return false;
+  }
+  if (f.choices.empty()) return true;
   for (const auto& c : f.choices)
     if (c == s) return true;
   std::string list;
   for (const auto& c : f.choices) list += (list.empty() ? "" : ", ") + c;
-  error(path, "unknown_value", "'" + s + "' is not one of: " + list);
+  error(path, "unknown_value", "'" + (s.size() > 64 ? s.substr(0, 60) + "..." : s) + "' is not one of: " + list);
+  return false;
+}
+
+bool FieldReader::check_items(const FieldDoc& f, const nlohmann::json& v) {
+  if (!f.max_items || v.size() <= f.max_items) return true;
+  error(f.path, "too_many_items",
+        "must have at most " + std::to_string(f.max_items) + " items (got " + std::to_string(v.size()) + ")");
   return false;
 }
 
@@ -231,6 +245,7 @@ std::optional<std::vector<double>> FieldReader::numbers(const FieldDoc& f) {
     error(f.path, "wrong_type", "must be an array of numbers (got " + json_type_name(*v) + ")");
     return std::nullopt;
   }
+  if (!check_items(f, *v)) return std::nullopt;
   std::vector<double> out;
   bool ok = true;
   for (std::size_t i = 0; i < v->size(); ++i) {
@@ -255,6 +270,7 @@ std::optional<std::vector<std::string>> FieldReader::strings(const FieldDoc& f) 
     error(f.path, "wrong_type", "must be an array of strings (got " + json_type_name(*v) + ")");
     return std::nullopt;
   }
+  if (!check_items(f, *v)) return std::nullopt;
   std::vector<std::string> out;
   bool ok = true;
   for (std::size_t i = 0; i < v->size(); ++i) {
@@ -293,6 +309,7 @@ void FieldReader::finish() {
   for (const auto& k : declared) list += (list.empty() ? "" : ", ") + k;
 
   for (const auto& [key, value] : object_->items()) {
+    if (errors_->size() > max_reported_errors) break;  // nothing more would be reported
     if (known_.count(key)) continue;
     const std::string path = child_path(path_, key);
     // A declared field that this object's other settings make meaningless (beta for a
@@ -301,7 +318,7 @@ void FieldReader::finish() {
       error(path, "unknown_field", "'" + key + "' does not apply here (" + d->help + ")");
       continue;
     }
-    std::string message = "unknown field '" + key + "'";
+    std::string message = "unknown field '" + (key.size() > 64 ? key.substr(0, 60) + "..." : key) + "'";
     for (const auto& k : declared)
       if (edit_distance(key, k) <= 2) {
         message += "; did you mean '" + k + "'?";

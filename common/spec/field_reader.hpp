@@ -33,6 +33,8 @@ struct FieldDoc {
   bool required = false;
   std::optional<Bound> min, max;     // numbers, integers and numeric array items
   std::vector<std::string> choices;  // strings and string array items: the accepted values
+  std::size_t max_items = 0;         // arrays: most items accepted (0: no limit)
+  std::size_t max_length = 0;        // strings: most bytes accepted (0: no limit)
   std::string unit;                  // "" for dimensionless
   std::string help;                  // one line: what it is, when it applies
 
@@ -46,6 +48,8 @@ struct FieldDoc {
   FieldDoc& one_of(std::vector<std::string> v) { choices = std::move(v); return *this; }
   FieldDoc& of(FieldType t) { item_type = t; return *this; }
   FieldDoc& in_unit(std::string u) { unit = std::move(u); return *this; }
+  FieldDoc& at_most_items(std::size_t n) { max_items = n; return *this; }
+  FieldDoc& at_most_chars(std::size_t n) { max_length = n; return *this; }
 
   std::string key() const;  // last segment of the path
 };
@@ -93,6 +97,7 @@ class FieldReader {
   bool check_number(const std::string& path, const FieldDoc& f, const nlohmann::json& v,
                     bool integral);
   bool check_choice(const std::string& path, const FieldDoc& f, const nlohmann::json& v);
+  bool check_items(const FieldDoc& f, const nlohmann::json& v);
 
   const nlohmann::json* object_;  // null when the object is absent or not an object
   std::string path_;

@@ -2,11 +2,14 @@
 
 #include "sim/geometry.hpp"
 #include "sim/mesh.hpp"
+#include "json_input.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
 namespace ghostflow::spec {
 
@@ -20,7 +23,8 @@ using F = FieldType;
 // the README's field table and GET /v1/schema, so it says what the field means and when it applies.
 namespace doc {
 
-const FieldDoc name = declare(field("/name", F::string, "label of the job; names its output files").by_default("job"));
+const FieldDoc name = declare(field("/name", F::string, "label of the job; names its output files: letters, digits, space and . _ - + = , : ( )")
+                                  .at_most_chars(max_name_length).by_default("job"));
 const FieldDoc capsule = declare(field("/capsule", F::object, "the membrane: shape, mesh and law").mandatory());
 const FieldDoc flow = declare(field("/flow", F::object, "the imposed flow"));
 const FieldDoc domain = declare(field("/domain", F::object, "the periodic box and its grid"));
@@ -55,7 +59,7 @@ const FieldDoc beta = declare(field("/capsule/membrane/beta", F::number, "K/mu, 
                                   .gt(0).mandatory());
 const FieldDoc C = declare(field("/capsule/membrane/C", F::number, "Skalak area constant (area modulus G_s (1 + 2C)); skalak only").gt(0).by_default(1.0));
 const FieldDoc alpha = declare(field("/capsule/membrane/alpha", F::array, "[a1, a2, a3] in units of the modulus G uses, a3 > 0 the shear modulus; quadratic only, or give preset")
-                                   .of(F::number));
+                                   .of(F::number).at_most_items(3));
 const FieldDoc preset = declare(field("/capsule/membrane/preset", F::string, "named alpha: neo_hookean = [0, 2/3, 1/3] (eq 23); quadratic only, or give alpha")
                                     .one_of({"neo_hookean"}));
 const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
@@ -85,19 +89,23 @@ const FieldDoc threads = declare(field("/numerics/threads", F::integer, "FFTW an
 const FieldDoc dt = declare(field("/time/dt", F::number, "time step, in units of 1/gamma_dot").gt(0).mandatory());
 const FieldDoc end = declare(field("/time/end", F::number, "duration gamma_dot*t_end").gt(0).mandatory());
 
-const FieldDoc every = declare(field("/outputs/every", F::number, "interval of the time series; at least time.dt").gt(0).by_default(0.01));
+const FieldDoc every = declare(field("/outputs/every", F::number, "interval of the time series; at least time.dt, and end/every at most 1e5 samples").gt(0).by_default(0.01));
 const FieldDoc series = declare(field("/outputs/series", F::array, "time series to record")
                                     .of(F::string).one_of({"taylor", "inclination", "area", "volume", "element_area", "energy"})
                                     .by_default(json::array()));
 const FieldDoc reference = declare(field("/outputs/reference", F::string, "theory to compare taylor_D with; linear_theory: spheres only")
                                        .one_of({"none", "linear_theory"}).by_default("none"));
 const FieldDoc histograms = declare(field("/outputs/histograms", F::object, "strain histograms of E/E0 - 1 (Fig 8)"));
-const FieldDoc histogram_times = declare(field("/outputs/histograms/times", F::array, "times in [0, end]; default: the end").of(F::number).ge(0));
-const FieldDoc bin_width = declare(field("/outputs/histograms/bin_width", F::number, "bin width of E/E0 - 1").gt(0).by_default(0.005));
+const FieldDoc histogram_times = declare(field("/outputs/histograms/times", F::array, "times in [0, end]; default: the end")
+                                            .of(F::number).ge(0).at_most_items(max_output_times));
+const FieldDoc bin_width = declare(field("/outputs/histograms/bin_width", F::number, "bin width of E/E0 - 1 (a stable run keeps E/E0 in (0.02, 50), so at most 50,000 bins)")
+                                      .ge(0.001).by_default(0.005));
 const FieldDoc profiles = declare(field("/outputs/profiles", F::object, "shear-plane sections of the membrane"));
-const FieldDoc profile_times = declare(field("/outputs/profiles/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
+const FieldDoc profile_times = declare(field("/outputs/profiles/times", F::array, "times in [0, end]")
+                                          .of(F::number).ge(0).at_most_items(max_output_times).mandatory());
 const FieldDoc snapshots = declare(field("/outputs/snapshots", F::object, "VTK snapshots of the membrane"));
-const FieldDoc snapshot_times = declare(field("/outputs/snapshots/times", F::array, "times in [0, end]").of(F::number).ge(0).mandatory());
+const FieldDoc snapshot_times = declare(field("/outputs/snapshots/times", F::array, "times in [0, end]; times x mesh nodes at most 2e6")
+                                           .of(F::number).ge(0).at_most_items(max_output_times).mandatory());
 const FieldDoc tank_treading = declare(field("/outputs/tank_treading", F::boolean, "tank-treading period at the end of the run (eqs 35-37); none if the capsule tumbled (see the result's motion block)").by_default(false));
 
 }  // namespace doc
@@ -355,6 +363,11 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
       r.error(doc::every.path, "out_of_range",
               "must be >= time.dt = " + format_number(s.time.dt) + " (got " + format_number(o.every) +
                   (every_given ? ")" : ", the default; set outputs.every)"));
+    else if (time_ok && s.time.end / o.every > max_samples)
+      r.error(doc::every.path, "too_many_samples",
+              "end/every = " + format_number(s.time.end / o.every) + " samples exceeds the limit of " +
+                  format_number(max_samples) + (every_given ? "" : " (every is the default 0.01)") +
+                  "; raise outputs.every to at least " + format_number(s.time.end / max_samples));
   }
   read_series(r, o);
 
@@ -406,6 +419,37 @@ void check_box(FieldReader& r, const sim::Scene& s) {
                 "; enlarge box or refine grid");
 }
 
+// A name shows up in file names, log lines and web pages: a small safe alphabet keeps it inert in
+// all of them (no path separators, quotes, control characters or markup).
+void check_name(FieldReader& r, const std::string& name) {
+  const auto allowed = [](unsigned char c) {
+    return std::isalnum(c) || c == ' ' || std::string_view("._-+=,:()").find(char(c)) != std::string_view::npos;
+  };
+  if (name.empty()) {
+    r.error(doc::name.path, "invalid_name", "must not be empty");
+    return;
+  }
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (!allowed(static_cast<unsigned char>(name[i]))) {
+      r.error(doc::name.path, "invalid_name",
+              "byte " + std::to_string(i) + " ('" + quote_excerpt(name, i, 1) +
+                  "') is not allowed: use letters, digits, space and . _ - + = , : ( )");
+      return;
+    }
+}
+
+// Snapshots are whole meshes: their count times the node count bounds what a job writes to disk.
+void check_snapshot_volume(FieldReader& r, const sim::Scene& s) {
+  const double nodes = 6.0 * s.mesh.n * s.mesh.n + 2;
+  const double volume = nodes * double(s.outputs.snapshot_times.size());
+  if (volume > max_snapshot_nodes)
+    r.error(doc::snapshot_times.path, "too_much_output",
+            std::to_string(s.outputs.snapshot_times.size()) + " snapshots of " + format_number(nodes) +
+                " nodes exceed the limit of " + format_number(max_snapshot_nodes) +
+                " snapshot nodes; ask for at most " + std::to_string(std::size_t(max_snapshot_nodes / nodes)) +
+                " snapshots");
+}
+
 // Volume of the rim-radius-1 Evans-Fung discoid, on the same mesh as sim::build_initial_mesh uses
 // (computed once: the mesh is not free).
 double biconcave_unit_rim_volume() {
@@ -451,7 +495,9 @@ sim::Scene parse_job(const json& job) {
   std::vector<SpecError> errors;
   FieldReader r(job, "", errors);
   sim::Scene s;
+  const bool name_given = r.has(doc::name);
   s.name = r.string(doc::name).value_or("job");
+  if (name_given) check_name(r, s.name);
   const bool shape_ok = read_capsule(r.object(doc::capsule), s);
   read_flow(r.object(doc::flow), s.flow);
   const bool domain_ok = read_domain(r.object(doc::domain), s.domain);
@@ -459,6 +505,7 @@ sim::Scene parse_job(const json& job) {
   const bool time_ok = read_time(r.object(doc::time), s.time);
   read_outputs(r.object(doc::outputs), s, time_ok, shape_ok);
   if (shape_ok && domain_ok) check_box(r, s);
+  check_snapshot_volume(r, s);
   r.finish();
 
   if (!errors.empty()) throw SpecException(std::move(errors));

@@ -14,6 +14,15 @@ namespace ghostflow::spec {
 // Most time steps one job may take (a guard against a typo in dt, not a physical limit).
 inline constexpr double max_steps = 1e7;
 
+// Bounds on what one job may ask the service to store, so that no request can make it hold or
+// write an unbounded amount: the time series (end/every samples), the times of histograms,
+// profiles and snapshots, and the snapshot volume (snapshots x membrane nodes: 100 snapshots of the
+// paper's 7,778-node mesh, 13 of the largest mesh).
+inline constexpr double max_samples = 1e5;
+inline constexpr std::size_t max_output_times = 100;
+inline constexpr double max_snapshot_nodes = 2e6;
+inline constexpr std::size_t max_name_length = 100;
+
 // Throws SpecException listing every error found, each naming its JSON path.
 sim::Scene parse_job(const nlohmann::json& job);
 

@@ -49,8 +49,12 @@ std::string path_problem(const json& base, const std::string& dotted) {
 
 std::string describe_settings(const SweepChild& child) {
   std::ostringstream s;
-  for (std::size_t i = 0; i < child.settings.size(); ++i)
-    s << (i ? ", " : "") << child.settings[i].first << " = " << child.settings[i].second.dump();
+  for (std::size_t i = 0; i < child.settings.size(); ++i) {
+    // A value is quoted in error messages: a long one is cut, so a message stays a line.
+    std::string value = child.settings[i].second.dump(-1, ' ', false, json::error_handler_t::replace);
+    if (value.size() > 64) value = value.substr(0, 60) + " ...";
+    s << (i ? ", " : "") << child.settings[i].first << " = " << value;
+  }
   return s.str();
 }
 
@@ -62,67 +66,78 @@ std::string dotted_to_pointer(const std::string& dotted) {
   return out;
 }
 
-std::vector<SweepChild> expand_sweep(const json& job) {
-  if (!job.is_object() || !job.contains("sweep")) return {SweepChild{job, {}}};
+SweepPlan::SweepPlan(const json& job) {
+  if (!job.is_object() || !job.contains("sweep")) {
+    base_ = job;
+    return;
+  }
   const json& sweep = job.at("sweep");
-  std::vector<SpecError> errors;
   if (!sweep.is_object() || sweep.empty())
     throw SpecException({{"/sweep", "wrong_type",
                           "must be an object of dotted paths to arrays of values, e.g. "
                           "{\"domain.grid\": [32, 64]}"}});
-  json base = job;
-  base.erase("sweep");
-  std::vector<std::pair<std::string, const json*>> axes;
-  std::size_t count = 1;
+  std::vector<SpecError> errors;
   for (const auto& [key, values] : sweep.items()) {
     const std::string where = "/sweep/" + key;
     if (key == "sweep" || key.rfind("sweep.", 0) == 0) {
-      errors.push_back({where, "invalid_path", "a sweep cannot sweep itself"});
+      report(errors, {where, "invalid_path", "a sweep cannot sweep itself"});
       continue;
     }
     if (const std::string problem = path_problem(job, key); !problem.empty()) {
-      errors.push_back({where, "invalid_path", problem});
+      report(errors, {where, "invalid_path", problem});
       continue;
     }
     if (!values.is_array() || values.empty()) {
-      errors.push_back({where, "wrong_type", "must be a non-empty array of the values to try"});
+      report(errors, {where, "wrong_type", "must be a non-empty array of the values to try"});
       continue;
     }
-    axes.emplace_back(key, &values);
     // Checked at each factor: the product of many axes would overflow long before it is formed.
-    count = count > max_sweep_children ? count : count * values.size();
+    count_ = count_ > max_sweep_children ? count_ : count_ * values.size();
+    if (count_ > max_sweep_children) break;
   }
-  if (errors.empty() && count > max_sweep_children)
-    errors.push_back({"/sweep", "too_many_children",
-                      "expands into more than " + std::to_string(max_sweep_children) + " jobs (the limit)"});
-  if (!errors.empty()) throw SpecException(errors);
+  if (errors.empty() && count_ > max_sweep_children)
+    report(errors, {"/sweep", "too_many_children",
+                    "expands into more than " + std::to_string(max_sweep_children) + " jobs (the limit)"});
+  if (!errors.empty()) throw SpecException(std::move(errors));
+  // Copied only once the sweep is known to be small.
+  for (const auto& [key, values] : sweep.items()) axes_.emplace_back(key, values);
+  base_ = job;
+  base_.erase("sweep");
+}
 
+SweepChild SweepPlan::child(std::size_t k) const {
+  SweepChild c{base_, {}};
+  // The last axis varies fastest.
+  std::vector<std::size_t> index(axes_.size());
+  for (std::size_t a = axes_.size(); a-- > 0;) {
+    index[a] = k % axes_[a].second.size();
+    k /= axes_[a].second.size();
+  }
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    const json& value = axes_[a].second[index[a]];
+    c.job[json::json_pointer(dotted_to_pointer(axes_[a].first))] = value;
+    c.settings.emplace_back(axes_[a].first, value);
+  }
+  return c;
+}
+
+std::vector<SweepChild> expand_sweep(const json& job) {
+  const SweepPlan plan(job);
+  if (!job.is_object() || !job.contains("sweep")) return {plan.child(0)};
   std::vector<SweepChild> children;
-  children.reserve(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    SweepChild child{base, {}};
-    std::size_t rest = k;
-    // The last axis varies fastest.
-    std::vector<std::size_t> index(axes.size());
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      index[a] = rest % axes[a].second->size();
-      rest /= axes[a].second->size();
-    }
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const json& value = (*axes[a].second)[index[a]];
-      child.job[json::json_pointer(dotted_to_pointer(axes[a].first))] = value;
-      child.settings.emplace_back(axes[a].first, value);
-    }
+  children.reserve(plan.size());
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    SweepChild child = plan.child(k);
     // Each child must be a valid job on its own; report its errors under its settings.
     try {
       parse_job(child.job);
     } catch (const SpecException& e) {
-      for (const auto& err : e.errors())
-        errors.push_back({err.path, err.code, "with " + describe_settings(child) + ": " + err.message});
+      std::vector<SpecError> errors = e.errors();
+      for (auto& err : errors) err.message = "with " + describe_settings(child) + ": " + err.message;
+      throw SpecException(std::move(errors));
     }
     children.push_back(std::move(child));
   }
-  if (!errors.empty()) throw SpecException(errors);
   return children;
 }
 

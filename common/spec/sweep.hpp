@@ -24,8 +24,27 @@ struct SweepChild {
   std::vector<std::pair<std::string, nlohmann::json>> settings;  // (dotted path, value) of this child
 };
 
-// Children of `job` in a fixed order (the first key varies slowest); a job without "sweep" gives
-// itself as the only child. Throws SpecException naming every problem.
+// The sweep of one job, checked (every key a settable path, every value a non-empty array, at
+// most max_sweep_children combinations) but not expanded: child(k) builds one child at a time, so
+// that a caller can validate, store and drop each before building the next. A job without
+// "sweep" is a plan of one child, itself.
+class SweepPlan {
+ public:
+  // Throws SpecException naming every problem of the "sweep" object.
+  explicit SweepPlan(const nlohmann::json& job);
+  std::size_t size() const { return count_; }
+  // Child k (0 <= k < size()) in a fixed order: the first key varies slowest.
+  SweepChild child(std::size_t k) const;
+
+ private:
+  nlohmann::json base_;  // the job without "sweep"
+  std::vector<std::pair<std::string, nlohmann::json>> axes_;  // (dotted path, values)
+  std::size_t count_ = 1;
+};
+
+// Every child of `job`, each validated by parse_job. Throws SpecException at the first invalid
+// child (its errors, each message prefixed with the child's settings): one bad value is enough
+// to refuse the sweep, and the children after it are never built.
 std::vector<SweepChild> expand_sweep(const nlohmann::json& job);
 
 // "domain.grid = 64, time.dt = 0.001": how a child is named in error messages.

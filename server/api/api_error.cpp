@@ -5,7 +5,9 @@
 namespace ghostflow::server {
 
 ApiResponse json_response(int status, const nlohmann::json& body) {
-  return {status, "application/json", body.dump(), {}};
+  // Messages may quote what a client sent (a query parameter, a field name): bytes that are not
+  // UTF-8 become U+FFFD instead of making the dump throw.
+  return {status, "application/json", body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), {}};
 }
 
 ApiResponse api_error(int status, const std::string& code, const std::string& message, const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include "api/api_error.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/json_input.hpp"
 
 namespace ghostflow::server {
 
@@ -36,11 +37,9 @@ std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors
 }
 
 std::variant<json, ApiResponse> parse_body(const std::string& body) {
-  try {
-    return json::parse(body);
-  } catch (const json::parse_error& e) {
-    return api_error(400, "malformed_json", std::string("the request body is not JSON: ") + e.what());
-  }
+  auto parsed = spec::parse_json_input(body);
+  if (auto* error = std::get_if<spec::JsonInputError>(&parsed)) return api_error(400, error->code, error->message);
+  return std::move(std::get<json>(parsed));
 }
 
 std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::optional<long long> query_priority,

@@ -45,7 +45,8 @@ std::variant<AdmittedJob, ApiResponse> admit_job_value(nlohmann::json job, std::
 // [min_priority, max_priority]. Nothing when the job has none.
 std::optional<int> take_priority(nlohmann::json& job, std::vector<spec::SpecError>& errors);
 
-// The body as JSON, or the 400 refusing it.
+// The body as JSON, or the 400 refusing it (malformed_json, json_too_complex): parsed within
+// spec::JsonLimits, so that nothing deeper or larger than a job can hold is ever built.
 std::variant<nlohmann::json, ApiResponse> parse_body(const std::string& body);
 
 }  // namespace ghostflow::server

@@ -85,9 +85,9 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   const auto body_priority = take_priority(body, priority_errors);
   if (!priority_errors.empty()) return spec_error_response(spec::SpecException(std::move(priority_errors)));
   if (!query_priority && body_priority) query_priority = *body_priority;
-  std::vector<spec::SweepChild> children;
+  std::optional<spec::SweepPlan> plan;
   try {
-    children = spec::expand_sweep(body);
+    plan.emplace(body);
   } catch (const spec::SpecException& e) {
     return spec_error_response(e);
   }
@@ -95,13 +95,16 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
     AdmittedJob job;
     json settings;
   };
+  // One child at a time, each validated and admitted before the next is built; the first one
+  // refused refuses the sweep.
   std::vector<Admitted> admitted;
-  for (auto& c : children) {
-    const json settings = settings_json(c);
-    auto a = admit_job_value(c.job, query_priority, ctx.limits, ctx.threads_per_job,
+  admitted.reserve(plan->size());
+  for (std::size_t k = 0; k < plan->size(); ++k) {
+    spec::SweepChild c = plan->child(k);
+    auto a = admit_job_value(std::move(c.job), query_priority, ctx.limits, ctx.threads_per_job,
                              "with " + spec::describe_settings(c) + ": ");
     if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
-    admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings});
+    admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings_json(c)});
   }
   const json axes = axes_of(body.at("sweep"));
   const std::string name =

@@ -32,7 +32,8 @@ constexpr std::size_t drain_limit = 64u << 20;
 constexpr auto drain_timeout = std::chrono::seconds(5);
 
 std::string error_body(const std::string& code, const std::string& message) {
-  return nlohmann::json{{"error", {{"code", code}, {"message", message}, {"path", ""}}}}.dump();
+  return nlohmann::json{{"error", {{"code", code}, {"message", message}, {"path", ""}}}}.dump(
+      -1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 class Session : public std::enable_shared_from_this<Session> {
@@ -92,8 +93,11 @@ class Session : public std::enable_shared_from_this<Session> {
     try {
       response = (*handler_)(request);
     } catch (const std::exception& e) {
+      // A bug or a resource failure, not the client's doing: the detail goes to the log, the
+      // client gets our shape without a library's text.
       spdlog::error("http.handler_failed method={} target={} error=\"{}\"", request.method, request.target, e.what());
-      response = {500, "application/json", error_body("internal_error", e.what()), {}};
+      response = {500, "application/json",
+                  error_body("internal_error", "the daemon failed to answer this request; its log has the details"), {}};
     }
     spdlog::debug("http.request method={} target={} status={}", request.method, request.target, response.status);
     send(std::move(response), req.version(), req.keep_alive());

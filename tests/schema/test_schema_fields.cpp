@@ -111,6 +111,11 @@ TEST_CASE("each declared job field is in job.schema.json with the same type, bou
     check_bound(holder, f.max, "maximum", "exclusiveMaximum");
     if (f.choices.empty()) CHECK_FALSE(holder.contains("enum"));
     else CHECK(holder.value("enum", json()) == json(f.choices));
+    // Size bounds: of the array itself, of the string itself.
+    if (f.max_items) CHECK(node.value("maxItems", 0u) == f.max_items);
+    else CHECK_FALSE(node.contains("maxItems"));
+    if (f.max_length) CHECK(node.value("maxLength", 0u) == f.max_length);
+    else CHECK_FALSE(node.contains("maxLength"));
 
     // A mandatory field is required somewhere; a field the schema requires outright (not as one
     // of alternatives) is mandatory.

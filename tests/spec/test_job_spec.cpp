@@ -395,3 +395,65 @@ TEST_CASE("every declared field is documented with a path, type and help line", 
   }
   CHECK(has_G);
 }
+
+TEST_CASE("output volume is bounded: samples, output times, bin width, snapshot nodes", "[spec]") {
+  json job = minimal_job();
+  job["time"] = {{"dt", 0.001}, {"end", 10000.0}};  // 1e7 steps, the step limit itself
+  job["outputs"] = {{"every", 0.001}, {"series", {"taylor"}}};
+  CHECK(has_error(job, "/outputs/every", "too_many_samples"));
+  job["outputs"]["every"] = 0.1;  // 1e5 samples: the limit, accepted
+  CHECK(errors_of(job).empty());
+  // The default interval can be what is too fine: the message says so.
+  job["outputs"].erase("every");
+  const auto by_default = errors_of(job);
+  REQUIRE(error_at(by_default, "/outputs/every"));
+  CHECK_THAT(error_at(by_default, "/outputs/every")->message, Catch::Contains("default"));
+
+  job = minimal_job();
+  job["outputs"]["profiles"]["times"] = json::array();
+  for (int i = 0; i <= 100; ++i) job["outputs"]["profiles"]["times"].push_back(0.001 * i);
+  CHECK(has_error(job, "/outputs/profiles/times", "too_many_items"));
+  CHECK(errors_of(job).size() == 1);  // one error for the array, none per item
+
+  job = minimal_job();
+  job["outputs"]["histograms"] = {{"bin_width", 1e-9}};
+  CHECK(has_error(job, "/outputs/histograms/bin_width", "out_of_range"));
+
+  job = minimal_job();
+  job["capsule"]["mesh"] = {{"n", 100}};  // 60,002 nodes: at most 33 snapshots
+  job["outputs"]["snapshots"]["times"] = json::array();
+  for (int i = 0; i < 34; ++i) job["outputs"]["snapshots"]["times"].push_back(0.01 * i);
+  const auto errors = errors_of(job);
+  REQUIRE(error_at(errors, "/outputs/snapshots/times"));
+  CHECK(error_at(errors, "/outputs/snapshots/times")->code == "too_much_output");
+  CHECK_THAT(error_at(errors, "/outputs/snapshots/times")->message, Catch::Contains("at most 33 snapshots"));
+  job["outputs"]["snapshots"]["times"].erase(33);
+  CHECK(errors_of(job).empty());
+}
+
+TEST_CASE("a name is at most 100 bytes of letters, digits, space and . _ - + = , : ( )", "[spec]") {
+  json job = minimal_job();
+  job["name"] = "fig7 oblate_es-beta=60 (32^3), G:0.03";
+  CHECK(has_error(job, "/name", "invalid_name"));  // '^' is not in the alphabet
+  job["name"] = "fig7 oblate_es-beta=60 (32x32x32), G:0.03 +bending.v2";
+  CHECK(errors_of(job).empty());
+  for (const char* bad : {"../../etc/passwd", "a\"b", "<script>", "tab\there", "", "caf\xC3\xA9"}) {
+    job["name"] = bad;
+    INFO(bad);
+    CHECK(has_error(job, "/name", "invalid_name"));
+  }
+  job["name"] = std::string(101, 'a');
+  CHECK(has_error(job, "/name", "too_long"));
+  job["name"] = std::string(100, 'a');
+  CHECK(errors_of(job).empty());
+}
+
+TEST_CASE("at most 100 errors are reported, then one that says there are more", "[spec]") {
+  json job = minimal_job();
+  for (int i = 0; i < 5000; ++i) job["x" + std::to_string(i)] = i;
+  const auto errors = errors_of(job);
+  REQUIRE(errors.size() == ghostflow::spec::max_reported_errors + 1);
+  CHECK(errors[0].code == "unknown_field");
+  CHECK(errors.back().code == "too_many_errors");
+  CHECK(errors.back().path.empty());
+}

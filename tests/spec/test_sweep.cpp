@@ -112,3 +112,32 @@ TEST_CASE("many small axes cannot overflow the child count past its limit", "[sp
     CHECK(e.errors().front().code == "too_many_children");
   }
 }
+
+TEST_CASE("a sweep is refused at its first invalid child; later children are never built", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = {{"domain.grid", {16, 17, 19, 21}}};
+  try {
+    expand_sweep(job);
+    FAIL("expanded");
+  } catch (const SpecException& e) {
+    REQUIRE(e.errors().size() == 1);
+    CHECK_THAT(e.errors()[0].message, Catch::Contains("domain.grid = 17"));
+  }
+}
+
+TEST_CASE("a sweep plan builds child k on demand in the documented order", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = {{"domain.grid", {16, 32}}, {"time.dt", {0.002, 0.001, 0.0005}}};
+  const ghostflow::spec::SweepPlan plan(job);
+  REQUIRE(plan.size() == 6);
+  // Keys in alphabetical order, the first varying slowest.
+  const auto c4 = plan.child(4);
+  CHECK(c4.job["domain"]["grid"] == 32);
+  CHECK(c4.job["time"]["dt"] == 0.001);
+  CHECK_FALSE(c4.job.contains("sweep"));
+  CHECK(ghostflow::spec::describe_settings(c4) == "domain.grid = 32, time.dt = 0.001");
+  // A long value is cut in messages.
+  json long_name = quick();
+  long_name["sweep"] = {{"name", {std::string(500, 'n')}}};
+  CHECK(ghostflow::spec::describe_settings(ghostflow::spec::SweepPlan(long_name).child(0)).size() < 100);
+}

@@ -1,0 +1,108 @@
+// Requests that once took the shared daemon down or made it answer 500 with a library's text: each
+// is now a 400 or 422 in our error shape, and the daemon goes on serving. Every case ends by asking
+// /v1/health, which would fail if the request had crashed the process.
+#include "job_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace ghostflow::test;
+using json = nlohmann::json;
+
+namespace {
+
+json refusal(const HttpResponse& r, int status, const std::string& code) {
+  INFO(r.status << " " << r.body.substr(0, 400));
+  REQUIRE(r.status == status);
+  REQUIRE(r.content_type == "application/json");
+  const json e = r.json().at("error");
+  CHECK(e.at("code") == code);
+  CHECK(e.at("message").get<std::string>().find("json.exception") == std::string::npos);
+  return e;
+}
+
+void still_serving(const Daemon& d) {
+  const auto health = d.get("/v1/health");
+  REQUIRE(health.status == 200);
+  CHECK(health.json().at("status") == "ok");
+}
+
+}  // namespace
+
+TEST_CASE("a sweep with 450,000 nested arrays is refused while parsing and the daemon survives", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  // The request from the report: under --max-body, deep enough to overflow any recursive copy.
+  const std::string deep = std::string(450'000, '[') + std::string(450'000, ']');
+  const std::string body = R"({"sweep": {"domain.grid": [16, 32]}, "x": )" + deep + "}";
+  REQUIRE(body.size() < 1024 * 1024);
+  const json e = refusal(d.post("/v1/jobs", body), 400, "json_too_complex");
+  CHECK(e.at("message").get<std::string>().find("levels deep") != std::string::npos);
+  still_serving(d);
+}
+
+TEST_CASE("1e999, bad UTF-8 and a bad percent-escape are 400s, never 500", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  json job = tiny_job(0.1);
+  std::string text = job.dump();
+  const std::string dt = "\"dt\":0.002";
+  REQUIRE(text.find(dt) != std::string::npos);
+  text.replace(text.find(dt), dt.size(), "\"dt\":1e999");
+  refusal(d.post("/v1/jobs", text), 400, "malformed_json");
+  refusal(d.post("/v1/jobs?dry_run=true", text), 400, "malformed_json");
+
+  const json e = refusal(d.post("/v1/jobs", "{\"name\": \"caf\xE9\"}"), 400, "malformed_json");
+  CHECK(e.at("message").get<std::string>().find("UTF-8") != std::string::npos);
+
+  // %FF decodes to a byte that is not UTF-8; the refusal quotes it without failing to encode it.
+  const auto r = d.get("/v1/jobs?status=%FF");
+  refusal(r, 400, "invalid_parameter");
+  refusal(d.get("/v1/jobs?limit=%FF%FE"), 400, "invalid_parameter");
+  still_serving(d);
+}
+
+TEST_CASE("a sweep is refused at its first invalid child, with at most ~100 errors", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  json job = tiny_job(0.1);
+  // 256 children, each carrying thousands of unknown fields: refused at the first child.
+  job["sweep"] = {{"time.end", json::array()}};
+  for (int i = 0; i < 256; ++i) job["sweep"]["time.end"].push_back(0.1 + 0.001 * i);
+  for (int i = 0; i < 20'000; ++i) job[std::string("x").append(std::to_string(i))] = i;  // not "x" + ...: GCC 12 -Wrestrict
+  const auto r = d.post("/v1/jobs", job.dump());
+  refusal(r, 422, "unknown_field");
+  const json errors = r.json().at("errors");
+  CHECK(errors.size() <= 101);
+  CHECK(errors.back().at("code") == "too_many_errors");
+  CHECK(errors[0].at("message").get<std::string>().find("time.end = 0.1") != std::string::npos);
+  CHECK(d.get("/v1/sweeps").json().at("total") == 0);
+  still_serving(d);
+}
+
+TEST_CASE("output bombs are refused at submission, naming the field", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  json job = tiny_job(100.0);
+  job["outputs"]["every"] = job["time"]["dt"];  // 50,000 steps, one sample each: under the limit
+  CHECK(d.post("/v1/jobs?dry_run=true", job.dump()).status == 200);
+  job["time"]["end"] = 1000.0;  // 500,000 samples
+  CHECK(refusal(d.post("/v1/jobs", job.dump()), 422, "too_many_samples").at("path") == "/outputs/every");
+
+  job = tiny_job(0.1);
+  job["outputs"]["histograms"] = {{"times", json::array()}, {"bin_width", 1e-12}};
+  for (int i = 0; i < 500; ++i) job["outputs"]["histograms"]["times"].push_back(0.0002 * i);
+  const auto r = d.post("/v1/jobs", job.dump());
+  refusal(r, 422, "too_many_items");
+  bool bin_width_refused = false;
+  const json errors = r.json().at("errors");
+  for (const auto& e : errors) bin_width_refused |= e.at("path") == "/outputs/histograms/bin_width";
+  CHECK(bin_width_refused);
+
+  job = tiny_job(0.1);
+  job["name"] = std::string(5000, 'n');
+  refusal(d.post("/v1/jobs", job.dump()), 422, "too_long");
+  job["name"] = "../../../etc/passwd";
+  refusal(d.post("/v1/jobs", job.dump()), 422, "invalid_name");
+  CHECK(d.get("/v1/jobs").json().at("total") == 0);
+  still_serving(d);
+}
