@@ -21,7 +21,7 @@ CoupledSystem::CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters&
     : sc_(sc),
       grid_(sc.domain.grid, sc.domain.box),
       driver_(sc.flow.driver, grid_, sc.numerics.symbols, sc.numerics.kernel, sc.flow.shear_rate),
-      membrane_(mesh, StrainEnergy::from_spec(sc.membrane), sc.numerics.threads),
+      membrane_(mesh, sc.membrane, sc.numerics.threads),
       ib_(grid_, sc.numerics.kernel, sc.numerics.threads),
       work_(work) {
   FluidOptions fo;
@@ -47,12 +47,7 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   membrane_.forces(x, force_);
   ++work_.force_evaluations;
   lap(times, &PhaseTimes::forces, t0);
-  // Return the force arrays to zero: where last step's stencils wrote if the solver kept them
-  // (Stokes), the whole grid otherwise.
-  if (fluid_->forces_survive_solve() && located_)
-    ib_.zero_touched(fluid_->force(0), fluid_->force(1), fluid_->force(2));
-  else
-    fluid_->clear_forces();
+  clear_forces(*fluid_);
   ib_.locate(x);
   located_ = true;
   ib_.spread(force_, *fluid_);
@@ -80,6 +75,38 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
     }
   }
   lap(times, &PhaseTimes::interpolate, t0);
+}
+
+void CoupledSystem::clear_forces(FluidSolver& fluid) {
+  if (fluid.forces_survive_solve() && located_)
+    ib_.zero_touched(fluid.force(0), fluid.force(1), fluid.force(2));
+  else
+    fluid.clear_forces();
+}
+
+void CoupledSystem::mobility(const Positions& x, const std::vector<Vec3>& f, std::vector<Vec3>& u) {
+  FluidSolver* fluid = fluid_.get();
+  if (navier_stokes()) {
+    if (!stokes_for_mobility_) {
+      FluidOptions fo;
+      fo.symbols = sc_.numerics.symbols;
+      fo.planning = FftPlanning::estimate;  // a diagnosis or an estimate, not the hot path
+      fo.threads = sc_.numerics.threads;
+      stokes_for_mobility_ = make_fluid_solver(grid_, fo);
+    }
+    fluid = stokes_for_mobility_.get();
+    // The job's own steps locate nodes in between, so the cells this solver last wrote are not
+    // known here: clear it all (a diagnosis, not the hot path).
+    fluid->clear_forces();
+  } else {
+    // The last spread into the job's solver used the last located stencils.
+    clear_forces(*fluid);
+  }
+  ib_.locate(x);
+  located_ = true;
+  ib_.spread(f, *fluid);
+  fluid->solve();
+  ib_.interpolate(*fluid, u);
 }
 
 }  // namespace ghostflow::sim

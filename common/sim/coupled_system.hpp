@@ -1,13 +1,16 @@
 #pragma once
 // The coupled fluid-membrane system of one job and the velocity of its nodes, one evaluation being
 // the hot path of a step: membrane forces -> spread -> fluid solve -> interpolate (+ the driver's
-// undisturbed shear). Optional phase timers let the benchmark measure exactly this code.
+// undisturbed shear). The time integrator (time_integrator.hpp) calls it as a VelocityField; the
+// stable-dt estimate and the implicit step use its mobility, the same spread/solve/interpolate
+// chain applied to a given force. Optional phase timers let the benchmark measure exactly this code.
 #include "fluid_solver.hpp"
 #include "ib_coupling.hpp"
-#include "membrane_model.hpp"
+#include "membrane_forces.hpp"
 #include "scene.hpp"
 #include "shear_driver.hpp"
 #include "simulation.hpp"
+#include "time_integrator.hpp"
 
 #include <memory>
 
@@ -18,25 +21,40 @@ struct PhaseTimes {
   double forces = 0, spread = 0, fluid = 0, interpolate = 0;
 };
 
-class CoupledSystem {
+class CoupledSystem final : public VelocityField {
  public:
   CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters& work);
 
   // u = full node velocity; u_mem = the part induced by the membrane forces.
-  void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem,
-                PhaseTimes* times = nullptr);
+  void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) override {
+    velocity(x, u, u_mem, nullptr);
+  }
+  void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem, PhaseTimes* times);
+  void end_step() override { fluid_->advance(); }
+
+  // u = S(x) f: the Stokes velocity at the nodes x that the node forces f alone produce (no
+  // driver), through the run's own kernel and, for a Stokes job, its own fluid solver. A
+  // Navier-Stokes job builds a Stokes solver for this on first use (the linearised explicit step
+  // is a Stokes one).
+  void mobility(const Positions& x, const std::vector<Vec3>& f, std::vector<Vec3>& u);
 
   bool navier_stokes() const { return sc_.flow.reynolds > 0; }
-  MembraneModel& membrane() { return membrane_; }
+  MembraneForces& membrane() { return membrane_; }
+  const MembraneForces& membrane() const { return membrane_; }
   const PeriodicGrid& grid() const { return grid_; }
 
  private:
+  // Returns the force arrays of `fluid` to zero: where the last stencils wrote if the solver kept
+  // them (Stokes), the whole grid otherwise.
+  void clear_forces(FluidSolver& fluid);
+
   const Scene& sc_;
   PeriodicGrid grid_;
   ShearDriver driver_;
-  MembraneModel membrane_;
+  MembraneForces membrane_;
   IbCoupling ib_;
   std::unique_ptr<FluidSolver> fluid_;
+  std::unique_ptr<FluidSolver> stokes_for_mobility_;  // Navier-Stokes jobs only, built on demand
   WorkCounters& work_;
   std::vector<Vec3> force_;
   std::vector<double> u_bg_;

@@ -5,6 +5,9 @@
 //                        three velocity fields and no history.
 //  - NavierStokesSolver: Re (du/dt + div(u u)) = -grad p + lap u + f, viscous term Crank-Nicolson
 //                        in Fourier space, advection explicit (divergence form), then projection.
+//                        solve() computes the velocity at the end of the step from the state and
+//                        the forces without changing the state; advance() makes it the state. So
+//                        a time integrator may evaluate the velocity several times within a step.
 // The mean (k = 0) velocity is zero: the membrane and the force planes exert no net force.
 #include "fourier_symbols.hpp"
 #include "periodic_grid.hpp"
@@ -13,6 +16,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <utility>
 
 namespace ghostflow::sim {
 
@@ -26,9 +30,13 @@ class FluidSolver {
   // True when solve() leaves the force arrays as they were (only what was spread is non-zero), so
   // the caller may clear just the cells it wrote instead of calling clear_forces().
   virtual bool forces_survive_solve() const { return false; }
-  // Solves for the velocity produced by the current forces (and, for Navier-Stokes, advances the
-  // state by one time step).
+  // Solves for the velocity produced by the current forces: for Navier-Stokes, the velocity at the
+  // end of one time step from the current state. The state itself does not change.
   virtual void solve() = 0;
+  // Ends the time step: the velocity of the last solve() becomes the state (Navier-Stokes); nothing
+  // for Stokes, which has no state.
+  virtual void advance() {}
+  // The velocity of the last solve() (before any solve: the initial state).
   virtual const double* velocity(int c) const = 0;
   virtual long bytes() const = 0;
   // Initial velocity for solvers that carry state (Navier-Stokes); Stokes has none and ignores it.
@@ -50,9 +58,10 @@ struct FluidOptions {
 std::unique_ptr<FluidSolver> make_fluid_solver(const PeriodicGrid& g, const FluidOptions& o);
 
 // Bytes a solver for this grid holds (padded N^3 fields: 6 for Stokes, forces and velocity;
-// 13 for Navier-Stokes, which also keeps its state, advection terms and one product field).
+// 16 for Navier-Stokes, which also keeps its state in physical and Fourier space, the advection
+// terms (which then hold the end-of-step modes), the end-of-step velocity and one product field).
 inline long fluid_solver_bytes(const PeriodicGrid& g, bool navier_stokes) {
-  return long((navier_stokes ? 13 : 6) * g.real_size() * sizeof(double));
+  return long((navier_stokes ? 16 : 6) * g.real_size() * sizeof(double));
 }
 
 // RAII owner of one padded real array allocated with fftw_malloc (aligned for SIMD plans).
@@ -64,6 +73,11 @@ class FftwBuffer {
   FftwBuffer& operator=(const FftwBuffer&) = delete;
   double* data() { return p_; }
   const double* data() const { return p_; }
+  // Exchanges the arrays (a solver swapping its state with its end-of-step fields).
+  friend void swap(FftwBuffer& a, FftwBuffer& b) noexcept {
+    std::swap(a.p_, b.p_);
+    std::swap(a.n_, b.n_);
+  }
   std::size_t size() const { return n_; }
 
  private:

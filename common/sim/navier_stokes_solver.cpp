@@ -3,7 +3,8 @@
 // Crank-Nicolson for the viscous term (implicit, in Fourier space), explicit Euler for the
 // advection N = div(u u) computed pseudo-spectrally with the same derivative symbol, and the
 // projection P onto divergence-free fields. The state u^n is kept both in Fourier space and in
-// physical space (the latter is what the membrane interpolates).
+// physical space; solve() writes u^{n+1} to separate arrays (the advection term's, then out_),
+// which advance() swaps in, so that solving twice within a step gives the same answer.
 #include "fft_pair.hpp"
 #include "navier_stokes_solver.hpp"
 
@@ -24,6 +25,7 @@ class NavierStokesSolver final : public FluidSolver {
         frc_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
         uhat_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
         nhat_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
+        out_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
         prod_(g.real_size()),
         fft_(g, prod_.data(), o.planning, o.threads),
         sx_(axis_symbols(o.symbols, g.n, g.h, g.n)),
@@ -35,7 +37,7 @@ class NavierStokesSolver final : public FluidSolver {
   }
 
   double* force(int c) override { return frc_[c].data(); }
-  const double* velocity(int c) const override { return vel_[c].data(); }
+  const double* velocity(int c) const override { return solved_ ? out_[c].data() : vel_[c].data(); }
   void clear_forces() override {
     for (auto& b : frc_) std::fill(b.data(), b.data() + b.size(), 0.0);
   }
@@ -56,16 +58,26 @@ class NavierStokesSolver final : public FluidSolver {
   void solve() override {
     advection();
     for (auto& b : frc_) fft_.forward(b.data());
-    advance_modes();
+    end_of_step_modes();
     for (int c = 0; c < 3; ++c) {
-      std::memcpy(vel_[c].data(), uhat_[c].data(), prod_.size() * sizeof(double));
-      fft_.inverse(vel_[c].data());
+      std::memcpy(out_[c].data(), nhat_[c].data(), prod_.size() * sizeof(double));
+      fft_.inverse(out_[c].data());
       const double norm = 1.0 / (double(grid_.n) * grid_.n * grid_.n);
-      double* v = vel_[c].data();
+      double* v = out_[c].data();
       const std::size_t sz = prod_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
       for (std::size_t i = 0; i < sz; ++i) v[i] *= norm;
     }
+    solved_ = true;
+  }
+
+  void advance() override {
+    if (!solved_) return;
+    for (int c = 0; c < 3; ++c) {
+      swap(uhat_[c], nhat_[c]);
+      swap(vel_[c], out_[c]);
+    }
+    solved_ = false;
   }
 
  private:
@@ -97,14 +109,15 @@ class NavierStokesSolver final : public FluidSolver {
     }
   }
 
-  void advance_modes() {
+  // u^{n+1} per mode, written over the advection term of the same mode (read first).
+  void end_of_step_modes() {
     const PeriodicGrid& g = grid_;
-    cplx* u[3];
-    const cplx* nl[3];
+    const cplx* u[3];
+    cplx* nl[3];
     const cplx* f[3];
     for (int c = 0; c < 3; ++c) {
-      u[c] = reinterpret_cast<cplx*>(uhat_[c].data());
-      nl[c] = reinterpret_cast<const cplx*>(nhat_[c].data());
+      u[c] = reinterpret_cast<const cplx*>(uhat_[c].data());
+      nl[c] = reinterpret_cast<cplx*>(nhat_[c].data());
       f[c] = reinterpret_cast<const cplx*>(frc_[c].data());
     }
     const double a = re_ / dt_;
@@ -116,7 +129,7 @@ class NavierStokesSolver final : public FluidSolver {
           const double s[3] = {sx_.d[kx], sx_.d[ky], sz_.d[kz]};
           const double lap = sx_.lap[kx] + sx_.lap[ky] + sz_.lap[kz];
           if (!(sx_.keep[kx] && sx_.keep[ky] && sz_.keep[kz]) || lap == 0.0) {
-            for (int c = 0; c < 3; ++c) u[c][m] = 0.0;
+            for (int c = 0; c < 3; ++c) nl[c][m] = 0.0;
             continue;
           }
           cplx r[3];
@@ -124,16 +137,17 @@ class NavierStokesSolver final : public FluidSolver {
           const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
           const cplx q = s2 > 0 ? (s[0] * r[0] + s[1] * r[1] + s[2] * r[2]) / s2 : cplx(0.0);
           const double inv = 1.0 / (a + 0.5 * lap);
-          for (int c = 0; c < 3; ++c) u[c][m] = (r[c] - s[c] * q) * inv;
+          for (int c = 0; c < 3; ++c) nl[c][m] = (r[c] - s[c] * q) * inv;
         }
   }
 
-  FftwBuffer vel_[3], frc_[3], uhat_[3], nhat_[3];
+  FftwBuffer vel_[3], frc_[3], uhat_[3], nhat_[3], out_[3];
   FftwBuffer prod_;
   FftPair fft_;
   AxisSymbols sx_, sz_;
   double re_, dt_;
   int threads_;
+  bool solved_ = false;  // out_ and nhat_ hold a solve() not yet advanced to
 };
 
 }  // namespace

@@ -20,9 +20,9 @@ std::set<long> steps_of(const std::vector<double>& times, double dt, long steps)
 
 }  // namespace
 
-RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneModel& membrane, const Positions& x0,
+RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneForces& membrane, const Positions& x0,
                                long steps, WorkCounters& work)
-    : sc_(sc), membrane_(membrane), work_(work), steps_(steps) {
+    : sc_(sc), membrane_(membrane), elastic_(membrane.elastic()), work_(work), steps_(steps) {
   const double dt = sc.time.dt;
   stride_ = std::max(1L, std::lround(sc.outputs.every / dt));
   histogram_steps_ = steps_of(sc.outputs.histogram_times, dt, steps);
@@ -31,8 +31,8 @@ RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneModel& membrane, c
   // Elements must still cross the plane of shear in both configurations: a lag of ~0.005/gamma_dot
   // turns the membrane by ~0.003 rad, a fraction of one element.
   if (sc.outputs.tank_treading) tank_lag_ = std::min(steps, std::max(1L, std::lround(0.005 / dt)));
-  V0_ = enclosed_volume(x0, membrane.triangles());
-  A0_ = membrane.reference_area();
+  V0_ = enclosed_volume(x0, elastic_.triangles());
+  A0_ = elastic_.reference_area();
 }
 
 // A tank-treading period needs a steady shape, so a job asking for one also follows the
@@ -44,7 +44,7 @@ bool RunDiagnostics::wants_section() const {
 
 std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x,
                                                    ResultSink& sink) {
-  const auto& tris = membrane_.triangles();
+  const auto& tris = elastic_.triangles();
   const OutputSpec& o = sc_.outputs;
   if (tank_lag_ > 0 && step == steps_ - tank_lag_) x_tank_ = x;
 
@@ -68,7 +68,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
     if (o.element_area) {
       element_areas(x, tris, areas_);
       double lo = 1e300, hi = 0;
-      const auto& A0 = membrane_.reference_areas();
+      const auto& A0 = elastic_.reference_areas();
       for (std::size_t e = 0; e < areas_.size(); ++e) {
         lo = std::min(lo, areas_[e] / A0[e]);
         hi = std::max(hi, areas_[e] / A0[e]);
@@ -76,14 +76,17 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       s.values["element_area_min"] = lo;
       s.values["element_area_max"] = hi;
     }
-    if (o.energy) s.values["energy"] = membrane_.energy(x);
+    if (o.energy) {
+      s.values["energy"] = elastic_.energy(x);
+      if (const auto* b = membrane_.bending()) s.values["bending_energy"] = b->energy(x);
+    }
     for (const auto& [k, v] : s.values)
       if (!std::isfinite(v)) return "non-finite " + k;
     if (!s.values.empty()) sink.on_sample(s);
   }
   if (histogram_steps_.count(step)) {
     element_areas(x, tris, areas_);
-    sink.on_histogram(t, strain_histogram(areas_, membrane_.reference_areas(), o.histogram_bin_width));
+    sink.on_histogram(t, strain_histogram(areas_, elastic_.reference_areas(), o.histogram_bin_width));
     ++work_.histograms;
   }
   if (profile_steps_.count(step)) {
@@ -95,7 +98,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
   if (snapshot_steps_.count(step)) {
     element_areas(x, tris, areas_);
     std::vector<double> ratio(areas_.size());
-    const auto& A0 = membrane_.reference_areas();
+    const auto& A0 = elastic_.reference_areas();
     for (std::size_t e = 0; e < ratio.size(); ++e) ratio[e] = areas_[e] / A0[e];
     std::ostringstream title;
     title << sc_.name << " t=" << t;
@@ -107,7 +110,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
 
 std::optional<TankTreading> RunDiagnostics::tank_treading(const Positions& x_end, double dt) const {
   if (!x_tank_) return std::nullopt;
-  return tank_treading_period(*x_tank_, x_end, membrane_.triangles(), double(tank_lag_) * dt);
+  return tank_treading_period(*x_tank_, x_end, elastic_.triangles(), double(tank_lag_) * dt);
 }
 
 }  // namespace ghostflow::sim

@@ -2,7 +2,7 @@
 // The diagnostics of one run, computed only at the steps where the job's outputs need them and only
 // for the outputs it asked for: time-series samples, strain histograms, shear-plane profiles, VTK
 // snapshots, and the tank-treading period at the end.
-#include "membrane_model.hpp"
+#include "membrane_forces.hpp"
 #include "orientation_tracker.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
@@ -15,7 +15,7 @@ namespace ghostflow::sim {
 
 class RunDiagnostics {
  public:
-  RunDiagnostics(const Scene& sc, const MembraneModel& membrane, const Positions& x0, long steps,
+  RunDiagnostics(const Scene& sc, const MembraneForces& membrane, const Positions& x0, long steps,
                  WorkCounters& work);
 
   // Computes and emits everything due at this step. Returns a message if a diagnostic came out
@@ -31,7 +31,8 @@ class RunDiagnostics {
  private:
   bool wants_section() const;
   const Scene& sc_;
-  const MembraneModel& membrane_;
+  const MembraneForces& membrane_;
+  const ElasticFem& elastic_;  // the capsule's triangles and reference areas
   WorkCounters& work_;
   long steps_;
   long stride_;

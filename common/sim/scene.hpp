@@ -31,6 +31,14 @@ struct MeshSpec {
   int n = 36;  // 6 n^2 + 2 nodes
 };
 
+// Helfrich bending: kb = kappa / (M a^2) with M the law's modulus, so that kb is dimensionless like
+// G; c0 the spontaneous curvature in units of 1/a (a sphere of radius R has 2H = 2/R). kb = 0: no
+// bending term.
+struct BendingSpec {
+  double modulus = 0.0;
+  double spontaneous_curvature = 0.0;
+};
+
 // Strain-energy law. Moduli are given through G = eta*gamma_dot*a / M, with M the law's own
 // modulus: Eh (neo-Hookean, quadratic preset), mu (Evans-Skalak), G_s (Skalak), or the modulus
 // the quadratic alphas are expressed in.
@@ -40,6 +48,7 @@ struct MembraneSpec {
   double beta = 3.0;                        // Evans-Skalak K/mu
   double C = 1.0;                           // Skalak area constant
   std::array<double, 3> alpha{0, 2.0 / 3, 1.0 / 3};  // quadratic, in units of M
+  BendingSpec bending;
 };
 
 struct FlowSpec {

@@ -31,7 +31,7 @@ void check_scene(const Scene& sc) {
   if (!(sc.time.dt > 0) || !(sc.time.end > 0)) throw std::invalid_argument("dt and end must be > 0");
 }
 
-void fail_unstable(RunSummary& r, const Scene& sc, const TriMesh& mesh, long step, double t,
+void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const TriMesh& mesh, long step, double t,
                    const Alarm& alarm) {
   InstabilityReport rep;
   rep.step = step;
@@ -39,8 +39,8 @@ void fail_unstable(RunSummary& r, const Scene& sc, const TriMesh& mesh, long ste
   rep.reason = alarm.reason;
   rep.worst_element = alarm.worst_element;
   try {
-    rep.dt_stable_estimate =
-        estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics).dt_max;
+    // About the initial shape, through the run's own chain: the limit the job's dt is measured by.
+    rep.dt_stable_estimate = estimate_stable_dt(sys, mesh.nodes).dt_max;
   } catch (const std::exception&) {
     rep.dt_stable_estimate = 0;  // e.g. no memory for a second solver: the diagnosis still stands
   }
@@ -100,8 +100,7 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   Positions x = mesh.nodes;
   RunDiagnostics diag(sc, sys.membrane(), x, steps, r.work);
   StabilityWatch watch(x, mesh.tris);
-  std::vector<Vec3> u, u_mem, u2, u2_mem;
-  Positions x_stage;
+  const auto integrator = make_time_integrator(sc.numerics.integrator);
 
   diag.at_step(0, 0.0, x, sink);
   const auto t_loop = Clock::now();
@@ -114,24 +113,15 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
       break;
     }
     const double t = step * dt;
-    sys.velocity(x, u, u_mem);
-    std::optional<Alarm> alarm = watch.check_velocity(u_mem);
+    std::optional<Alarm> alarm = watch.check_velocity(integrator->begin_step(sys, x));
     if (!alarm) {
-      if (sc.numerics.integrator == Integrator::euler) {
-        for (std::size_t n = 0; n < x.size(); ++n) x[n] += dt * u[n];  // eq 10
-      } else {
-        // Heun (RK2): second order, same real-axis stability interval as Euler.
-        x_stage.resize(x.size());
-        for (std::size_t n = 0; n < x.size(); ++n) x_stage[n] = x[n] + dt * u[n];
-        sys.velocity(x_stage, u2, u2_mem);
-        for (std::size_t n = 0; n < x.size(); ++n) x[n] += 0.5 * dt * (u[n] + u2[n]);
-      }
-      alarm = watch.check_positions(x, sys.membrane().area_ratio(), step);
+      integrator->end_step(sys, x, dt);
+      alarm = watch.check_positions(x, sys.membrane().elastic().area_ratio(), step);
     }
     if (!alarm)
       if (auto bad = diag.at_step(step, t, x, sink)) alarm = Alarm{*bad, -1};
     if (alarm) {
-      fail_unstable(r, sc, mesh, step, t, *alarm);
+      fail_unstable(r, sc, sys, mesh, step, t, *alarm);
       break;
     }
     r.steps = step;

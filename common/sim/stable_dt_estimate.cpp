@@ -1,58 +1,37 @@
 #include "stable_dt_estimate.hpp"
 
-#include "fluid_solver.hpp"
-#include "ib_coupling.hpp"
-#include "membrane_model.hpp"
-
 #include <cmath>
 #include <random>
 
 namespace ghostflow::sim {
 
-StableDtEstimate estimate_stable_dt(const TriMesh& mesh, const StrainEnergy& law,
-                                    const DomainSpec& domain, const NumericsSpec& numerics,
-                                    int max_iterations) {
-  const PeriodicGrid g(domain.grid, domain.box);
-  FluidOptions fo;
-  fo.symbols = numerics.symbols;
-  fo.planning = FftPlanning::estimate;
-  fo.threads = numerics.threads;
-  auto fluid = make_fluid_solver(g, fo);
-  MembraneModel membrane(mesh, law, numerics.threads);
-  IbCoupling ib(g, numerics.kernel, numerics.threads);
-  ib.locate(mesh.nodes);
+namespace {
 
-  const std::size_t nn = mesh.nodes.size();
-  std::vector<Vec3> v(nn), fp, fm, w;
+double normalise(std::vector<Vec3>& a) {
+  double s = 0;
+  for (const auto& p : a) s += p.squaredNorm();
+  s = std::sqrt(s);
+  for (auto& p : a) p /= s;
+  return s;
+}
+
+}  // namespace
+
+StableDtEstimate estimate_stable_dt(CoupledSystem& sys, const Positions& x, int max_iterations) {
+  const std::size_t nn = x.size();
+  std::vector<Vec3> v(nn), dF, w;
   std::mt19937 rng(12345);
   std::normal_distribution<double> gauss;
   for (auto& p : v) p = Vec3(gauss(rng), gauss(rng), gauss(rng));
-  auto normalise = [](std::vector<Vec3>& a) {
-    double s = 0;
-    for (const auto& p : a) s += p.squaredNorm();
-    s = std::sqrt(s);
-    for (auto& p : a) p /= s;
-    return s;
-  };
   normalise(v);
 
-  const double eps = 1e-7;
-  Positions xp(nn), xm(nn);
   StableDtEstimate out;
   double mu_prev = 0;
   for (int it = 0; it < max_iterations; ++it) {
-    for (std::size_t n = 0; n < nn; ++n) {
-      xp[n] = mesh.nodes[n] + eps * v[n];
-      xm[n] = mesh.nodes[n] - eps * v[n];
-    }
-    membrane.forces(xp, fp);
-    membrane.forces(xm, fm);
     // dF = -H v; the velocity response to it is -S H v, and we iterate on S H.
-    for (std::size_t n = 0; n < nn; ++n) fp[n] = -(fp[n] - fm[n]) / (2 * eps);
-    fluid->clear_forces();
-    ib.spread(fp, *fluid);
-    fluid->solve();
-    ib.interpolate(*fluid, w);
+    sys.membrane().force_derivative(x, v, dF);
+    for (auto& f : dF) f = -f;
+    sys.mobility(x, dF, w);
     const double mu = normalise(w);
     v.swap(w);
     out.mu_max = mu;
@@ -62,6 +41,17 @@ StableDtEstimate estimate_stable_dt(const TriMesh& mesh, const StrainEnergy& law
   }
   out.dt_max = out.mu_max > 0 ? 2.0 / out.mu_max : 0.0;
   return out;
+}
+
+StableDtEstimate estimate_stable_dt(const Scene& scene, int max_iterations) {
+  Scene sc = scene;
+  sc.numerics.planning = FftPlanning::estimate;
+  // Stokes: the linearised explicit step is a Stokes one whatever the job's Reynolds number.
+  sc.flow.reynolds = 0;
+  const TriMesh mesh = build_initial_mesh(sc);
+  WorkCounters work;
+  CoupledSystem sys(sc, mesh, work);
+  return estimate_stable_dt(sys, mesh.nodes, max_iterations);
 }
 
 }  // namespace ghostflow::sim

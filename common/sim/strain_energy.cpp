@@ -29,6 +29,7 @@ EnergyDensity StrainEnergy::evaluate(double I, double J) const {
       e.W = Eh / 6.0 * (I + 1.0 / (J * J) - 3.0);
       e.W_I = Eh / 6.0;
       e.W_J = -Eh / 3.0 / (J * J * J);
+      e.W_JJ = Eh / (J * J * J * J);
       break;
     }
     case LawType::evans_skalak: {
@@ -36,6 +37,8 @@ EnergyDensity StrainEnergy::evaluate(double I, double J) const {
       e.W = 0.5 * K * (J - 1.0) * (J - 1.0) + mu * (I / (2.0 * J) - 1.0);
       e.W_I = mu / (2.0 * J);
       e.W_J = K * (J - 1.0) - mu * I / (2.0 * J * J);
+      e.W_IJ = -mu / (2.0 * J * J);
+      e.W_JJ = K + mu * I / (J * J * J);
       break;
     }
     case LawType::skalak: {
@@ -44,6 +47,8 @@ EnergyDensity StrainEnergy::evaluate(double I, double J) const {
       e.W = 0.25 * Gs * (I1 * I1 + 2.0 * I1 - 2.0 * I2 + C * I2 * I2);
       e.W_I = 0.5 * Gs * (I1 + 1.0);
       e.W_J = Gs * J * (C * I2 - 1.0);
+      e.W_II = 0.5 * Gs;
+      e.W_JJ = Gs * (3.0 * C * J * J - C - 1.0);
       break;
     }
     case LawType::quadratic: {
@@ -52,6 +57,7 @@ EnergyDensity StrainEnergy::evaluate(double I, double J) const {
       e.W = a1 * A + 0.5 * (a1 + a2) * A * A + a3 * (0.5 * I - A - 1.0);
       e.W_I = 0.5 * a3;
       e.W_J = (a1 + (a1 + a2) * A - a3) / J;
+      e.W_JJ = (a2 + a3 - (a1 + a2) * A) / (J * J);
       break;
     }
   }

@@ -14,6 +14,9 @@ struct EnergyDensity {
   double W = 0;    // energy per reference area
   double W_I = 0;  // dW/dI
   double W_J = 0;  // dW/dJ
+  // Second derivatives, for the Hessian-vector product of the elastic term (implicit steps, the
+  // stable-dt estimate).
+  double W_II = 0, W_IJ = 0, W_JJ = 0;
 };
 
 class StrainEnergy {

@@ -62,6 +62,11 @@ const FieldDoc alpha = declare(field("/capsule/membrane/alpha", F::array, "[a1, 
                                    .of(F::number).at_most_items(3));
 const FieldDoc preset = declare(field("/capsule/membrane/preset", F::string, "named alpha: neo_hookean = [0, 2/3, 1/3] (eq 23); quadratic only, or give alpha")
                                     .one_of({"neo_hookean"}));
+const FieldDoc bending = declare(field("/capsule/membrane/bending", F::object, "Helfrich bending, E = (kappa/2) integral of (2H - c0)^2 dA"));
+const FieldDoc bending_modulus = declare(field("/capsule/membrane/bending/modulus", F::number, "kb = kappa/(M a^2), M the law's modulus (dimensionless like G; red cell: about 0.003 with mu = 6e-3 dyn/cm, a = 3.3 um); 0: no bending. Required unless physical.bending_modulus_erg is given")
+                                             .ge(0));
+const FieldDoc spontaneous_curvature = declare(field("/capsule/membrane/bending/spontaneous_curvature", F::number, "c0, in units of 1/a (a sphere of radius R has 2H = 2/R)")
+                                                   .by_default(0.0).in_unit("1/a"));
 const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
 const FieldDoc viscosity = declare(field("/capsule/membrane/physical/viscosity_cP", F::number, "suspending-fluid viscosity eta").gt(0).in_unit("cP").mandatory());
 const FieldDoc shear_rate = declare(field("/capsule/membrane/physical/shear_rate_per_s", F::number, "shear rate gamma_dot").gt(0).in_unit("1/s").mandatory());
@@ -70,6 +75,8 @@ const FieldDoc modulus = declare(field("/capsule/membrane/physical/modulus_dyn_p
                                      .gt(0).in_unit("dyn/cm").mandatory());
 const FieldDoc area_modulus = declare(field("/capsule/membrane/physical/area_modulus_dyn_per_cm", F::number, "area-dilation modulus K, gives beta = K/mu; evans_skalak only")
                                           .gt(0).in_unit("dyn/cm"));
+const FieldDoc bending_erg = declare(field("/capsule/membrane/physical/bending_modulus_erg", F::number, "bending modulus kappa (red cell: about 1.8e-12 erg), gives bending.modulus = kappa/(M a^2)")
+                                         .gt(0).in_unit("erg"));
 
 const FieldDoc flow_type = declare(field("/flow/type", F::string, "kind of flow").one_of({"simple_shear"}).by_default("simple_shear"));
 const FieldDoc driver = declare(field("/flow/driver", F::string, "force_planes: body forces on two grid planes (eq 24); imposed: exact shear boundary condition, Stokes only")
@@ -187,7 +194,7 @@ void read_mesh(FieldReader r, sim::MeshSpec& m) {
 
 // The physical inputs as given: eta in cP, gamma_dot in 1/s, a in cm, moduli in dyn/cm.
 struct PhysicalInputs {
-  std::optional<double> eta_cP, shear_rate, radius, modulus, area_modulus;
+  std::optional<double> eta_cP, shear_rate, radius, modulus, area_modulus, bending_erg;
 };
 
 PhysicalInputs read_physical(FieldReader r, sim::LawType law) {
@@ -197,6 +204,7 @@ PhysicalInputs read_physical(FieldReader r, sim::LawType law) {
   p.radius = r.number(doc::radius);
   p.modulus = r.number(doc::modulus);
   if (law == sim::LawType::evans_skalak) p.area_modulus = r.number(doc::area_modulus);
+  p.bending_erg = r.number(doc::bending_erg);
   r.finish();
   return p;
 }
@@ -231,12 +239,37 @@ void read_quadratic(FieldReader& r, sim::MembraneSpec& m) {
             "a2 + a3, the area modulus, must be > 0 (got " + format_number(m.alpha[1] + m.alpha[2]) + ")");
 }
 
+// The bending block; `kb_physical` is kb derived from physical.bending_modulus_erg, if given.
+void read_bending(FieldReader& r, sim::BendingSpec& b, std::optional<double> kb_physical) {
+  if (!r.has(doc::bending)) {
+    if (kb_physical) b.modulus = *kb_physical;
+    return;
+  }
+  FieldReader br = r.object(doc::bending);
+  if (kb_physical) {
+    if (br.has(doc::bending_modulus)) {
+      br.error(doc::bending_modulus.path, "conflicting_fields",
+               "give either bending.modulus or physical.bending_modulus_erg, not both");
+      br.number(doc::bending_modulus);
+    }
+    b.modulus = *kb_physical;
+  } else if (!br.has(doc::bending_modulus)) {
+    br.error(doc::bending_modulus.path, "missing_field",
+             "required field 'modulus' is missing: give bending.modulus or physical.bending_modulus_erg");
+  } else {
+    b.modulus = br.number(doc::bending_modulus).value_or(b.modulus);
+  }
+  b.spontaneous_curvature = br.number(doc::spontaneous_curvature).value_or(b.spontaneous_curvature);
+  br.finish();
+}
+
 void read_membrane(FieldReader r, sim::MembraneSpec& m) {
   // Which other fields apply depends on the law: without a valid one, stop here.
   if (!read_enum(r, doc::law, m.law)) return;
 
   const bool physical = r.has(doc::physical);
   std::optional<double> K_over_M;  // beta derived from physical inputs (Evans-Skalak)
+  std::optional<double> kb;        // bending modulus derived from physical inputs
   if (physical) {
     if (r.has(doc::G)) {
       r.error(doc::G.path, "conflicting_fields", "give either G or physical, not both (G is derived from physical)");
@@ -246,9 +279,12 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
     if (p.eta_cP && p.shear_rate && p.radius && p.modulus)
       m.G = capillary_G(*p.eta_cP, *p.shear_rate, *p.radius, *p.modulus);
     if (p.area_modulus && p.modulus) K_over_M = *p.area_modulus / *p.modulus;
+    // kappa / (M a^2): erg = dyn cm over (dyn/cm) cm^2, dimensionless.
+    if (p.bending_erg && p.modulus && p.radius) kb = *p.bending_erg / (*p.modulus * *p.radius * *p.radius);
   } else {
     m.G = r.number(doc::G).value_or(m.G);
   }
+  read_bending(r, m.bending, kb);
 
   switch (m.law) {
     case sim::LawType::neo_hookean: break;
@@ -528,6 +564,8 @@ json normalised_spec(const sim::Scene& s, const json& original) {
     case sim::LawType::skalak: membrane["C"] = m.C; break;
     case sim::LawType::quadratic: membrane["alpha"] = m.alpha; break;
   }
+  if (m.bending.modulus > 0)
+    membrane["bending"] = {{"modulus", m.bending.modulus}, {"spontaneous_curvature", m.bending.spontaneous_curvature}};
   // Physical inputs are reported next to the G (and beta) derived from them: both forms.
   const json::json_pointer physical(doc::physical.path);
   if (original.contains(physical)) membrane["physical"] = original.at(physical);

@@ -125,6 +125,7 @@ double taylor_green_amplitude(Symbols s, int n, double re, double dt, int steps)
   for (int k = 0; k < steps; ++k) {
     fluid->clear_forces();
     fluid->solve();
+    fluid->advance();  // solve() alone leaves the state where it was
   }
   // Amplitude from the node where sin x cos y peaks: x = pi/2, y = 0.
   return fluid->velocity(0)[g.at(n / 4, 0, 0)];
@@ -169,4 +170,28 @@ TEST_CASE("the Stokes solver keeps its force arrays through the solve", "[fluid]
   fluid->solve();
   CHECK(fluid->force(1)[g.at(3, 4, 5)] == 2.0);
   CHECK(std::abs(fluid->velocity(1)[g.at(3, 4, 5)]) > 0.0);
+}
+
+TEST_CASE("a Navier-Stokes solve leaves the state alone until advance(): solving twice gives the same field", "[fluid]") {
+  const PeriodicGrid g(16, 2 * M_PI);
+  FluidOptions o;
+  o.planning = FftPlanning::estimate;
+  o.reynolds = 1.0;
+  o.dt = 0.05;
+  auto fluid = make_fluid_solver(g, o);
+  fluid->set_initial_velocity([&](int c, int i, int j, int) {
+    return c == 0 ? std::sin(i * g.h) * std::cos(j * g.h) : c == 1 ? -std::cos(i * g.h) * std::sin(j * g.h) : 0.0;
+  });
+  const std::size_t probe = g.at(4, 1, 3);
+  fluid->clear_forces();
+  fluid->solve();
+  const double once = fluid->velocity(0)[probe];
+  fluid->clear_forces();
+  fluid->solve();
+  CHECK(fluid->velocity(0)[probe] == once);  // the same state, the same end-of-step velocity
+  fluid->advance();
+  CHECK(fluid->velocity(0)[probe] == once);  // now the state
+  fluid->clear_forces();
+  fluid->solve();
+  CHECK(std::abs(fluid->velocity(0)[probe]) < std::abs(once));  // one more step of viscous decay
 }

@@ -77,6 +77,7 @@ TEST_CASE("Navier-Stokes driven by the force planes develops the same saw-tooth 
     fluid->clear_forces();
     d.add_plane_forces(fluid->force(0));
     fluid->solve();
+    fluid->advance();
   }
   double worst = 0;
   for (int j = 0; j < g.n; ++j)

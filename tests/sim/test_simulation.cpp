@@ -137,9 +137,7 @@ TEST_CASE("a job whose dt is far too large fails with numerical_instability in b
 TEST_CASE("the predicted explicit limit separates stable from unstable time steps", "[simulation][stability]") {
   Scene sc = sphere(LawType::evans_skalak, 0.01, 32, 0.001, 0.3);
   sc.outputs.reference = Reference::none;
-  const TriMesh mesh = build_initial_mesh(sc);
-  const StableDtEstimate est =
-      estimate_stable_dt(mesh, StrainEnergy::from_spec(sc.membrane), sc.domain, sc.numerics);
+  const StableDtEstimate est = estimate_stable_dt(sc);
   const double h = sc.domain.box / sc.domain.grid;
   const double rule = 41 * h * sc.membrane.G / (sc.membrane.beta + 1);  // physics.md
   std::cout << "ES beta 10 G 0.01 32^3: predicted dt_max " << est.dt_max << " (" << est.iterations

@@ -1,4 +1,4 @@
-#include "sim/membrane_model.hpp"
+#include "sim/elastic_fem.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +16,12 @@ std::vector<std::pair<const char*, StrainEnergy>> laws() {
           {"skalak", StrainEnergy(LawType::skalak, 1.0, 1.5)},
           {"quadratic", StrainEnergy(LawType::quadratic, 0.0, 2.0, 1.0)}};
 }
+// The term's forces alone (it adds into a vector, which starts at zero here).
+std::vector<Vec3> forces_of(ElasticFem& m, const Positions& x) {
+  std::vector<Vec3> f(x.size(), Vec3::Zero());
+  m.add_forces(x, f);
+  return f;
+}
 Positions deformed(const TriMesh& m, double amp, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-amp, amp);
@@ -30,9 +36,9 @@ TEST_CASE("nodal forces equal minus the finite-difference gradient of the discre
   const TriMesh mesh = make_cubed_sphere(4, 1.0);
   const Positions x = deformed(mesh, 0.03, 3);
   for (auto& [name, law] : laws()) {
-    MembraneModel m(mesh, law, 2);
+    ElasticFem m(mesh, law, 2);
     std::vector<Vec3> F;
-    m.forces(x, F);
+    F = forces_of(m, x);
     double worst = 0, scale = 0;
     for (std::size_t n = 0; n < x.size(); n += 7) {
       for (int c = 0; c < 3; ++c) {
@@ -54,9 +60,9 @@ TEST_CASE("net force and net torque of the membrane vanish to round-off", "[memb
   const TriMesh mesh = make_cubed_sphere(8, 1.0);
   const Positions x = deformed(mesh, 0.05, 11);
   for (auto& [name, law] : laws()) {
-    MembraneModel m(mesh, law, 1);
+    ElasticFem m(mesh, law, 1);
     std::vector<Vec3> F;
-    m.forces(x, F);
+    F = forces_of(m, x);
     Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
     double total = 0;
     for (std::size_t n = 0; n < x.size(); ++n) {
@@ -76,12 +82,12 @@ TEST_CASE("an undeformed membrane, translated and rotated rigidly, has zero forc
   Positions x = mesh.nodes;
   for (auto& p : x) p = R * p + Vec3(10, -4, 2);
   for (auto& [name, law] : laws()) {
-    MembraneModel m(mesh, law, 1);
+    ElasticFem m(mesh, law, 1);
     std::vector<Vec3> F;
-    m.forces(mesh.nodes, F);
+    F = forces_of(m, mesh.nodes);
     double at_rest = 0;
     for (const auto& f : F) at_rest = std::max(at_rest, f.norm());
-    m.forces(x, F);
+    F = forces_of(m, x);
     double moved = 0;
     for (const auto& f : F) moved = std::max(moved, f.norm());
     INFO(name << ": max |F| at rest " << at_rest << ", after a rigid motion " << moved);
@@ -94,10 +100,63 @@ TEST_CASE("an undeformed membrane, translated and rotated rigidly, has zero forc
 TEST_CASE("parallel force evaluation equals the serial one exactly", "[membrane]") {
   const TriMesh mesh = make_cubed_sphere(8, 1.0);
   const Positions x = deformed(mesh, 0.05, 5);
-  MembraneModel a(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 1);
-  MembraneModel b(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 2);
+  ElasticFem a(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 1);
+  ElasticFem b(mesh, StrainEnergy(LawType::evans_skalak, 1.0, 50.0), 2);
   std::vector<Vec3> fa, fb;
-  a.forces(x, fa);
-  b.forces(x, fb);
+  fa = forces_of(a, x);
+  fb = forces_of(b, x);
   CHECK(fa == fb);
+}
+
+TEST_CASE("the exact force derivative -H v equals the central difference of the forces, every law", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(6, 1.0);
+  const Positions x = deformed(mesh, 0.05, 21);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> v(x.size());
+  for (auto& p : v) p = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& [name, law] : laws()) {
+    ElasticFem m(mesh, law, 2);
+    std::vector<Vec3> exact(x.size(), Vec3::Zero());
+    m.add_force_derivative(x, v, exact);
+    const double e = 1e-6;
+    Positions xp = x, xm = x;
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      xp[n] += e * v[n];
+      xm[n] -= e * v[n];
+    }
+    const auto fp = forces_of(m, xp), fm = forces_of(m, xm);
+    double worst = 0, scale = 0;
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      const Vec3 fd = (fp[n] - fm[n]) / (2 * e);
+      worst = std::max(worst, (exact[n] - fd).norm());
+      scale = std::max(scale, fd.norm());
+    }
+    std::cout << name << ": max |dF_exact - dF_fd| = " << worst << " (max |dF| " << scale << ")\n";
+    CHECK(worst < 1e-6 * scale);
+  }
+}
+
+TEST_CASE("the force derivative is the action of a symmetric Hessian: u.(H v) = v.(H u)", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(6, 1.0);
+  const Positions x = deformed(mesh, 0.05, 8);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> u(x.size()), v(x.size());
+  for (auto& p : u) p = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& p : v) p = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& [name, law] : laws()) {
+    ElasticFem m(mesh, law, 1);
+    std::vector<Vec3> Hu(x.size(), Vec3::Zero()), Hv(x.size(), Vec3::Zero());
+    m.add_force_derivative(x, u, Hu);
+    m.add_force_derivative(x, v, Hv);
+    double vHu = 0, uHv = 0, norm = 0;
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      vHu += v[n].dot(Hu[n]);
+      uHv += u[n].dot(Hv[n]);
+      norm += std::abs(v[n].dot(Hu[n]));
+    }
+    INFO(name << ": v.Hu " << vHu << ", u.Hv " << uHv);
+    CHECK(std::abs(vHu - uHv) < 1e-12 * norm);
+  }
 }

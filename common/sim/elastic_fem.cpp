@@ -1,0 +1,136 @@
+#include "elastic_fem.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ghostflow::sim {
+namespace {
+
+using Mat32 = Eigen::Matrix<double, 3, 2>;
+
+// Deformation of one element: F (3x2), C = F^T F, and its two invariants.
+struct ElementStrain {
+  Mat32 F;
+  Eigen::Matrix2d C;
+  double I, J;
+};
+
+ElementStrain strain_of(const Positions& x, const Triangle& t, const Eigen::Matrix2d& Dm_inv) {
+  Mat32 Ds;
+  Ds.col(0) = x[t[1]] - x[t[0]];
+  Ds.col(1) = x[t[2]] - x[t[0]];
+  ElementStrain s;
+  s.F = Ds * Dm_inv;
+  s.C = s.F.transpose() * s.F;
+  s.I = s.C.trace();
+  s.J = std::sqrt(std::max(s.C.determinant(), 0.0));
+  return s;
+}
+
+Eigen::Matrix2d adjugate(const Eigen::Matrix2d& C) {
+  Eigen::Matrix2d a;
+  a << C(1, 1), -C(0, 1), -C(1, 0), C(0, 0);
+  return a;
+}
+
+// Nodal gradient rows of an element from dE/dDs = A0 P Dm^-T: vertices 1 and 2 get the columns,
+// vertex 0 minus their sum.
+void store_rows(std::array<Vec3, 3>& rows, const Mat32& dE_dDs) {
+  rows[1] = dE_dDs.col(0);
+  rows[2] = dE_dDs.col(1);
+  rows[0] = -(rows[1] + rows[2]);
+}
+
+}  // namespace
+
+ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads, std::size_t first_node)
+    : law_(law), threads_(threads), first_(first_node) {
+  const std::size_t ne = ref.tris.size();
+  tris_.resize(ne);
+  Dm_inv_.resize(ne);
+  A0_.resize(ne);
+  elem_grad_.resize(ne);
+  J_.assign(ne, 1.0);
+  node_elems_.resize(ref.nodes.size());
+  for (std::size_t e = 0; e < ne; ++e) {
+    const Triangle& t = ref.tris[e];
+    const Vec3 e1 = ref.nodes[t[1]] - ref.nodes[t[0]];
+    const Vec3 e2 = ref.nodes[t[2]] - ref.nodes[t[0]];
+    const Vec3 n = e1.cross(e2);
+    if (!(n.norm() > 0)) throw std::invalid_argument("degenerate reference element");
+    const Vec3 a = e1.normalized();
+    const Vec3 b = n.normalized().cross(a);
+    Eigen::Matrix2d Dm;
+    Dm << e1.dot(a), e2.dot(a), e1.dot(b), e2.dot(b);
+    Dm_inv_[e] = Dm.inverse();
+    A0_[e] = 0.5 * std::abs(Dm.determinant());
+    total_A0_ += A0_[e];
+    for (int v = 0; v < 3; ++v) {
+      node_elems_[t[v]].emplace_back(int(e), v);
+      tris_[e][v] = int(first_ + t[v]);
+    }
+  }
+}
+
+void ElasticFem::add_forces(const Positions& x, std::vector<Vec3>& force) {
+  const std::size_t ne = tris_.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
+    const EnergyDensity w = law_.evaluate(s.I, s.J);
+    // dI/dF = 2F; dJ/dF = J F C^-1 = F adj(C) / J.
+    const Mat32 P = 2.0 * w.W_I * s.F + (w.W_J / s.J) * (s.F * adjugate(s.C));
+    store_rows(elem_grad_[e], A0_[e] * P * Dm_inv_[e].transpose());
+    J_[e] = s.J;
+  }
+  gather(force);
+}
+
+void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {
+  const std::size_t ne = tris_.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const Triangle& t = tris_[e];
+    const ElementStrain s = strain_of(x, t, Dm_inv_[e]);
+    const EnergyDensity w = law_.evaluate(s.I, s.J);
+    Mat32 dDs;
+    dDs.col(0) = v[t[1]] - v[t[0]];
+    dDs.col(1) = v[t[2]] - v[t[0]];
+    const Mat32 dF = dDs * Dm_inv_[e];
+    const Eigen::Matrix2d adjC = adjugate(s.C);
+    const Eigen::Matrix2d dC = dF.transpose() * s.F + s.F.transpose() * dF;
+    // Directional derivatives of the invariants and of the law's first derivatives.
+    const double dI = 2.0 * (s.F.array() * dF.array()).sum();
+    const double dJ = ((s.F * adjC).array() * dF.array()).sum() / s.J;
+    const double dW_I = w.W_II * dI + w.W_IJ * dJ;
+    const double dW_J = w.W_IJ * dI + w.W_JJ * dJ;
+    const double c = w.W_J / s.J;
+    const double dc = dW_J / s.J - w.W_J * dJ / (s.J * s.J);
+    // P = 2 W_I F + (W_J / J) F adj(C), differentiated along dF.
+    const Mat32 dP = 2.0 * dW_I * s.F + 2.0 * w.W_I * dF + dc * (s.F * adjC) +
+                     c * (dF * adjC + s.F * adjugate(dC));
+    store_rows(elem_grad_[e], A0_[e] * dP * Dm_inv_[e].transpose());
+  }
+  gather(out);
+}
+
+void ElasticFem::gather(std::vector<Vec3>& out) const {
+  const std::size_t nn = node_elems_.size();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t n = 0; n < nn; ++n) {
+    Vec3 g = Vec3::Zero();
+    for (const auto& [e, v] : node_elems_[n]) g += elem_grad_[e][v];
+    out[first_ + n] -= g;  // the force is minus the energy gradient
+  }
+}
+
+double ElasticFem::energy(const Positions& x) const {
+  double E = 0;
+  for (std::size_t e = 0; e < tris_.size(); ++e) {
+    const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
+    E += A0_[e] * law_.evaluate(s.I, s.J).W;
+  }
+  return E;
+}
+
+}  // namespace ghostflow::sim

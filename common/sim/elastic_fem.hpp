@@ -1,0 +1,58 @@
+#pragma once
+// The elastic term of the membrane: a finite-element membrane of flat triangles (Charrier et al.;
+// Shrivastava & Tang). Each element keeps its own reference shape: the 2x2 edge matrix Dm in an
+// orthonormal frame of its reference plane, and A0 = |det Dm|/2. The in-plane deformation
+// gradient of a deformed element is the 3x2 matrix F = Ds Dm^-1 (Ds = current edge vectors), so
+// rigid motions and out-of-plane rotation of the element never produce strain. The nodal forces
+// are the exact derivative of the discrete energy E = sum_e A0 W(I, J) (virtual work):
+// F_node = -dE/dX, which is what the fluid receives; the force derivative -H v is exact too (the
+// law's second derivatives), not a difference quotient.
+#include "force_term.hpp"
+#include "mesh.hpp"
+#include "strain_energy.hpp"
+
+#include <Eigen/Dense>
+
+namespace ghostflow::sim {
+
+class ElasticFem final : public ForceTerm {
+ public:
+  // `reference`: the capsule's undeformed mesh, in its own node numbering; its node n is the
+  // run's global node first_node + n.
+  ElasticFem(const TriMesh& reference, const StrainEnergy& law, int threads = 1, std::size_t first_node = 0);
+
+  std::string name() const override { return "elastic"; }
+  // Also refreshes area_ratio().
+  void add_forces(const Positions& x, std::vector<Vec3>& force) override;
+  double energy(const Positions& x) const override;
+  void add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) override;
+
+  // Area ratio J = E/E0 of every element from the last add_forces() call.
+  const std::vector<double>& area_ratio() const { return J_; }
+  const std::vector<double>& reference_areas() const { return A0_; }
+  // Triangles in the run's global node numbering.
+  const std::vector<Triangle>& triangles() const { return tris_; }
+  double reference_area() const { return total_A0_; }
+  std::size_t node_count() const { return node_elems_.size(); }
+  std::size_t first_node() const { return first_; }
+  const StrainEnergy& law() const { return law_; }
+
+ private:
+  // Adds -sign * (per-element gradient rows) into out, node by node (gather, no atomics).
+  void gather(std::vector<Vec3>& out) const;
+
+  std::vector<Triangle> tris_;
+  std::vector<Eigen::Matrix2d> Dm_inv_;
+  std::vector<double> A0_;
+  double total_A0_ = 0;
+  StrainEnergy law_;
+  int threads_;
+  std::size_t first_ = 0;
+  // Per-element nodal energy gradients (or their derivative along a direction), gathered per node
+  // through node_elems_ so that the element loop and the node loop both run in parallel.
+  std::vector<std::array<Vec3, 3>> elem_grad_;
+  std::vector<std::vector<std::pair<int, int>>> node_elems_;  // local node -> (element, local vertex)
+  std::vector<double> J_;
+};
+
+}  // namespace ghostflow::sim

@@ -1,0 +1,69 @@
+#pragma once
+// Time integrators of the membrane nodes, after IBAMR's IBStrategy steps (forwardEulerStep,
+// midpointStep), our names. An integrator owns its stage buffers and calls a velocity field that
+// depends on the positions only. A step is two calls, so that the run can look at the start-of-step
+// velocity before anything moves (the stability watch):
+//   begin_step(field, x)    evaluates u(x^n) and returns its membrane part;
+//   end_step(field, x, dt)  moves x to x^{n+1} (more evaluations for multi-stage schemes), then
+//                           ends the field's step (a Navier-Stokes fluid takes its new state).
+// Which integrator may run with which flow is a spec-layer rule (rk2 is Stokes-only); the engine
+// asserts it in check_scene.
+#include "scene.hpp"
+#include "types.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace ghostflow::sim {
+
+class VelocityField {
+ public:
+  virtual ~VelocityField() = default;
+  // u = the full velocity of the nodes at positions x; u_mem = the part the membrane forces
+  // induce. Pure in x within a step: a fluid with a state reads it and does not change it.
+  virtual void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) = 0;
+  // Ends the time step: a fluid with a state makes the last velocity() its new state.
+  virtual void end_step() {}
+};
+
+class TimeIntegrator {
+ public:
+  virtual ~TimeIntegrator() = default;
+  virtual const char* name() const = 0;
+  // Velocity evaluations per step (each a spread, a fluid solve and an interpolation).
+  virtual int evaluations_per_step() const = 0;
+
+  const std::vector<Vec3>& begin_step(VelocityField& field, const Positions& x) {
+    field.velocity(x, u_, u_mem_);
+    return u_mem_;
+  }
+  virtual void end_step(VelocityField& field, Positions& x, double dt) = 0;
+
+ protected:
+  std::vector<Vec3> u_, u_mem_;  // at the start of the step
+};
+
+// Forward Euler, eq 10: x^{n+1} = x^n + dt u(x^n).
+class ForwardEuler final : public TimeIntegrator {
+ public:
+  const char* name() const override { return "euler"; }
+  int evaluations_per_step() const override { return 1; }
+  void end_step(VelocityField& field, Positions& x, double dt) override;
+};
+
+// Heun's method (explicit trapezoidal RK2): second order, the same real-axis stability interval as
+// Euler, two evaluations a step.
+class Heun final : public TimeIntegrator {
+ public:
+  const char* name() const override { return "rk2"; }
+  int evaluations_per_step() const override { return 2; }
+  void end_step(VelocityField& field, Positions& x, double dt) override;
+
+ private:
+  Positions x_stage_;
+  std::vector<Vec3> u2_, u2_mem_;
+};
+
+std::unique_ptr<TimeIntegrator> make_time_integrator(Integrator kind);
+
+}  // namespace ghostflow::sim
