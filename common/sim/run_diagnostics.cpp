@@ -2,6 +2,7 @@
 
 #include "cross_section.hpp"
 #include "geometry.hpp"
+#include "observables.hpp"
 #include "strain_histogram.hpp"
 #include "vtk_writer.hpp"
 
@@ -36,10 +37,12 @@ RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneForces& membrane, 
 }
 
 // A tank-treading period needs a steady shape, so a job asking for one also follows the
-// inclination (one section per sample) to know whether the capsule tumbles.
+// inclination (one section per sample) to know whether the capsule tumbles; so does a job compared
+// with linear theory.
 bool RunDiagnostics::wants_section() const {
-  return sc_.outputs.taylor || sc_.outputs.inclination || sc_.outputs.reference != Reference::none ||
-         sc_.outputs.tank_treading;
+  for (const Observable o : sc_.outputs.series)
+    if (info(o).needs_section) return true;
+  return sc_.outputs.reference != Reference::none || sc_.outputs.tank_treading;
 }
 
 std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x,
@@ -49,37 +52,20 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
   if (tank_lag_ > 0 && step == steps_ - tank_lag_) x_tank_ = x;
 
   const bool series_due = (step % stride_ == 0) || step == steps_;
-  const bool any_series = wants_section() || o.area || o.volume || o.element_area || o.energy;
-  if (series_due && any_series) {
+  if (series_due && (wants_section() || !o.series.empty())) {
     Sample s;
     s.t = t;
+    std::optional<SectionShape> section;
     if (wants_section()) {
       const double zc = volume_centroid(x, tris).z();
-      const SectionShape shape = section_shape(cut_section(x, tris, zc));
+      section = section_shape(cut_section(x, tris, zc));
       ++work_.section_cuts;
-      if (o.taylor || o.reference != Reference::none) s.values["taylor_D"] = shape.taylor_D;
-      if (o.inclination) s.values["inclination_deg"] = shape.inclination_deg;
       sample_times_.push_back(t);
-      sample_D_.push_back(shape.taylor_D);
-      orientation_.add(t, shape.inclination_deg, shape.taylor_D);
+      sample_D_.push_back(section->taylor_D);
+      orientation_.add(t, section->inclination_deg, section->taylor_D);
     }
-    if (o.area) s.values["area_ratio"] = surface_area(x, tris) / A0_;
-    if (o.volume) s.values["volume_ratio"] = enclosed_volume(x, tris) / V0_;
-    if (o.element_area) {
-      element_areas(x, tris, areas_);
-      double lo = 1e300, hi = 0;
-      const auto& A0 = elastic_.reference_areas();
-      for (std::size_t e = 0; e < areas_.size(); ++e) {
-        lo = std::min(lo, areas_[e] / A0[e]);
-        hi = std::max(hi, areas_[e] / A0[e]);
-      }
-      s.values["element_area_min"] = lo;
-      s.values["element_area_max"] = hi;
-    }
-    if (o.energy) {
-      s.values["energy"] = elastic_.energy(x);
-      if (const auto* b = membrane_.bending()) s.values["bending_energy"] = b->energy(x);
-    }
+    const SampleContext context{x, elastic_, membrane_.bending(), V0_, A0_, section ? &*section : nullptr, &areas_};
+    for (const Observable ob : o.series) record_observable(ob, context, s);
     for (const auto& [k, v] : s.values)
       if (!std::isfinite(v)) return "non-finite " + k;
     if (!s.values.empty()) sink.on_sample(s);

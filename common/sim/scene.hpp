@@ -18,6 +18,9 @@ enum class KernelType { cosine, peskin4 };
 enum class Integrator { euler, rk2 };
 enum class FftPlanning { estimate, measure, patient };
 enum class Reference { none, linear_theory };
+// Time series a job may record; their names, columns and computation are declared once in
+// observables.hpp.
+enum class Observable { taylor, inclination, area, volume, element_area, energy, centroid };
 
 struct ShapeSpec {
   ShapeType type = ShapeType::sphere;
@@ -77,12 +80,15 @@ struct TimeSpec {
 
 struct OutputSpec {
   double every = 0.01;  // sample interval of the time series
-  bool taylor = false;        // taylor_D
-  bool inclination = false;   // inclination_deg
-  bool area = false;          // area_ratio
-  bool volume = false;        // volume_ratio
-  bool element_area = false;  // element_area_min / element_area_max
-  bool energy = false;        // membrane elastic energy
+  std::vector<Observable> series;  // in the registry's order, each once
+  bool wants(Observable o) const {
+    for (const Observable s : series)
+      if (s == o) return true;
+    return false;
+  }
+  void add(Observable o) {
+    if (!wants(o)) series.push_back(o);
+  }
   std::vector<double> histogram_times;  // strain histograms at these times (end if <0)
   double histogram_bin_width = 0.005;
   std::vector<double> profile_times;    // shear-plane profiles

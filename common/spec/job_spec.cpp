@@ -2,6 +2,7 @@
 
 #include "sim/geometry.hpp"
 #include "sim/mesh.hpp"
+#include "sim/observables.hpp"
 #include "json_input.hpp"
 
 #include <algorithm>
@@ -17,6 +18,12 @@ namespace {
 
 using json = nlohmann::json;
 using F = FieldType;
+
+std::vector<std::string> observable_names() {
+  std::vector<std::string> names;
+  for (const auto& o : sim::observables()) names.push_back(o.name);
+  return names;
+}
 
 // ---------------------------------------------------------------------------------------------
 // The fields of a job, each declared once. The help line is what a user reads in an error message,
@@ -97,8 +104,8 @@ const FieldDoc dt = declare(field("/time/dt", F::number, "time step, in units of
 const FieldDoc end = declare(field("/time/end", F::number, "duration gamma_dot*t_end").gt(0).mandatory());
 
 const FieldDoc every = declare(field("/outputs/every", F::number, "interval of the time series; at least time.dt, and end/every at most 1e5 samples").gt(0).by_default(0.01));
-const FieldDoc series = declare(field("/outputs/series", F::array, "time series to record")
-                                    .of(F::string).one_of({"taylor", "inclination", "area", "volume", "element_area", "energy"})
+const FieldDoc series = declare(field("/outputs/series", F::array, "time series to record (sim/observables.cpp lists their columns)")
+                                    .of(F::string).one_of(observable_names())
                                     .by_default(json::array()));
 const FieldDoc reference = declare(field("/outputs/reference", F::string, "theory to compare taylor_D with; linear_theory: spheres only")
                                        .one_of({"none", "linear_theory"}).by_default("none"));
@@ -313,7 +320,8 @@ bool read_capsule(FieldReader r, sim::Scene& s) {
   return shape_ok;
 }
 
-void read_flow(FieldReader r, sim::FlowSpec& f) {
+// Returns the Reynolds number when it is valid.
+std::optional<double> read_flow(FieldReader r, sim::FlowSpec& f) {
   r.string(doc::flow_type);  // one value today; the field reserves the name
   const bool driver_ok = read_enum(r, doc::driver, f.driver);
   const auto re = r.number(doc::reynolds);
@@ -323,6 +331,7 @@ void read_flow(FieldReader r, sim::FlowSpec& f) {
     r.error(doc::driver.path, "incompatible_fields",
             "imposed shear is Stokes-only; use force_planes for reynolds > 0 (got reynolds " + format_number(f.reynolds) + ")");
   r.finish();
+  return re;
 }
 
 bool read_domain(FieldReader r, sim::DomainSpec& d) {
@@ -337,10 +346,15 @@ bool read_domain(FieldReader r, sim::DomainSpec& d) {
   return sizes_ok;
 }
 
-void read_numerics(FieldReader r, sim::NumericsSpec& n) {
+// `reynolds`: the flow's, when valid (a Navier-Stokes fluid advances once per step).
+void read_numerics(FieldReader r, sim::NumericsSpec& n, std::optional<double> reynolds) {
   read_enum(r, doc::symbols, n.symbols);
   read_enum(r, doc::kernel, n.kernel);
-  read_enum(r, doc::integrator, n.integrator);
+  if (read_enum(r, doc::integrator, n.integrator) && n.integrator == sim::Integrator::rk2 && reynolds &&
+      *reynolds > 0)
+    r.error(doc::integrator.path, "incompatible_fields",
+            "rk2 evaluates the velocity twice a step, which a Navier-Stokes fluid (reynolds > 0) does not support; "
+            "use euler, or reynolds 0 (got reynolds " + format_number(*reynolds) + ")");
   read_enum(r, doc::planning, n.planning);
   n.threads = r.integer(doc::threads).value_or(n.threads);
   r.finish();
@@ -377,14 +391,9 @@ std::vector<double> read_times(FieldReader& r, const FieldDoc& f, double end) {
 void read_series(FieldReader& r, sim::OutputSpec& o) {
   const auto names = r.strings(doc::series);
   if (!names) return;
-  for (const auto& s : *names) {
-    if (s == "taylor") o.taylor = true;
-    else if (s == "inclination") o.inclination = true;
-    else if (s == "area") o.area = true;
-    else if (s == "volume") o.volume = true;
-    else if (s == "element_area") o.element_area = true;
-    else if (s == "energy") o.energy = true;
-  }
+  // In the registry's order, each once, whatever order the job lists them in.
+  for (const auto& info : sim::observables())
+    if (std::find(names->begin(), names->end(), info.name) != names->end()) o.add(info.id);
 }
 
 // `time_ok`: dt and end are valid, so the checks against them mean something.
@@ -414,7 +423,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
       r.error(doc::reference.path, "incompatible_fields",
               std::string("linear_theory applies to an initially spherical capsule only (shape is ") +
                   name_of(s.shape.type) + ")");
-    else if (!o.taylor)
+    else if (!o.wants(sim::Observable::taylor))
       r.error(doc::reference.path, "incompatible_fields",
               "linear_theory compares taylor_D: add \"taylor\" to outputs.series");
   }
@@ -535,9 +544,9 @@ sim::Scene parse_job(const json& job) {
   s.name = r.string(doc::name).value_or("job");
   if (name_given) check_name(r, s.name);
   const bool shape_ok = read_capsule(r.object(doc::capsule), s);
-  read_flow(r.object(doc::flow), s.flow);
+  const auto reynolds = read_flow(r.object(doc::flow), s.flow);
   const bool domain_ok = read_domain(r.object(doc::domain), s.domain);
-  read_numerics(r.object(doc::numerics), s.numerics);
+  read_numerics(r.object(doc::numerics), s.numerics, reynolds);
   const bool time_ok = read_time(r.object(doc::time), s.time);
   read_outputs(r.object(doc::outputs), s, time_ok, shape_ok);
   if (shape_ok && domain_ok) check_box(r, s);
@@ -572,12 +581,7 @@ json normalised_spec(const sim::Scene& s, const json& original) {
 
   const auto& o = s.outputs;
   json series = json::array();
-  if (o.taylor) series.push_back("taylor");
-  if (o.inclination) series.push_back("inclination");
-  if (o.area) series.push_back("area");
-  if (o.volume) series.push_back("volume");
-  if (o.element_area) series.push_back("element_area");
-  if (o.energy) series.push_back("energy");
+  for (const sim::Observable ob : o.series) series.push_back(sim::info(ob).name);
   json outputs = {{"every", o.every}, {"series", series}, {"reference", name_of(o.reference)},
                   {"tank_treading", o.tank_treading}};
   if (!o.histogram_times.empty())

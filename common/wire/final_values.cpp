@@ -1,5 +1,7 @@
 #include "final_values.hpp"
 
+#include "sim/observables.hpp"
+
 #include <cmath>
 
 namespace ghostflow::wire {
@@ -43,16 +45,11 @@ FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& 
   if (!sink.samples.empty()) {
     const auto& last = sink.samples.back();
     f.t = last.t;
-    const auto column = [&](const char* key) {
-      const auto it = last.values.find(key);
-      return it == last.values.end() ? NAN : it->second;
-    };
-    put(f, "taylor_D", column("taylor_D"));
-    put(f, "inclination_deg", column("inclination_deg"));
-    put(f, "area_change", column("area_ratio") - 1);
-    put(f, "volume_change", column("volume_ratio") - 1);
-    put(f, "element_area_max_change", column("element_area_max") - 1);
-    put(f, "element_area_min_change", column("element_area_min") - 1);
+    // Each observable's final values (sim/observables.cpp), from the columns the run recorded.
+    for (const auto& o : sim::observables())
+      for (const auto& rule : o.finals)
+        if (const auto it = last.values.find(rule.column); it != last.values.end())
+          put(f, rule.key, it->second - rule.offset);
   } else {
     f.t = summary.final_t;
   }

@@ -2,8 +2,8 @@
 // The quantities a run ends with, read off what it sent to its sink: the last sample of each series
 // column, the tank-treading period, the last strain histogram. They are the "final" block of a
 // result, the columns of a sweep's table and what the accuracy block compares with its references.
-// Only what the job asked for is there: a job without an area series has no area_change.
-//
+// Only what the job asked for is there: a job without an area series has no area_change. The
+// rules for series columns are declared with the observables (sim/observables.hpp):
 //   taylor_D, inclination_deg                      last sample
 //   area_change, volume_change                     A/A0 - 1, V/V0 - 1 (a change, so that a relative
 //   element_area_max_change, _min_change           error means something: 1.0012 vs 1.0013 is 8 %)

@@ -1,6 +1,7 @@
 #include "sweep_table.hpp"
 
 #include "accuracy_json.hpp"
+#include "sim/observables.hpp"
 #include "sim/richardson.hpp"
 
 #include <cmath>
@@ -73,17 +74,7 @@ std::string describe_axes(const std::vector<std::string>& axes) {
 
 }  // namespace
 
-const std::vector<std::string>& sweep_quantities() {
-  static const std::vector<std::string> q = {"taylor_D",
-                                             "inclination_deg",
-                                             "area_change",
-                                             "volume_change",
-                                             "element_area_max_change",
-                                             "element_area_min_change",
-                                             "tank_treading_period",
-                                             "strain_fraction_within_0.75pct"};
-  return q;
-}
+const std::vector<std::string>& sweep_quantities() { return sim::final_value_keys(); }
 
 json sweep_table_json(const std::string& sweep_id, const std::string& name, const json& axes,
                       const std::vector<SweepChildOutcome>& children) {

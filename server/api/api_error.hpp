@@ -13,7 +13,8 @@
 namespace ghostflow::server {
 
 ApiResponse json_response(int status, const nlohmann::json& body);
-ApiResponse api_error(int status, const std::string& code, const std::string& message, const std::string& path = "");
+// The status comes from the one table of error codes (common/wire/error_codes.hpp).
+ApiResponse api_error(const std::string& code, const std::string& message, const std::string& path = "");
 // 422 with every error of the spec (wire::spec_error_json).
 ApiResponse spec_error_response(const spec::SpecException& e);
 

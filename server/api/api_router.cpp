@@ -64,7 +64,7 @@ std::optional<long long> parse_id(const std::string& s) {
 }
 
 ApiResponse no_such_endpoint(const std::string& method, const std::string& target) {
-  return api_error(404, "not_found",
+  return api_error("not_found",
                    "no endpoint " + method + " " + target + "; the API is under /v1 (GET /v1/health, /v1/jobs, ...)");
 }
 
@@ -72,7 +72,7 @@ ApiResponse no_such_endpoint(const std::string& method, const std::string& targe
 
 ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
   const auto target = parse_target(request.target);
-  if (!target) return api_error(400, "bad_target", "cannot parse the request target '" + request.target + "'");
+  if (!target) return api_error("bad_target", "cannot parse the request target '" + request.target + "'");
   const auto& segments = target->segments;
   if (segments.empty() || segments[0] != "v1") return no_such_endpoint(request.method, request.target);
 
@@ -88,7 +88,7 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
       const auto id = parse_id(*segment);
       if (!id) {
         const bool sweep = route.pattern[0] == "sweeps";
-        return api_error(404, sweep ? "unknown_sweep" : "unknown_job",
+        return api_error(sweep ? "unknown_sweep" : "unknown_job",
                          std::string("there is no ") + (sweep ? "sweep" : "job") + " '" + *segment +
                              "' (ids are positive integers)");
       }
@@ -97,7 +97,7 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
     return route.handler(ctx, call);
   }
   if (!allowed.empty()) {
-    auto r = api_error(405, "method_not_allowed", request.method + " is not allowed here; use " + allowed);
+    auto r = api_error("method_not_allowed", request.method + " is not allowed here; use " + allowed);
     r.headers.emplace_back("Allow", allowed);
     return r;
   }

@@ -38,7 +38,7 @@ std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors
 
 std::variant<json, ApiResponse> parse_body(const std::string& body) {
   auto parsed = spec::parse_json_input(body);
-  if (auto* error = std::get_if<spec::JsonInputError>(&parsed)) return api_error(400, error->code, error->message);
+  if (auto* error = std::get_if<spec::JsonInputError>(&parsed)) return api_error(error->code, error->message);
   return std::move(std::get<json>(parsed));
 }
 

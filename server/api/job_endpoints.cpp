@@ -34,7 +34,7 @@ ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost) {
 std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long adding) {
   const long long queued = ctx.store.count(JobStatus::queued);
   if (queued + adding <= ctx.limits.max_queue) return std::nullopt;
-  auto r = api_error(503, "queue_full",
+  auto r = api_error("queue_full",
                      "the queue holds " + std::to_string(queued) + " jobs; " + std::to_string(adding) +
                          " more would pass this server's limit (--max-queue " + std::to_string(ctx.limits.max_queue) +
                          "); retry later" + (adding > 1 ? " or submit a smaller sweep" : ""));
@@ -43,7 +43,7 @@ std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long addin
 }
 
 ApiResponse unknown_job(long long id) {
-  return api_error(404, "unknown_job", "there is no job " + std::to_string(id) + " (GET /v1/jobs lists them)");
+  return api_error("unknown_job", "there is no job " + std::to_string(id) + " (GET /v1/jobs lists them)");
 }
 
 ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
@@ -155,7 +155,7 @@ ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
   }
   const auto now = ctx.store.find(id);
   const std::string status = now ? to_string(now->status) : "finished";
-  return api_error(409, "wrong_state",
+  return api_error("wrong_state",
                    "job " + std::to_string(id) + " has status " + status + "; only queued or running jobs can be cancelled");
 }
 

@@ -43,7 +43,7 @@ ApiResponse job_result(ApiContext& ctx, const ApiCall& call) {
   if (!job) return unknown_job(call.id);
   const auto result = is_finished(job->status) ? ctx.store.result(call.id) : std::nullopt;
   if (!result || result->empty()) {
-    auto r = api_error(409, "wrong_state",
+    auto r = api_error("wrong_state",
                        "job " + std::to_string(call.id) + " is " + to_string(job->status) +
                            "; its result exists once it has finished (GET /v1/jobs/" + std::to_string(call.id) +
                            " shows its progress, /series what it has recorded so far)");

@@ -26,7 +26,7 @@ std::optional<RequestTarget> parse_target(std::string_view target) {
 }
 
 ApiResponse invalid_parameter(const std::string& key, const std::string& message) {
-  return api_error(400, "invalid_parameter", "query parameter '" + key + "': " + message);
+  return api_error("invalid_parameter", "query parameter '" + key + "': " + message);
 }
 
 ParamOr<long long> integer_param(const RequestTarget& t, const std::string& key, long long min, long long max) {

@@ -1,5 +1,8 @@
 #include "api/series_table.hpp"
 
+#include "sim/observables.hpp"
+#include "spec/job_spec.hpp"
+
 #include <utility>
 
 namespace ghostflow::server {
@@ -8,32 +11,19 @@ namespace {
 
 using json = nlohmann::json;
 
-// outputs.series name -> the sample fields the engine records for it (common/sim/run_diagnostics).
-const std::vector<std::pair<std::string, std::vector<std::string>>>& field_names() {
-  static const std::vector<std::pair<std::string, std::vector<std::string>>> names = {
-      {"taylor", {"taylor_D"}},
-      {"inclination", {"inclination_deg"}},
-      {"area", {"area_ratio"}},
-      {"volume", {"volume_ratio"}},
-      {"element_area", {"element_area_min", "element_area_max"}},
-      {"energy", {"energy"}},
-  };
-  return names;
-}
-
 // Shortest text that reads back as the same double (nlohmann's number formatting).
 std::string number_text(double v) { return json(v).dump(); }
 
 }  // namespace
 
 std::vector<std::string> series_columns(const json& normalised_spec) {
-  std::vector<std::string> columns;
-  const json::json_pointer p("/outputs/series");
-  if (!normalised_spec.contains(p)) return columns;
-  for (const auto& s : normalised_spec.at(p))
-    for (const auto& [name, fields] : field_names())
-      if (s == name) columns.insert(columns.end(), fields.begin(), fields.end());
-  return columns;
+  // The normalised spec is a valid job: its scene says which observables, and which of their
+  // optional columns, the run records (sim/observables.hpp).
+  try {
+    return sim::series_columns(spec::parse_job(normalised_spec));
+  } catch (const spec::SpecException&) {
+    return {};  // a job stored by an older daemon whose spec no longer parses: no columns known
+  }
 }
 
 json to_json(const SeriesTable& table) {

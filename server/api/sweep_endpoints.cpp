@@ -22,7 +22,7 @@ using json = nlohmann::json;
 constexpr long long default_page = 50, max_page = 1000;
 
 ApiResponse unknown_sweep(long long id) {
-  return api_error(404, "unknown_sweep",
+  return api_error("unknown_sweep",
                    "there is no sweep " + std::to_string(id) + " (GET /v1/sweeps lists them)");
 }
 

@@ -42,7 +42,7 @@ Scene bench_scene(int grid, int n, int threads, int steps) {
   sc.numerics.threads = threads;
   sc.numerics.planning = FftPlanning::measure;
   sc.outputs.every = 0.01;
-  sc.outputs.taylor = sc.outputs.area = sc.outputs.volume = true;
+  sc.outputs.series = {Observable::taylor, Observable::area, Observable::volume};
   return sc;
 }
 

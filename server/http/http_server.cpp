@@ -2,6 +2,8 @@
 // to a session; the session reads a request, calls the handler, writes the response, repeats.
 #include "http/http_server.hpp"
 
+#include "wire/error_codes.hpp"
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
@@ -96,7 +98,7 @@ class Session : public std::enable_shared_from_this<Session> {
       // A bug or a resource failure, not the client's doing: the detail goes to the log, the
       // client gets our shape without a library's text.
       spdlog::error("http.handler_failed method={} target={} error=\"{}\"", request.method, request.target, e.what());
-      response = {500, "application/json",
+      response = {wire::http_status_of("internal_error"), "application/json",
                   error_body("internal_error", "the daemon failed to answer this request; its log has the details"), {}};
     }
     spdlog::debug("http.request method={} target={} status={}", request.method, request.target, response.status);
@@ -128,7 +130,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void refuse_too_large() {
     draining_ = true;
     const auto& req = parser_->get();
-    send({413, "application/json",
+    send({wire::http_status_of("body_too_large"), "application/json",
           error_body("body_too_large", "the request body exceeds the limit of " + std::to_string(body_limit_) +
                                            " bytes (--max-body); the limit applies to every request"),
           {}},

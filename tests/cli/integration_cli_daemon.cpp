@@ -167,9 +167,21 @@ TEST_CASE("a refinement sweep is submitted, followed and reported as a table and
   REQUIRE(md.exit_code == 0);
   CHECK_THAT(md.out, Catch::Contains("| ID | domain.grid | STATUS |"));
   CHECK_THAT(md.out, Catch::Contains("richardson"));
-  // A tolerance every run meets: the cheapest is the coarsest grid.
-  CHECK_THAT(md.out, Catch::Contains("cheapest run within 0.5: job"));
-  CHECK_THAT(md.out, Catch::Contains("(grid 16)"));
+  // A tolerance every run meets: the cheapest is the child with the least wall time, whichever
+  // grid that was on this (loaded) machine. Wall times are measured, so the test reads them from
+  // the daemon's own table instead of assuming the coarsest grid ran fastest.
+  const CliRun table = daemon.cli({"report", sweep_id, "--json"});
+  REQUIRE(table.exit_code == 0);
+  std::string fastest;
+  double least = 1e300;
+  const auto rows = nlohmann::json::parse(table.out).at("rows");
+  for (const auto& row : rows)
+    if (row.value("wall_s", 1e300) < least) {
+      least = row.at("wall_s").get<double>();
+      fastest = row.at("id").get<std::string>();
+    }
+  REQUIRE_FALSE(fastest.empty());
+  CHECK_THAT(md.out, Catch::Contains("cheapest run within 0.5: job " + fastest + " ("));
 
   const auto svg_file = daemon.data_dir() / "errors.svg";
   const CliRun plot = daemon.cli({"report", sweep_id, "-o", svg_file.string()});

@@ -3,6 +3,7 @@
 // help text, unit, default, bounds and choices, and required where the declaration says so; and
 // the schema has no property that is not declared. Editing one without the other fails here.
 #include "schema_files.hpp"
+#include "sim/observables.hpp"
 #include "spec/job_spec.hpp"
 
 #include <catch2/catch.hpp>
@@ -164,4 +165,30 @@ TEST_CASE("job.schema.json refuses unknown keys in every object, as the spec lay
     CHECK(closed);
   }
   CHECK(job_schema()["additionalProperties"] == false);
+}
+
+TEST_CASE("result.schema.json has a series property for every observable column and a final property for every final value", "[schema]") {
+  const json result = load_json(source_path("schema/result.schema.json"));
+  const json& series = result.at("/$defs/series/properties"_json_pointer);
+  const json& final_block = result.at("/$defs/final/properties"_json_pointer);
+  std::set<std::string> columns{"t"}, finals{"t"};
+  for (const auto& o : ghostflow::sim::observables())
+    for (const auto& c : o.columns) columns.insert(c);
+  for (const auto& k : ghostflow::sim::final_value_keys()) finals.insert(k);
+  for (const auto& c : columns) {
+    INFO("series column " << c);
+    CHECK(series.contains(c));
+  }
+  for (const auto& [key, value] : series.items()) {
+    INFO("schema series property " << key);
+    CHECK(columns.count(key) == 1);
+  }
+  for (const auto& k : finals) {
+    INFO("final value " << k);
+    CHECK(final_block.contains(k));
+  }
+  for (const auto& [key, value] : final_block.items()) {
+    INFO("schema final property " << key);
+    CHECK(finals.count(key) == 1);
+  }
 }

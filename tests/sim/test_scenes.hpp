@@ -17,7 +17,7 @@ inline sim::Scene sphere_scene(sim::LawType law, double G, int grid, double dt, 
   sc.numerics.threads = 2;
   sc.numerics.planning = sim::FftPlanning::estimate;
   sc.outputs.every = 0.01;
-  sc.outputs.taylor = sc.outputs.volume = true;
+  sc.outputs.series = {sim::Observable::taylor, sim::Observable::volume};
   return sc;
 }
 

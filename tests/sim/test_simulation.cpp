@@ -118,7 +118,8 @@ TEST_CASE("a very stiff capsule in shear rotates at gamma_dot/2 without deformin
 TEST_CASE("a job whose dt is far too large fails with numerical_instability in bounded time",
           "[simulation][stability]") {
   Scene sc = sphere(LawType::evans_skalak, 0.01, 32, 0.05, 20.0);  // dt ~ 10x the limit
-  sc.outputs.area = sc.outputs.element_area = true;
+  sc.outputs.add(Observable::area);
+  sc.outputs.add(Observable::element_area);
   MemorySink sink;
   const auto t0 = std::chrono::steady_clock::now();
   const RunSummary r = run_simulation(sc, sink);
@@ -156,7 +157,7 @@ TEST_CASE("the predicted explicit limit separates stable from unstable time step
 TEST_CASE("a Stokes job that asks only for taylor does only that work", "[simulation][work]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.02);
   sc.mesh.n = 8;
-  sc.outputs.volume = false;
+  sc.outputs.series = {Observable::taylor};
   sc.outputs.reference = Reference::none;
   sc.flow.driver = Driver::imposed;
   MemorySink sink;

@@ -83,7 +83,7 @@ TEST_CASE("the example scenes carry what their names say", "[spec]") {
   CHECK(nh.membrane.G == 0.0125);
   CHECK(nh.domain.grid == 32);
   CHECK(nh.outputs.reference == sim::Reference::linear_theory);
-  CHECK(nh.outputs.element_area);
+  CHECK(nh.outputs.wants(sim::Observable::element_area));
 
   const sim::Scene oblate = load("oblate_neo_hookean.json");
   CHECK(oblate.shape.type == sim::ShapeType::spheroid);
@@ -116,7 +116,7 @@ TEST_CASE("defaults are filled in and the normalised spec shows them", "[spec]")
   CHECK(s.numerics.threads == 1);
   CHECK(s.outputs.every == 0.01);
   CHECK(s.outputs.reference == sim::Reference::none);
-  CHECK_FALSE(s.outputs.taylor);
+  CHECK(s.outputs.series.empty());
   CHECK(s.outputs.histogram_times.empty());
 
   const json n = normalised_spec(s, job);
@@ -450,7 +450,7 @@ TEST_CASE("a name is at most 100 bytes of letters, digits, space and . _ - + = ,
 
 TEST_CASE("at most 100 errors are reported, then one that says there are more", "[spec]") {
   json job = minimal_job();
-  for (int i = 0; i < 5000; ++i) job["x" + std::to_string(i)] = i;
+  for (int i = 0; i < 5000; ++i) job[std::string("x").append(std::to_string(i))] = i;  // not "x" + ...: GCC 12 -Wrestrict
   const auto errors = errors_of(job);
   REQUIRE(errors.size() == ghostflow::spec::max_reported_errors + 1);
   CHECK(errors[0].code == "unknown_field");

@@ -17,7 +17,8 @@ Scene base(LawType law, double G, int grid, double dt, double end) {
   sc.name = "long";
   sc.numerics.planning = FftPlanning::measure;
   sc.outputs.every = 0.05;
-  sc.outputs.area = sc.outputs.inclination = true;
+  sc.outputs.add(Observable::area);
+  sc.outputs.add(Observable::inclination);
   return sc;
 }
 

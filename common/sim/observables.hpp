@@ -1,0 +1,63 @@
+#pragma once
+// The time-series observables of a run, declared once: the name a job lists in outputs.series, the
+// sample columns it records, their unit and meaning, how they are computed from the membrane at a
+// sample time (record_observable), and the final values they give (the result's `final` block,
+// the sweep table's quantities). The spec layer (outputs.series and its help), the diagnostics,
+// the series endpoint, the final block and the sweep table all read this table; the job schema
+// agrees with the spec layer's declarations (tests/schema). Adding an observable is one entry
+// here and its case in record_observable.
+#include "elastic_fem.hpp"
+#include "helfrich_bending.hpp"
+#include "cross_section.hpp"
+#include "result_sink.hpp"
+#include "scene.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ghostflow::sim {
+
+// The final value `key` is the last sample of `column` minus `offset` (a change for ratios, so
+// that a relative error means something: 1.0012 vs 1.0013 is 8 %).
+struct FinalValueRule {
+  std::string column;
+  std::string key;
+  double offset = 0;
+};
+
+struct ObservableInfo {
+  Observable id;
+  std::string name;                  // in outputs.series
+  std::vector<std::string> columns;  // sample fields, in order (some only where they apply)
+  std::string unit;                  // of the columns; "" when dimensionless
+  std::string help;                  // one line
+  std::vector<FinalValueRule> finals;
+  bool needs_section = false;        // cut from the shear-plane section through the centroid
+};
+
+const std::vector<ObservableInfo>& observables();
+const ObservableInfo& info(Observable o);
+std::optional<Observable> observable_named(std::string_view name);
+
+// Columns a scene records, in the registry's order (bending_energy only with bending).
+std::vector<std::string> series_columns(const Scene& sc);
+// Every final-value key a result may carry: the observables' and those of other outputs
+// (tank_treading_period, strain_fraction_within_0.75pct), in a fixed order.
+const std::vector<std::string>& final_value_keys();
+
+// What a sample is computed from.
+struct SampleContext {
+  const Positions& x;
+  const ElasticFem& elastic;          // triangles, reference areas
+  const HelfrichBending* bending;     // null without bending
+  double V0 = 0, A0 = 0;              // initial volume and reference area
+  const SectionShape* section = nullptr;  // when some requested observable needs it
+  std::vector<double>* scratch = nullptr; // element areas
+};
+
+// Adds the columns of observable `o` to `s`.
+void record_observable(Observable o, const SampleContext& c, Sample& s);
+
+}  // namespace ghostflow::sim

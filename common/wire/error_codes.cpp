@@ -1,0 +1,77 @@
+#include "error_codes.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace ghostflow::wire {
+
+const std::vector<ErrorCode>& error_codes() {
+  using S = ErrorSource;
+  static const std::vector<ErrorCode> table = {
+      {"malformed_json", S::request, 400, "the body is not JSON: a syntax error, bytes that are not UTF-8, a number beyond a double"},
+      {"json_too_complex", S::request, 400, "the body nests deeper than 32 levels or holds more than 100,000 values"},
+      {"invalid_parameter", S::request, 400, "a query parameter is not understood"},
+      {"bad_target", S::request, 400, "the request target cannot be parsed"},
+      {"not_found", S::request, 404, "no such endpoint"},
+      {"method_not_allowed", S::request, 405, "the path exists but takes another method (see the Allow header)"},
+      {"body_too_large", S::request, 413, "the body is larger than --max-body"},
+
+      {"unknown_job", S::server, 404, "no such job"},
+      {"unknown_sweep", S::server, 404, "no such sweep"},
+      {"wrong_state", S::server, 409, "a result asked for before the job finished; a finished job cancelled"},
+      {"limit_exceeded", S::server, 422, "the job exceeds one of this daemon's limits (--max-grid, --max-mesh-n, --max-steps)"},
+      {"queue_full", S::server, 503, "--max-queue jobs are already queued (Retry-After says when to try again)"},
+      {"internal_error", S::server, 500, "the daemon failed to answer (its log has the details), or a job failed on a bug"},
+
+      {"wrong_type", S::spec, 422, "a value of the wrong JSON type"},
+      {"out_of_range", S::spec, 422, "a number outside its bounds"},
+      {"unknown_value", S::spec, 422, "a string that is not one of the accepted choices"},
+      {"unknown_field", S::spec, 422, "a field that is not declared, or does not apply with the other settings"},
+      {"missing_field", S::spec, 422, "a required field is missing"},
+      {"conflicting_fields", S::spec, 422, "two fields that say the same thing both given"},
+      {"incompatible_fields", S::spec, 422, "settings that cannot run together (imposed shear or rk2 with reynolds > 0, ...)"},
+      {"odd_grid", S::spec, 422, "domain.grid is odd"},
+      {"box_too_small", S::spec, 422, "the box does not hold the capsule plus the kernel's reach"},
+      {"too_many_steps", S::spec, 422, "time.end / time.dt exceeds 1e7 steps"},
+      {"too_many_samples", S::spec, 422, "time.end / outputs.every exceeds 1e5 samples"},
+      {"too_many_items", S::spec, 422, "an array longer than its field allows"},
+      {"too_long", S::spec, 422, "a string longer than its field allows"},
+      {"too_much_output", S::spec, 422, "snapshots x mesh nodes exceeds 2e6"},
+      {"invalid_name", S::spec, 422, "a name with characters outside its alphabet"},
+      {"invalid_path", S::spec, 422, "a sweep key that is not a settable dotted path"},
+      {"too_many_children", S::spec, 422, "a sweep that expands into more than 256 jobs"},
+      {"too_many_errors", S::spec, 422, "more than 100 errors: the first 100 are listed"},
+
+      {"numerical_instability", S::job, 0, "the run blew up; the error names the step, the time and the largest stable dt"},
+      {"cancelled", S::job, 0, "the job was cancelled"},
+      {"invalid_spec", S::job, 0, "a stored job no longer parses (a daemon upgrade tightened validation)"},
+      {"unwritable_snapshot_dir", S::job, 0, "the snapshot directory could not be created"},
+      {"store_error", S::job, 0, "the job store failed while the job ran"},
+  };
+  return table;
+}
+
+const ErrorCode* find_error_code(std::string_view code) {
+  for (const auto& e : error_codes())
+    if (e.code == code) return &e;
+  return nullptr;
+}
+
+int http_status_of(std::string_view code) {
+  const ErrorCode* e = find_error_code(code);
+  if (!e || e->http_status == 0)
+    throw std::logic_error("error code '" + std::string(code) + "' is not a declared refusal (common/wire/error_codes.cpp)");
+  return e->http_status;
+}
+
+const char* to_string(ErrorSource s) {
+  switch (s) {
+    case ErrorSource::request: return "request";
+    case ErrorSource::spec: return "spec";
+    case ErrorSource::server: return "server";
+    case ErrorSource::job: return "job";
+  }
+  return "?";
+}
+
+}  // namespace ghostflow::wire
