@@ -65,6 +65,7 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
   const std::size_t nt = tris_.size();
   g.cot.resize(nt);
   g.area_part.resize(nt);
+  g.L_part.resize(nt);
   g.normal.resize(nt);
   g.obtuse.resize(nt);
   g.L.resize(nodes_);
@@ -85,6 +86,9 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
       for (int v = 0; v < 3; ++v)
         if (cot[v] < 0) obtuse = static_cast<signed char>(v);
       g.obtuse[t] = obtuse;
+      // L_a = (cot_c (x_a - x_b) + cot_b (x_a - x_c)) / 2, cyclic.
+      g.L_part[t] = {0.5 * (cot[2] * (a - b) + cot[1] * (a - c)), 0.5 * (cot[0] * (b - c) + cot[2] * (b - a)),
+                     0.5 * (cot[1] * (c - a) + cot[0] * (c - b))};
       const double At = 0.5 * n.norm();
       if (obtuse < 0) {
         // Voronoi cell: corner v gets (|e_vj|^2 cot_k + |e_vk|^2 cot_j) / 8.
@@ -99,12 +103,8 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
     for (std::size_t n = 0; n < nodes_; ++n) {
       Vec3 L = Vec3::Zero(), N = Vec3::Zero();
       double A = 0;
-      const Vec3& xi = x[first_ + n];
       for (const auto& [t, v] : node_tri_slots_[n]) {
-        // In triangle (i, j, k) seen from corner v: the edge to j is opposite k and vice versa.
-        const int j = tris_[t][(v + 1) % 3], k = tris_[t][(v + 2) % 3];
-        const auto& cot = g.cot[t];
-        L += 0.5 * (cot[(v + 2) % 3] * (xi - x[j]) + cot[(v + 1) % 3] * (xi - x[k]));
+        L += g.L_part[t][v];
         N += g.normal[t];
         A += g.area_part[t][v];
       }
@@ -118,7 +118,7 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
 }
 
 double HelfrichBending::energy(const Positions& x) const {
-  Geometry g;
+  Geometry& g = geom_;
   measure(x, g);
   double E = 0;
   for (std::size_t n = 0; n < nodes_; ++n) {
@@ -129,9 +129,8 @@ double HelfrichBending::energy(const Positions& x) const {
 }
 
 std::vector<double> HelfrichBending::mean_curvature_2H(const Positions& x) const {
-  Geometry g;
-  measure(x, g);
-  return g.twoH;
+  measure(x, geom_);
+  return geom_.twoH;
 }
 
 void HelfrichBending::add_forces(const Positions& x, std::vector<Vec3>& force) {
@@ -144,8 +143,12 @@ void HelfrichBending::add_forces(const Positions& x, std::vector<Vec3>& force) {
   //   c_i = kappa g_i^2 / 2 - kappa g_i 2H_i.
   // L_i, N_i and A_i are sums of per-triangle parts, so the gradient is assembled triangle by
   // triangle and gathered per node.
-  std::vector<Vec3> p(nodes_), q(nodes_);
-  std::vector<double> c(nodes_);
+  p_.resize(nodes_);
+  q_.resize(nodes_);
+  c_.resize(nodes_);
+  auto& p = p_;
+  auto& q = q_;
+  auto& c = c_;
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static)

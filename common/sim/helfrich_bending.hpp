@@ -51,6 +51,7 @@ class HelfrichBending final : public ForceTerm {
   struct Geometry {
     std::vector<std::array<double, 3>> cot;        // cotangent of the angle at each corner
     std::vector<std::array<double, 3>> area_part;  // each corner's share of the mixed area
+    std::vector<std::array<Vec3, 3>> L_part;       // each corner's share of L_i
     std::vector<Vec3> normal;                      // (x_b - x_a) x (x_c - x_a), twice the area
     std::vector<signed char> obtuse;               // -1: none, else the obtuse corner
     std::vector<Vec3> L, nu;                       // per node: L_i and the unit normal
@@ -67,8 +68,11 @@ class HelfrichBending final : public ForceTerm {
   std::vector<Triangle> tris_;  // global numbering
   // Node -> (triangle, corner): the gather that lets every loop run in parallel without atomics.
   std::vector<std::vector<std::pair<int, int>>> node_tri_slots_;
-  Geometry geom_;                             // scratch of add_forces
-  std::vector<std::array<Vec3, 3>> tri_grad_;  // scratch of add_forces
+  // Scratch, kept between calls so that a step allocates nothing (energy() is logically const).
+  mutable Geometry geom_;
+  std::vector<std::array<Vec3, 3>> tri_grad_;
+  std::vector<Vec3> p_, q_;
+  std::vector<double> c_;
 };
 
 }  // namespace ghostflow::sim

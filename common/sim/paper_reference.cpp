@@ -32,6 +32,7 @@ bool matches(const PaperScene& p, const Scene& s) {
   if (p.beta && !same(s.membrane.beta, *p.beta)) return false;
   if (s.domain.grid != p.grid || s.mesh.n != p.mesh_n || !same(s.domain.box, p.box)) return false;
   if (s.flow.reynolds > max_paper_reynolds) return false;
+  if (s.membrane.bending.modulus > 0) return false;  // the paper's membranes have no bending stiffness
   if (p.tilt_deg && !same(s.shape.tilt_deg, *p.tilt_deg)) return false;
   if (p.law == LawType::quadratic &&
       !(std::abs(s.membrane.alpha[0]) < 1e-12 && same(s.membrane.alpha[1], 2.0 / 3) && same(s.membrane.alpha[2], 1.0 / 3)))
