@@ -17,11 +17,11 @@ void lap(PhaseTimes* times, double PhaseTimes::*slot, Clock::time_point& t0) {
 
 }  // namespace
 
-CoupledSystem::CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters& work)
+CoupledSystem::CoupledSystem(const Scene& sc, const std::vector<TriMesh>& capsule_meshes, WorkCounters& work)
     : sc_(sc),
       grid_(sc.domain.grid, sc.domain.box),
       driver_(sc.flow.driver, grid_, sc.numerics.symbols, sc.numerics.kernel, sc.flow.shear_rate),
-      membrane_(mesh, sc.membrane, sc.numerics.threads),
+      membrane_(capsule_meshes, sc.capsules, sc.numerics.threads),
       ib_(grid_, sc.numerics.kernel, sc.numerics.threads),
       work_(work) {
   FluidOptions fo;

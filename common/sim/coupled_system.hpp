@@ -23,7 +23,8 @@ struct PhaseTimes {
 
 class CoupledSystem final : public VelocityField {
  public:
-  CoupledSystem(const Scene& sc, const TriMesh& mesh, WorkCounters& work);
+  // `capsule_meshes`: build_capsule_meshes(sc), whose nodes make the global array in that order.
+  CoupledSystem(const Scene& sc, const std::vector<TriMesh>& capsule_meshes, WorkCounters& work);
 
   // u = full node velocity; u_mem = the part induced by the membrane forces.
   void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) override {

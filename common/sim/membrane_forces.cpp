@@ -1,16 +1,26 @@
 #include "membrane_forces.hpp"
 
+#include <stdexcept>
+
 namespace ghostflow::sim {
 
-MembraneForces::MembraneForces(const TriMesh& reference, const MembraneSpec& membrane, int threads)
-    : nodes_(reference.nodes.size()) {
-  auto elastic = std::make_unique<ElasticFem>(reference, StrainEnergy::from_spec(membrane), threads);
-  elastic_ = elastic.get();
-  terms_.push_back(std::move(elastic));
-  if (membrane.bending.modulus > 0) {
-    auto bending = std::make_unique<HelfrichBending>(reference, bending_in_flow_units(membrane), threads);
-    bending_ = bending.get();
-    terms_.push_back(std::move(bending));
+MembraneForces::MembraneForces(const std::vector<TriMesh>& meshes, const std::vector<CapsuleSpec>& capsules,
+                               int threads) {
+  if (meshes.size() != capsules.size() || meshes.empty())
+    throw std::invalid_argument("MembraneForces: one mesh per capsule, at least one");
+  for (std::size_t c = 0; c < meshes.size(); ++c) {
+    const MembraneSpec& m = capsules[c].membrane;
+    CapsuleTerms ct;
+    auto elastic = std::make_unique<ElasticFem>(meshes[c], StrainEnergy::from_spec(m), threads, nodes_);
+    ct.elastic = elastic.get();
+    terms_.push_back(std::move(elastic));
+    if (m.bending.modulus > 0) {
+      auto bending = std::make_unique<HelfrichBending>(meshes[c], bending_in_flow_units(m), threads, nodes_);
+      ct.bending = bending.get();
+      terms_.push_back(std::move(bending));
+    }
+    capsules_.push_back(ct);
+    nodes_ += meshes[c].nodes.size();
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The membrane's forces as a sum of terms (force_term.hpp), each adding into one force vector over
-// the run's global node array: the elastic FEM always, Helfrich bending when the membrane has a
-// bending modulus. What the time step, the stable-dt estimate and the diagnostics call.
+// The membranes' forces as a sum of terms (force_term.hpp), each adding into one force vector over
+// the run's global node array (capsule 0's nodes, then capsule 1's, ...): for every capsule its
+// elastic FEM, and Helfrich bending when its membrane has a bending modulus. What the time step,
+// the stable-dt estimate and the diagnostics call.
 #include "elastic_fem.hpp"
 #include "force_term.hpp"
 #include "helfrich_bending.hpp"
@@ -15,8 +16,8 @@ namespace ghostflow::sim {
 
 class MembraneForces {
  public:
-  // The terms of one capsule (scene.membrane): the elastic law, and bending if its modulus is > 0.
-  MembraneForces(const TriMesh& reference, const MembraneSpec& membrane, int threads);
+  // `meshes[c]` the reference mesh of capsules[c] in its own numbering (build_capsule_meshes).
+  MembraneForces(const std::vector<TriMesh>& meshes, const std::vector<CapsuleSpec>& capsules, int threads);
 
   // force = the sum of every term's forces (resized to the node count and zeroed first).
   void forces(const Positions& x, std::vector<Vec3>& force);
@@ -24,15 +25,20 @@ class MembraneForces {
   void force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out);
   double energy(const Positions& x) const;
 
-  const ElasticFem& elastic() const { return *elastic_; }
-  const HelfrichBending* bending() const { return bending_; }
+  std::size_t capsule_count() const { return capsules_.size(); }
+  // Capsule c's terms; its triangles are in the global numbering.
+  const ElasticFem& elastic(std::size_t c = 0) const { return *capsules_[c].elastic; }
+  const HelfrichBending* bending(std::size_t c = 0) const { return capsules_[c].bending; }
   const std::vector<std::unique_ptr<ForceTerm>>& terms() const { return terms_; }
   std::size_t node_count() const { return nodes_; }
 
  private:
+  struct CapsuleTerms {
+    const ElasticFem* elastic = nullptr;
+    const HelfrichBending* bending = nullptr;
+  };
   std::vector<std::unique_ptr<ForceTerm>> terms_;
-  const ElasticFem* elastic_ = nullptr;
-  const HelfrichBending* bending_ = nullptr;
+  std::vector<CapsuleTerms> capsules_;
   std::size_t nodes_ = 0;
 };
 

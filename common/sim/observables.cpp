@@ -43,14 +43,25 @@ std::optional<Observable> observable_named(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> series_columns(const Scene& sc) {
+std::vector<std::string> series_columns(const Scene& sc, std::size_t capsule) {
   std::vector<std::string> out;
+  const bool bending = sc.capsules.at(capsule).membrane.bending.modulus > 0;
   for (const auto& i : observables()) {
     if (!sc.outputs.wants(i.id)) continue;
     for (const auto& c : i.columns)
-      if (c != "bending_energy" || sc.membrane.bending.modulus > 0) out.push_back(c);
+      if (c != "bending_energy" || bending) out.push_back(c);
   }
   return out;
+}
+
+std::string capsule_column(const std::string& column, std::size_t capsule) {
+  return capsule == 0 ? column : column + "@" + std::to_string(capsule);
+}
+
+CapsuleColumn split_capsule_column(const std::string& stored) {
+  const auto at = stored.rfind('@');
+  if (at == std::string::npos) return {stored, 0};
+  return {stored.substr(0, at), std::size_t(std::stoul(stored.substr(at + 1)))};
 }
 
 const std::vector<std::string>& final_value_keys() {

@@ -41,8 +41,18 @@ const std::vector<ObservableInfo>& observables();
 const ObservableInfo& info(Observable o);
 std::optional<Observable> observable_named(std::string_view name);
 
-// Columns a scene records, in the registry's order (bending_energy only with bending).
-std::vector<std::string> series_columns(const Scene& sc);
+// Columns capsule `capsule` of a scene records, in the registry's order (bending_energy only with
+// bending), with their plain names.
+std::vector<std::string> series_columns(const Scene& sc, std::size_t capsule = 0);
+
+// The name of a column of capsule c in a sample: the plain name for capsule 0 (every one-capsule
+// job), "name@c" otherwise; and back.
+std::string capsule_column(const std::string& column, std::size_t capsule);
+struct CapsuleColumn {
+  std::string column;
+  std::size_t capsule = 0;
+};
+CapsuleColumn split_capsule_column(const std::string& stored);
 // Every final-value key a result may carry: the observables' and those of other outputs
 // (tank_treading_period, strain_fraction_within_0.75pct), in a fixed order.
 const std::vector<std::string>& final_value_keys();

@@ -28,17 +28,19 @@ constexpr double max_paper_reynolds = 1e-2;
 bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
 
 bool matches(const PaperScene& p, const Scene& s) {
-  if (s.shape.type != p.shape || s.membrane.law != p.law || !same(s.membrane.G, p.G)) return false;
-  if (p.beta && !same(s.membrane.beta, *p.beta)) return false;
-  if (s.domain.grid != p.grid || s.mesh.n != p.mesh_n || !same(s.domain.box, p.box)) return false;
+  if (s.capsules.size() != 1) return false;  // the paper simulates one cell
+  const CapsuleSpec& c = s.capsule();
+  if (c.shape.type != p.shape || c.membrane.law != p.law || !same(c.membrane.G, p.G)) return false;
+  if (p.beta && !same(c.membrane.beta, *p.beta)) return false;
+  if (s.domain.grid != p.grid || c.mesh.n != p.mesh_n || !same(s.domain.box, p.box)) return false;
   if (s.flow.reynolds > max_paper_reynolds) return false;
-  if (s.membrane.bending.modulus > 0) return false;  // the paper's membranes have no bending stiffness
-  if (p.tilt_deg && !same(s.shape.tilt_deg, *p.tilt_deg)) return false;
+  if (c.membrane.bending.modulus > 0) return false;  // the paper's membranes have no bending stiffness
+  if (p.tilt_deg && !same(c.shape.tilt_deg, *p.tilt_deg)) return false;
   if (p.law == LawType::quadratic &&
-      !(std::abs(s.membrane.alpha[0]) < 1e-12 && same(s.membrane.alpha[1], 2.0 / 3) && same(s.membrane.alpha[2], 1.0 / 3)))
+      !(std::abs(c.membrane.alpha[0]) < 1e-12 && same(c.membrane.alpha[1], 2.0 / 3) && same(c.membrane.alpha[2], 1.0 / 3)))
     return false;
   // The paper's spheroids are 2:1 oblate; a sphere's reference radius is the same either way.
-  if (p.shape == ShapeType::spheroid && (!same(s.shape.aspect, 0.5) || s.shape.reference_radius != p.radius))
+  if (p.shape == ShapeType::spheroid && (!same(c.shape.aspect, 0.5) || c.shape.reference_radius != p.radius))
     return false;
   return true;
 }

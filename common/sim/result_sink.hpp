@@ -10,7 +10,9 @@
 
 namespace ghostflow::sim {
 
-// One sample of the time series: only the fields the job asked for are present.
+// One sample of the time series: only the fields the job asked for are present. Capsule 0's
+// columns have their plain names ("taylor_D"), capsule c's are named capsule_column(name, c)
+// ("taylor_D@1", observables.hpp), so that one sample holds every capsule at one time.
 struct Sample {
   double t = 0;
   std::map<std::string, double> values;  // e.g. "taylor_D", "inclination_deg", "area_ratio"
@@ -19,6 +21,7 @@ struct Sample {
 struct Profile {
   double t = 0;
   std::vector<std::vector<Eigen::Vector2d>> loops;  // shear-plane section, in box coordinates
+  int capsule = 0;                                  // which capsule of the run it cuts
 };
 
 struct Progress {

@@ -21,14 +21,13 @@ std::set<long> steps_of(const std::vector<double>& times, double dt, long steps)
 
 }  // namespace
 
-RunDiagnostics::RunDiagnostics(const Scene& sc, const MembraneForces& membrane, const Positions& x0,
-                               long steps, WorkCounters& work)
-    : sc_(sc), membrane_(membrane), elastic_(membrane.elastic()), work_(work), steps_(steps) {
+RunDiagnostics::RunDiagnostics(const Scene& sc, std::size_t capsule, const MembraneForces& membrane,
+                               const Positions& x0, long steps, WorkCounters& work)
+    : sc_(sc), capsule_(capsule), membrane_(membrane), elastic_(membrane.elastic(capsule)), work_(work), steps_(steps) {
   const double dt = sc.time.dt;
   stride_ = std::max(1L, std::lround(sc.outputs.every / dt));
   histogram_steps_ = steps_of(sc.outputs.histogram_times, dt, steps);
   profile_steps_ = steps_of(sc.outputs.profile_times, dt, steps);
-  snapshot_steps_ = steps_of(sc.outputs.snapshot_times, dt, steps);
   // Elements must still cross the plane of shear in both configurations: a lag of ~0.005/gamma_dot
   // turns the membrane by ~0.003 rad, a fraction of one element.
   if (sc.outputs.tank_treading) tank_lag_ = std::min(steps, std::max(1L, std::lround(0.005 / dt)));
@@ -45,7 +44,7 @@ bool RunDiagnostics::wants_section() const {
   return sc_.outputs.reference != Reference::none || sc_.outputs.tank_treading;
 }
 
-std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x,
+std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x, Sample& sample,
                                                    ResultSink& sink) {
   const auto& tris = elastic_.triangles();
   const OutputSpec& o = sc_.outputs;
@@ -64,34 +63,48 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       sample_D_.push_back(section->taylor_D);
       orientation_.add(t, section->inclination_deg, section->taylor_D);
     }
-    const SampleContext context{x, elastic_, membrane_.bending(), V0_, A0_, section ? &*section : nullptr, &areas_};
+    const SampleContext context{x, elastic_, membrane_.bending(capsule_), V0_, A0_, section ? &*section : nullptr, &areas_};
     for (const Observable ob : o.series) record_observable(ob, context, s);
-    for (const auto& [k, v] : s.values)
+    for (const auto& [k, v] : s.values) {
       if (!std::isfinite(v)) return "non-finite " + k;
-    if (!s.values.empty()) sink.on_sample(s);
+      sample.values[capsule_column(k, capsule_)] = v;
+    }
   }
   if (histogram_steps_.count(step)) {
     element_areas(x, tris, areas_);
-    sink.on_histogram(t, strain_histogram(areas_, elastic_.reference_areas(), o.histogram_bin_width));
+    StrainHistogram h = strain_histogram(areas_, elastic_.reference_areas(), o.histogram_bin_width);
+    h.capsule = int(capsule_);
+    sink.on_histogram(t, h);
     ++work_.histograms;
   }
   if (profile_steps_.count(step)) {
     const double zc = volume_centroid(x, tris).z();
-    sink.on_profile(Profile{t, section_loops(x, tris, zc)});
+    sink.on_profile(Profile{t, section_loops(x, tris, zc), int(capsule_)});
     ++work_.profiles;
     ++work_.section_cuts;
   }
-  if (snapshot_steps_.count(step)) {
-    element_areas(x, tris, areas_);
-    std::vector<double> ratio(areas_.size());
-    const auto& A0 = elastic_.reference_areas();
-    for (std::size_t e = 0; e < ratio.size(); ++e) ratio[e] = areas_[e] / A0[e];
-    std::ostringstream title;
-    title << sc_.name << " t=" << t;
-    sink.on_snapshot(t, membrane_vtk(x, tris, ratio, title.str()));
-    ++work_.snapshots;
-  }
   return std::nullopt;
+}
+
+RunSnapshots::RunSnapshots(const Scene& sc, const MembraneForces& membrane, long steps, WorkCounters& work)
+    : sc_(sc), work_(work), steps_(steps_of(sc.outputs.snapshot_times, sc.time.dt, steps)) {
+  if (steps_.empty()) return;
+  for (std::size_t c = 0; c < membrane.capsule_count(); ++c) {
+    const auto& e = membrane.elastic(c);
+    tris_.insert(tris_.end(), e.triangles().begin(), e.triangles().end());
+    reference_.insert(reference_.end(), e.reference_areas().begin(), e.reference_areas().end());
+  }
+}
+
+void RunSnapshots::at_step(long step, double t, const Positions& x, ResultSink& sink) {
+  if (!steps_.count(step)) return;
+  element_areas(x, tris_, areas_);
+  std::vector<double> ratio(areas_.size());
+  for (std::size_t e = 0; e < ratio.size(); ++e) ratio[e] = areas_[e] / reference_[e];
+  std::ostringstream title;
+  title << sc_.name << " t=" << t;
+  sink.on_snapshot(t, membrane_vtk(x, tris_, ratio, title.str()));
+  ++work_.snapshots;
 }
 
 std::optional<TankTreading> RunDiagnostics::tank_treading(const Positions& x_end, double dt) const {

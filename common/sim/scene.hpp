@@ -97,11 +97,21 @@ struct OutputSpec {
   Reference reference = Reference::none;
 };
 
-struct Scene {
-  std::string name;
+// One capsule: its undeformed shape, mesh and membrane, and where it starts: `center` in units of a
+// relative to the one-capsule placement point (the box centre, on the driver's zero-velocity plane).
+struct CapsuleSpec {
   ShapeSpec shape;
   MeshSpec mesh;
   MembraneSpec membrane;
+  std::array<double, 3> center{0, 0, 0};
+};
+
+struct Scene {
+  std::string name;
+  std::vector<CapsuleSpec> capsules{CapsuleSpec{}};  // at least one; their nodes share one array
+  // The first capsule: the only one of a one-capsule job (linear theory, the paper's scenes).
+  CapsuleSpec& capsule() { return capsules.front(); }
+  const CapsuleSpec& capsule() const { return capsules.front(); }
   FlowSpec flow;
   DomainSpec domain;
   NumericsSpec numerics;

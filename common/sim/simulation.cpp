@@ -38,6 +38,7 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
   rep.t = t;
   rep.reason = alarm.reason;
   rep.worst_element = alarm.worst_element;
+  rep.capsule = alarm.capsule;
   try {
     // About the initial shape, through the run's own chain: the limit the job's dt is measured by.
     rep.dt_stable_estimate = estimate_stable_dt(sys, mesh.nodes).dt_max;
@@ -46,7 +47,9 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
   }
   std::ostringstream msg;
   msg << alarm.reason << " at step " << step << " (gamma_dot t = " << t << ")";
-  if (alarm.worst_element >= 0) msg << ", worst element " << alarm.worst_element;
+  if (alarm.worst_element >= 0)
+    msg << ", worst element " << alarm.worst_element
+        << (sc.capsules.size() > 1 ? " of capsule " + std::to_string(alarm.capsule) : std::string());
   if (rep.dt_stable_estimate > 0)
     msg << ". The linearised explicit step is stable for dt < " << rep.dt_stable_estimate
         << " (this job has dt = " << sc.time.dt << ")";
@@ -68,7 +71,7 @@ void attach_linear_theory(RunSummary& r, const Scene& sc, const RunDiagnostics& 
   if (sc.outputs.reference != Reference::linear_theory || diag.sample_times().empty()) return;
   LinearTheoryReference ref;
   ref.t = diag.sample_times();
-  ref.taylor_D = LinearTheory(StrainEnergy::from_spec(sc.membrane)).taylor_D(ref.t);
+  ref.taylor_D = LinearTheory(StrainEnergy::from_spec(sc.capsule().membrane)).taylor_D(ref.t);
   const auto& D = diag.sample_taylor();
   const double d_end = ref.taylor_D.back();
   ref.taylor_D_final_rel = std::abs(D.back() - d_end) / d_end;
@@ -85,24 +88,44 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   check_scene(sc);
   const auto t_start = Clock::now();
   RunSummary r;
-  const TriMesh mesh = build_initial_mesh(sc);
+  const auto meshes = build_capsule_meshes(sc);
+  const TriMesh mesh = concatenate(meshes);
   r.nodes = int(mesh.nodes.size());
   r.elements = int(mesh.tris.size());
   r.mesh_quality = mesh_quality(mesh);
-  r.G = sc.membrane.G;
-  r.Ca = sc.membrane.G / shear_modulus_in_law_units(sc.membrane);
+  r.G = sc.capsule().membrane.G;
+  r.Ca = sc.capsule().membrane.G / shear_modulus_in_law_units(sc.capsule().membrane);
   r.paper = paper_values_for(sc);
 
-  CoupledSystem sys(sc, mesh, r.work);
+  CoupledSystem sys(sc, meshes, r.work);
   r.h = sys.grid().h;
   const double dt = sc.time.dt;
   const long steps = std::lround(sc.time.end / dt);
   Positions x = mesh.nodes;
-  RunDiagnostics diag(sc, sys.membrane(), x, steps, r.work);
-  StabilityWatch watch(x, mesh.tris);
+  const MembraneForces& membranes = sys.membrane();
+  const std::size_t capsules = membranes.capsule_count();
+  std::vector<RunDiagnostics> diags;
+  std::vector<StabilityWatch> watches;
+  for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c) {
+    diags.emplace_back(sc, c, membranes, x, steps, r.work);
+    watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size());
+  }
+  RunSnapshots snapshots(sc, membranes, steps, r.work);
   const auto integrator = make_time_integrator(sc.numerics.integrator);
+  // Which capsule an alarm or a diagnosis is about, when there are several.
+  const auto about = [&](std::size_t c) { return capsules > 1 ? "capsule " + std::to_string(c) + ": " : std::string(); };
+  // Every capsule's diagnostics due at this step, their columns in one sample.
+  const auto diagnose = [&](long step, double t) -> std::optional<Alarm> {
+    Sample sample;
+    sample.t = t;
+    for (std::size_t c = 0; c < capsules; ++c)
+      if (auto bad = diags[c].at_step(step, t, x, sample, sink)) return Alarm{about(c) + *bad, -1, int(c)};
+    if (!sample.values.empty()) sink.on_sample(sample);
+    snapshots.at_step(step, t, x, sink);
+    return std::nullopt;
+  };
 
-  diag.at_step(0, 0.0, x, sink);
+  diagnose(0, 0.0);
   const auto t_loop = Clock::now();
   long step = 0;
   for (step = 1; step <= steps; ++step) {
@@ -113,13 +136,17 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
       break;
     }
     const double t = step * dt;
-    std::optional<Alarm> alarm = watch.check_velocity(integrator->begin_step(sys, x));
+    // Capsule 0's watch looks at every node's velocity; each watch at its own capsule's shape.
+    std::optional<Alarm> alarm = watches[0].check_velocity(integrator->begin_step(sys, x));
     if (!alarm) {
       integrator->end_step(sys, x, dt);
-      alarm = watch.check_positions(x, sys.membrane().elastic().area_ratio(), step);
+      for (std::size_t c = 0; c < capsules && !alarm; ++c)
+        if ((alarm = watches[c].check_positions(x, membranes.elastic(c).area_ratio(), step))) {
+          alarm->reason = about(c) + alarm->reason;
+          alarm->capsule = int(c);
+        }
     }
-    if (!alarm)
-      if (auto bad = diag.at_step(step, t, x, sink)) alarm = Alarm{*bad, -1};
+    if (!alarm) alarm = diagnose(step, t);
     if (alarm) {
       fail_unstable(r, sc, sys, mesh, step, t, *alarm);
       break;
@@ -132,13 +159,19 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   const double loop_s = seconds_since(t_loop);
   r.step_ms = r.steps > 0 ? 1e3 * loop_s / double(r.steps) : 0.0;
   if (r.status == RunSummary::Status::succeeded) {
-    r.motion = diag.motion();
-    // Eqs 35-37 assume a steady shape: a tumbling capsule gets no period (the result says why).
-    if (sc.outputs.tank_treading && !r.tumbled()) {
-      r.tank_treading = diag.tank_treading(x, dt);
-      ++r.work.tank_treading;
+    for (std::size_t c = 0; c < capsules; ++c) {
+      CapsuleOutcome out;
+      out.motion = diags[c].motion();
+      // Eqs 35-37 assume a steady shape: a tumbling capsule gets no period (the result says why).
+      if (sc.outputs.tank_treading && !(out.motion && out.motion->tumbling())) {
+        out.tank_treading = diags[c].tank_treading(x, dt);
+        ++r.work.tank_treading;
+      }
+      r.capsules.push_back(out);
     }
-    attach_linear_theory(r, sc, diag);
+    r.motion = r.capsules[0].motion;
+    r.tank_treading = r.capsules[0].tank_treading;
+    attach_linear_theory(r, sc, diags[0]);
   }
   r.wall_s = seconds_since(t_start);
   return r;

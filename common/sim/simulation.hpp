@@ -32,9 +32,10 @@ struct WorkCounters {
 struct InstabilityReport {
   long step = 0;
   double t = 0;
-  int worst_element = -1;       // element with the most extreme area ratio (or -1)
+  int worst_element = -1;       // element with the most extreme area ratio (or -1), within its capsule
   std::string reason;           // "non-finite positions", "inverted element", ...
   double dt_stable_estimate = 0;  // largest stable dt from the linearised step (power iteration)
+  int capsule = 0;                // the capsule it is about
 };
 
 // Linear-theory (Barthes-Biesel & Rallison) reference at the sample times.
@@ -45,14 +46,22 @@ struct LinearTheoryReference {
   double taylor_D_max_rel = 0;    // max relative error over samples with D_lin >= 0.25 D_lin(end)
 };
 
+// What each capsule of a run did (capsule 0's is also RunSummary::motion and ::tank_treading).
+struct CapsuleOutcome {
+  std::optional<MotionSummary> motion;
+  std::optional<TankTreading> tank_treading;
+};
+
 struct RunSummary {
   enum class Status { succeeded, failed, cancelled };
   Status status = Status::succeeded;
   std::string error_code;      // "numerical_instability", "cancelled", ...
   std::string error_message;
   std::optional<InstabilityReport> instability;
+  // Capsule 0's, as in every one-capsule result; `capsules` has every capsule's.
   std::optional<TankTreading> tank_treading;  // only for a capsule that did not tumble
   std::optional<MotionSummary> motion;         // whenever the run cut shear-plane sections
+  std::vector<CapsuleOutcome> capsules;        // one per capsule, for a run that succeeded
   std::optional<LinearTheoryReference> linear_theory;
   std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;
@@ -77,8 +86,12 @@ RunSummary run_simulation(const Scene& scene, ResultSink& sink);
 // with code "internal_error" and the exception's message.
 RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept;
 
-// Builds the membrane mesh of a scene in its initial place in the box (centred on the zero-velocity
-// plane of the driver). Exposed for tests and the dry run.
+// The mesh of each capsule in its initial place in the box (at its center relative to the box
+// centre moved onto the zero-velocity plane of the driver), each in its own node numbering.
+std::vector<TriMesh> build_capsule_meshes(const Scene& scene);
+// The meshes as one: nodes of capsule 0, then capsule 1, ...; triangles renumbered to match. The
+// run's global node array. Exposed for tests and the dry run.
+TriMesh concatenate(const std::vector<TriMesh>& meshes);
 TriMesh build_initial_mesh(const Scene& scene);
 
 }  // namespace ghostflow::sim

@@ -13,8 +13,13 @@ Vec3 normal_of(const Positions& x, const Triangle& t) {
 
 }  // namespace
 
-StabilityWatch::StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris)
-    : tris_(&tris), V0_(enclosed_volume(x0, tris)), A0_(surface_area(x0, tris)) {
+StabilityWatch::StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris, std::size_t first_node,
+                               std::size_t node_count)
+    : tris_(&tris),
+      first_(first_node),
+      count_(node_count ? node_count : x0.size()),
+      V0_(enclosed_volume(x0, tris)),
+      A0_(surface_area(x0, tris)) {
   normals_.resize(tris.size());
   for (std::size_t e = 0; e < tris.size(); ++e) normals_[e] = normal_of(x0, tris[e]);
 }
@@ -41,7 +46,8 @@ std::optional<Alarm> StabilityWatch::check_velocity(const std::vector<Vec3>& u) 
 
 std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
                                                      const std::vector<double>& J, long step) {
-  for (const Vec3& p : x) {
+  for (std::size_t n = first_; n < first_ + count_; ++n) {
+    const Vec3& p = x[n];
     if (!p.allFinite()) return Alarm{"non-finite node position", -1};
     // Far beyond any physical excursion, and before grid-index arithmetic could overflow.
     if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) return Alarm{"runaway node position", -1};

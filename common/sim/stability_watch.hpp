@@ -13,12 +13,17 @@ namespace ghostflow::sim {
 
 struct Alarm {
   std::string reason;
-  int worst_element = -1;
+  int worst_element = -1;  // within its capsule's elements
+  int capsule = 0;
 };
 
+// One watch per capsule: `tris` its triangles in the global numbering, its nodes
+// [first_node, first_node + node_count) of the global array (node_count 0: all of x0). The
+// velocity check looks at every node it is given.
 class StabilityWatch {
  public:
-  StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris);
+  StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris, std::size_t first_node = 0,
+                 std::size_t node_count = 0);
 
   // Membrane-induced node velocities of this step (before the update).
   std::optional<Alarm> check_velocity(const std::vector<Vec3>& u_membrane);
@@ -37,6 +42,7 @@ class StabilityWatch {
 
  private:
   const std::vector<Triangle>* tris_;
+  std::size_t first_, count_;
   double V0_, A0_;
   std::vector<Vec3> normals_;
   std::vector<Vec3> u_prev_;

@@ -48,10 +48,10 @@ StableDtEstimate estimate_stable_dt(const Scene& scene, int max_iterations) {
   sc.numerics.planning = FftPlanning::estimate;
   // Stokes: the linearised explicit step is a Stokes one whatever the job's Reynolds number.
   sc.flow.reynolds = 0;
-  const TriMesh mesh = build_initial_mesh(sc);
+  const auto meshes = build_capsule_meshes(sc);
   WorkCounters work;
-  CoupledSystem sys(sc, mesh, work);
-  return estimate_stable_dt(sys, mesh.nodes, max_iterations);
+  CoupledSystem sys(sc, meshes, work);
+  return estimate_stable_dt(sys, concatenate(meshes).nodes, max_iterations);
 }
 
 }  // namespace ghostflow::sim

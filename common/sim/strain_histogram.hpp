@@ -10,6 +10,7 @@ struct StrainHistogram {
   double bin_width = 0;
   std::vector<double> centres;  // k * bin_width for k = kmin..kmax
   std::vector<double> weights;  // same length, sums to 1
+  int capsule = 0;              // which capsule of the run it describes
 };
 
 StrainHistogram strain_histogram(const std::vector<double>& area_now,

@@ -108,9 +108,14 @@ std::string format_number(double v) {
   return buf;
 }
 
-FieldReader::FieldReader(const nlohmann::json& object, std::string path,
-                         std::vector<SpecError>& errors)
-    : object_(object.is_object() ? &object : nullptr), path_(std::move(path)), errors_(&errors) {}
+FieldReader::FieldReader(const nlohmann::json& object, std::string path, std::vector<SpecError>& errors,
+                         std::optional<std::string> doc_path)
+    : object_(object.is_object() ? &object : nullptr),
+      path_(std::move(path)),
+      doc_path_(doc_path ? std::move(*doc_path) : path_),
+      errors_(&errors) {}
+
+std::string FieldReader::path_of(const FieldDoc& f) const { return child_path(path_, f.key()); }
 
 void FieldReader::error(const std::string& path, std::string code, std::string message) {
   report(*errors_, {path, std::move(code), std::move(message)});
@@ -130,7 +135,7 @@ const nlohmann::json* FieldReader::find(const FieldDoc& f) {
 
 void FieldReader::missing(const FieldDoc& f) {
   // Inside an absent object only the object itself is reported missing, not each of its fields.
-  if (f.required && object_) error(f.path, "missing_field", "required field '" + f.key() + "' is missing: " + f.help);
+  if (f.required && object_) error(path_of(f), "missing_field", "required field '" + f.key() + "' is missing: " + f.help);
 }
 
 bool FieldReader::check_number(const std::string& path, const FieldDoc& f, const nlohmann::json& v,
@@ -176,7 +181,7 @@ bool FieldReader::check_choice(const std::string& path, const FieldDoc& f, const
 
 bool FieldReader::check_items(const FieldDoc& f, const nlohmann::json& v) {
   if (!f.max_items || v.size() <= f.max_items) return true;
-  error(f.path, "too_many_items",
+  error(path_of(f), "too_many_items",
         "must have at most " + std::to_string(f.max_items) + " items (got " + std::to_string(v.size()) + ")");
   return false;
 }
@@ -188,7 +193,7 @@ std::optional<double> FieldReader::number(const FieldDoc& f) {
     if (f.default_value.is_number()) return f.default_value.get<double>();
     return std::nullopt;
   }
-  if (!check_number(f.path, f, *v, false)) return std::nullopt;
+  if (!check_number(path_of(f), f, *v, false)) return std::nullopt;
   return v->get<double>();
 }
 
@@ -199,11 +204,11 @@ std::optional<int> FieldReader::integer(const FieldDoc& f) {
     if (f.default_value.is_number()) return f.default_value.get<int>();
     return std::nullopt;
   }
-  if (!check_number(f.path, f, *v, true)) return std::nullopt;
+  if (!check_number(path_of(f), f, *v, true)) return std::nullopt;
   const double x = v->get<double>();
   // Bounds are optional: an unbounded integer could still overflow an int.
   if (std::abs(x) > std::numeric_limits<int>::max()) {
-    error(f.path, "out_of_range", "integer too large (got " + format_number(x) + ")");
+    error(path_of(f), "out_of_range", "integer too large (got " + format_number(x) + ")");
     return std::nullopt;
   }
   return static_cast<int>(x);
@@ -217,7 +222,7 @@ std::optional<bool> FieldReader::boolean(const FieldDoc& f) {
     return std::nullopt;
   }
   if (!v->is_boolean()) {
-    error(f.path, "wrong_type", "must be true or false (got " + json_type_name(*v) + ")");
+    error(path_of(f), "wrong_type", "must be true or false (got " + json_type_name(*v) + ")");
     return std::nullopt;
   }
   return v->get<bool>();
@@ -230,7 +235,7 @@ std::optional<std::string> FieldReader::string(const FieldDoc& f) {
     if (f.default_value.is_string()) return f.default_value.get<std::string>();
     return std::nullopt;
   }
-  if (!check_choice(f.path, f, *v)) return std::nullopt;
+  if (!check_choice(path_of(f), f, *v)) return std::nullopt;
   return v->get<std::string>();
 }
 
@@ -242,7 +247,7 @@ std::optional<std::vector<double>> FieldReader::numbers(const FieldDoc& f) {
     return std::nullopt;
   }
   if (!v->is_array()) {
-    error(f.path, "wrong_type", "must be an array of numbers (got " + json_type_name(*v) + ")");
+    error(path_of(f), "wrong_type", "must be an array of numbers (got " + json_type_name(*v) + ")");
     return std::nullopt;
   }
   if (!check_items(f, *v)) return std::nullopt;
@@ -250,7 +255,7 @@ std::optional<std::vector<double>> FieldReader::numbers(const FieldDoc& f) {
   bool ok = true;
   for (std::size_t i = 0; i < v->size(); ++i) {
     const auto& item = (*v)[i];
-    if (check_number(child_path(f.path, std::to_string(i)), f, item, f.item_type == FieldType::integer))
+    if (check_number(child_path(path_of(f), std::to_string(i)), f, item, f.item_type == FieldType::integer))
       out.push_back(item.get<double>());
     else
       ok = false;
@@ -267,7 +272,7 @@ std::optional<std::vector<std::string>> FieldReader::strings(const FieldDoc& f) 
     return std::nullopt;
   }
   if (!v->is_array()) {
-    error(f.path, "wrong_type", "must be an array of strings (got " + json_type_name(*v) + ")");
+    error(path_of(f), "wrong_type", "must be an array of strings (got " + json_type_name(*v) + ")");
     return std::nullopt;
   }
   if (!check_items(f, *v)) return std::nullopt;
@@ -275,7 +280,7 @@ std::optional<std::vector<std::string>> FieldReader::strings(const FieldDoc& f) 
   bool ok = true;
   for (std::size_t i = 0; i < v->size(); ++i) {
     const auto& item = (*v)[i];
-    if (check_choice(child_path(f.path, std::to_string(i)), f, item))
+    if (check_choice(child_path(path_of(f), std::to_string(i)), f, item))
       out.push_back(item.get<std::string>());
     else
       ok = false;
@@ -289,13 +294,42 @@ FieldReader FieldReader::object(const FieldDoc& f) {
   const auto* v = find(f);
   if (!v) {
     missing(f);
-    return FieldReader(absent, f.path, *errors_);
+    return FieldReader(absent, path_of(f), *errors_, f.path);
   }
   if (!v->is_object()) {
-    error(f.path, "wrong_type", "must be an object (got " + json_type_name(*v) + ")");
-    return FieldReader(absent, f.path, *errors_);
+    error(path_of(f), "wrong_type", "must be an object (got " + json_type_name(*v) + ")");
+    return FieldReader(absent, path_of(f), *errors_, f.path);
   }
-  return FieldReader(*v, f.path, *errors_);
+  return FieldReader(*v, path_of(f), *errors_, f.path);
+}
+
+std::optional<std::vector<FieldReader>> FieldReader::objects(const FieldDoc& f, const std::string& item_doc_path) {
+  static const nlohmann::json absent;
+  const auto* v = find(f);
+  if (!v) {
+    missing(f);
+    return std::nullopt;
+  }
+  if (!v->is_array() || v->empty()) {
+    error(path_of(f), "wrong_type", "must be a non-empty array of objects (got " +
+                                        (v->is_array() ? std::string("an empty array") : json_type_name(*v)) + ")");
+    return std::nullopt;
+  }
+  if (!check_items(f, *v)) return std::nullopt;
+  std::vector<FieldReader> items;
+  bool ok = true;
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const std::string where = child_path(path_of(f), std::to_string(i));
+    if (!(*v)[i].is_object()) {
+      error(where, "wrong_type", "must be an object (got " + json_type_name((*v)[i]) + ")");
+      ok = false;
+      items.emplace_back(absent, where, *errors_, item_doc_path);
+    } else {
+      items.emplace_back((*v)[i], where, *errors_, item_doc_path);
+    }
+  }
+  if (!ok) return std::nullopt;
+  return items;
 }
 
 void FieldReader::finish() {
@@ -303,7 +337,7 @@ void FieldReader::finish() {
   // The declared fields of this object, for the message: read or not, they are what may go here.
   std::vector<std::string> declared;
   for (const auto& f : registry())
-    if (f.path.rfind('/') == path_.size() && f.path.compare(0, path_.size(), path_) == 0)
+    if (f.path.rfind('/') == doc_path_.size() && f.path.compare(0, doc_path_.size(), doc_path_) == 0)
       declared.push_back(f.key());
   std::string list;
   for (const auto& k : declared) list += (list.empty() ? "" : ", ") + k;
@@ -314,7 +348,7 @@ void FieldReader::finish() {
     const std::string path = child_path(path_, key);
     // A declared field that this object's other settings make meaningless (beta for a
     // neo-Hookean law, aspect for a sphere) gets a message saying where it does apply.
-    if (const auto* d = find_declared(path)) {
+    if (const auto* d = find_declared(child_path(doc_path_, key))) {
       error(path, "unknown_field", "'" + key + "' does not apply here (" + d->help + ")");
       continue;
     }

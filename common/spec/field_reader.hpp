@@ -70,9 +70,14 @@ std::string format_number(double v);
 
 // Reads one JSON object. Each getter returns the value if present and valid, the declared default
 // if absent, and nothing if absent without a default or invalid (the error is recorded).
+//
+// A reader knows two paths: where its object is (`path`, what errors name: "/capsules/1") and
+// where its fields are declared (`doc_path`: "/capsule"), so that one declaration serves every
+// item of an array of objects. They are the same for every object but array items.
 class FieldReader {
  public:
-  FieldReader(const nlohmann::json& object, std::string path, std::vector<SpecError>& errors);
+  FieldReader(const nlohmann::json& object, std::string path, std::vector<SpecError>& errors,
+              std::optional<std::string> doc_path = std::nullopt);
 
   bool has(const FieldDoc& f) const;
   std::optional<double> number(const FieldDoc& f);
@@ -83,6 +88,11 @@ class FieldReader {
   std::optional<std::vector<std::string>> strings(const FieldDoc& f);
   // Reader of an object-valued field; reads as an empty object when absent or invalid.
   FieldReader object(const FieldDoc& f);
+  // Readers of the items of an array of objects, each declared by the fields under
+  // `item_doc_path`; nothing when absent (the error is recorded when it is required) or invalid.
+  std::optional<std::vector<FieldReader>> objects(const FieldDoc& f, const std::string& item_doc_path);
+  // Where a field of this object is in the document (its declared path moved to this object).
+  std::string path_of(const FieldDoc& f) const;
 
   void error(const std::string& path, std::string code, std::string message);
   // Reports every key that no getter asked for as "unknown_field". Call after all getters.
@@ -101,6 +111,7 @@ class FieldReader {
 
   const nlohmann::json* object_;  // null when the object is absent or not an object
   std::string path_;
+  std::string doc_path_;
   std::vector<SpecError>* errors_;
   std::set<std::string> known_;
 };

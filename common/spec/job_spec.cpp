@@ -32,7 +32,9 @@ namespace doc {
 
 const FieldDoc name = declare(field("/name", F::string, "label of the job; names its output files: letters, digits, space and . _ - + = , : ( )")
                                   .at_most_chars(max_name_length).by_default("job"));
-const FieldDoc capsule = declare(field("/capsule", F::object, "the membrane: shape, mesh and law").mandatory());
+const FieldDoc capsule = declare(field("/capsule", F::object, "one capsule: shape, mesh, membrane and center; required unless capsules is given"));
+const FieldDoc capsules = declare(field("/capsules", F::array, "several capsules, each an object like capsule; instead of capsule")
+                                      .of(F::object).at_most_items(max_capsules));
 const FieldDoc flow = declare(field("/flow", F::object, "the imposed flow"));
 const FieldDoc domain = declare(field("/domain", F::object, "the periodic box and its grid"));
 const FieldDoc numerics = declare(field("/numerics", F::object, "discretisation choices"));
@@ -52,6 +54,8 @@ const FieldDoc tilt = declare(field("/capsule/shape/tilt_deg", F::number, "initi
 const FieldDoc reference_radius = declare(field("/capsule/shape/reference_radius", F::string, "sphere that defines the length unit a; spheroid and biconcave only")
                                               .one_of({"equal_volume", "equal_area"}).mandatory());
 
+const FieldDoc center = declare(field("/capsule/center", F::array, "[x, y, z] of the capsule's centre relative to the placement point (the box centre on the flow's zero-velocity plane)")
+                                    .of(F::number).at_most_items(3).by_default(json::array({0.0, 0.0, 0.0})).in_unit("a"));
 const FieldDoc mesh = declare(field("/capsule/mesh", F::object, "membrane triangulation"));
 const FieldDoc mesh_type = declare(field("/capsule/mesh/type", F::string, "mesh generator").one_of({"cubed_sphere"}).by_default("cubed_sphere"));
 const FieldDoc mesh_n = declare(field("/capsule/mesh/n", F::integer, "cubed-sphere subdivision: 6 n^2 + 2 nodes, 12 n^2 triangles (36: the paper's 7,778 nodes)")
@@ -218,7 +222,7 @@ PhysicalInputs read_physical(FieldReader r, sim::LawType law) {
 
 void read_quadratic(FieldReader& r, sim::MembraneSpec& m) {
   if (r.has(doc::alpha) && r.has(doc::preset)) {
-    r.error(doc::preset.path, "conflicting_fields", "give either alpha or preset, not both");
+    r.error(r.path_of(doc::preset), "conflicting_fields", "give either alpha or preset, not both");
     r.numbers(doc::alpha);
     r.string(doc::preset);
     return;
@@ -228,21 +232,21 @@ void read_quadratic(FieldReader& r, sim::MembraneSpec& m) {
     return;
   }
   if (!r.has(doc::alpha)) {
-    r.error(doc::alpha.path, "missing_field", "a quadratic law needs alpha [a1, a2, a3] or \"preset\": \"neo_hookean\"");
+    r.error(r.path_of(doc::alpha), "missing_field", "a quadratic law needs alpha [a1, a2, a3] or \"preset\": \"neo_hookean\"");
     return;
   }
   const auto a = r.numbers(doc::alpha);
   if (!a) return;
   if (a->size() != 3) {
-    r.error(doc::alpha.path, "wrong_type", "must be an array of 3 numbers [a1, a2, a3] (got " + std::to_string(a->size()) + ")");
+    r.error(r.path_of(doc::alpha), "wrong_type", "must be an array of 3 numbers [a1, a2, a3] (got " + std::to_string(a->size()) + ")");
     return;
   }
   std::copy(a->begin(), a->end(), m.alpha.begin());
   if (m.alpha[2] <= 0)
-    r.error(child_path(doc::alpha.path, "2"), "out_of_range",
+    r.error(child_path(r.path_of(doc::alpha), "2"), "out_of_range",
             "a3, the shear modulus, must be > 0 (got " + format_number(m.alpha[2]) + ")");
   else if (m.alpha[1] + m.alpha[2] <= 0)
-    r.error(child_path(doc::alpha.path, "1"), "out_of_range",
+    r.error(child_path(r.path_of(doc::alpha), "1"), "out_of_range",
             "a2 + a3, the area modulus, must be > 0 (got " + format_number(m.alpha[1] + m.alpha[2]) + ")");
 }
 
@@ -255,13 +259,13 @@ void read_bending(FieldReader& r, sim::BendingSpec& b, std::optional<double> kb_
   FieldReader br = r.object(doc::bending);
   if (kb_physical) {
     if (br.has(doc::bending_modulus)) {
-      br.error(doc::bending_modulus.path, "conflicting_fields",
+      br.error(br.path_of(doc::bending_modulus), "conflicting_fields",
                "give either bending.modulus or physical.bending_modulus_erg, not both");
       br.number(doc::bending_modulus);
     }
     b.modulus = *kb_physical;
   } else if (!br.has(doc::bending_modulus)) {
-    br.error(doc::bending_modulus.path, "missing_field",
+    br.error(br.path_of(doc::bending_modulus), "missing_field",
              "required field 'modulus' is missing: give bending.modulus or physical.bending_modulus_erg");
   } else {
     b.modulus = br.number(doc::bending_modulus).value_or(b.modulus);
@@ -279,7 +283,7 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
   std::optional<double> kb;        // bending modulus derived from physical inputs
   if (physical) {
     if (r.has(doc::G)) {
-      r.error(doc::G.path, "conflicting_fields", "give either G or physical, not both (G is derived from physical)");
+      r.error(r.path_of(doc::G), "conflicting_fields", "give either G or physical, not both (G is derived from physical)");
       r.number(doc::G);
     }
     const auto p = read_physical(r.object(doc::physical), m.law);
@@ -298,7 +302,7 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
     case sim::LawType::evans_skalak:
       if (K_over_M) {
         if (r.has(doc::beta)) {
-          r.error(doc::beta.path, "conflicting_fields", "give either beta or physical.area_modulus_dyn_per_cm, not both");
+          r.error(r.path_of(doc::beta), "conflicting_fields", "give either beta or physical.area_modulus_dyn_per_cm, not both");
           r.number(doc::beta);
         }
         m.beta = *K_over_M;
@@ -312,12 +316,41 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
   r.finish();
 }
 
-bool read_capsule(FieldReader r, sim::Scene& s) {
-  const bool shape_ok = read_shape(r.object(doc::shape), s.shape);
-  read_mesh(r.object(doc::mesh), s.mesh);
-  read_membrane(r.object(doc::membrane), s.membrane);
+bool read_capsule(FieldReader r, sim::CapsuleSpec& c) {
+  const bool shape_ok = read_shape(r.object(doc::shape), c.shape);
+  if (const auto center = r.numbers(doc::center)) {
+    if (center->size() == 3)
+      std::copy(center->begin(), center->end(), c.center.begin());
+    else
+      r.error(r.path_of(doc::center), "wrong_type",
+              "must be an array of 3 numbers [x, y, z] (got " + std::to_string(center->size()) + ")");
+  }
+  read_mesh(r.object(doc::mesh), c.mesh);
+  read_membrane(r.object(doc::membrane), c.membrane);
   r.finish();
   return shape_ok;
+}
+
+// capsule (one) or capsules (several): exactly one of them. Returns whether every shape is valid.
+bool read_capsules(FieldReader& r, sim::Scene& s) {
+  const bool one = r.has(doc::capsule), several = r.has(doc::capsules);
+  if (one && several) {
+    r.error(doc::capsules.path, "conflicting_fields", "give either capsule (one) or capsules (several), not both");
+    r.object(doc::capsule);
+    r.objects(doc::capsules, doc::capsule.path);
+    return false;
+  }
+  if (!several) {
+    if (!one) r.error(doc::capsule.path, "missing_field", "required field 'capsule' is missing: " + doc::capsule.help);
+    s.capsules.assign(1, sim::CapsuleSpec{});
+    return read_capsule(r.object(doc::capsule), s.capsules[0]) && one;
+  }
+  auto items = r.objects(doc::capsules, doc::capsule.path);
+  if (!items) return false;
+  s.capsules.assign(items->size(), sim::CapsuleSpec{});
+  bool ok = true;
+  for (std::size_t i = 0; i < items->size(); ++i) ok = read_capsule((*items)[i], s.capsules[i]) && ok;
+  return ok;
 }
 
 // Returns the Reynolds number when it is valid.
@@ -328,7 +361,7 @@ std::optional<double> read_flow(FieldReader r, sim::FlowSpec& f) {
   if (re) f.reynolds = *re;
   // The imposed driver sets the velocity at the box walls, which only the Stokes solve supports.
   if (driver_ok && re && f.driver == sim::Driver::imposed && f.reynolds > 0)
-    r.error(doc::driver.path, "incompatible_fields",
+    r.error(r.path_of(doc::driver), "incompatible_fields",
             "imposed shear is Stokes-only; use force_planes for reynolds > 0 (got reynolds " + format_number(f.reynolds) + ")");
   r.finish();
   return re;
@@ -341,7 +374,7 @@ bool read_domain(FieldReader r, sim::DomainSpec& d) {
   const bool sizes_ok = mark.clean();  // an odd grid still says whether the box is big enough
   // The fluid solver's half-cell staggering and the force planes assume an even N.
   if (sizes_ok && d.grid % 2 != 0)
-    r.error(doc::grid.path, "odd_grid", "must be even (got " + std::to_string(d.grid) + ")");
+    r.error(r.path_of(doc::grid), "odd_grid", "must be even (got " + std::to_string(d.grid) + ")");
   r.finish();
   return sizes_ok;
 }
@@ -352,7 +385,7 @@ void read_numerics(FieldReader r, sim::NumericsSpec& n, std::optional<double> re
   read_enum(r, doc::kernel, n.kernel);
   if (read_enum(r, doc::integrator, n.integrator) && n.integrator == sim::Integrator::rk2 && reynolds &&
       *reynolds > 0)
-    r.error(doc::integrator.path, "incompatible_fields",
+    r.error(r.path_of(doc::integrator), "incompatible_fields",
             "rk2 evaluates the velocity twice a step, which a Navier-Stokes fluid (reynolds > 0) does not support; "
             "use euler, or reynolds 0 (got reynolds " + format_number(*reynolds) + ")");
   read_enum(r, doc::planning, n.planning);
@@ -367,7 +400,7 @@ bool read_time(FieldReader r, sim::TimeSpec& t) {
   if (mark.clean()) {
     const double steps = std::round(t.end / t.dt);  // as the engine counts them
     if (steps > max_steps)
-      r.error(doc::dt.path, "too_many_steps",
+      r.error(r.path_of(doc::dt), "too_many_steps",
               "end/dt = " + format_number(steps) + " steps exceeds the limit of " +
                   format_number(max_steps) + " steps; increase dt or shorten end");
   }
@@ -405,11 +438,11 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
   if (const auto every = r.number(doc::every)) {
     o.every = *every;
     if (time_ok && o.every < s.time.dt)
-      r.error(doc::every.path, "out_of_range",
+      r.error(r.path_of(doc::every), "out_of_range",
               "must be >= time.dt = " + format_number(s.time.dt) + " (got " + format_number(o.every) +
                   (every_given ? ")" : ", the default; set outputs.every)"));
     else if (time_ok && s.time.end / o.every > max_samples)
-      r.error(doc::every.path, "too_many_samples",
+      r.error(r.path_of(doc::every), "too_many_samples",
               "end/every = " + format_number(s.time.end / o.every) + " samples exceeds the limit of " +
                   format_number(max_samples) + (every_given ? "" : " (every is the default 0.01)") +
                   "; raise outputs.every to at least " + format_number(s.time.end / max_samples));
@@ -418,13 +451,16 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
 
   const bool reference_ok = read_enum(r, doc::reference, o.reference);
   if (reference_ok && o.reference == sim::Reference::linear_theory) {
-    // Barthes-Biesel & Rallison's theory is a perturbation of a sphere, and compares taylor_D.
-    if (shape_ok && s.shape.type != sim::ShapeType::sphere)
-      r.error(doc::reference.path, "incompatible_fields",
+    // Barthes-Biesel & Rallison's theory is a perturbation of one sphere, and compares taylor_D.
+    if (s.capsules.size() > 1)
+      r.error(r.path_of(doc::reference), "incompatible_fields",
+              "linear_theory describes one capsule alone (this job has " + std::to_string(s.capsules.size()) + ")");
+    else if (shape_ok && s.capsule().shape.type != sim::ShapeType::sphere)
+      r.error(r.path_of(doc::reference), "incompatible_fields",
               std::string("linear_theory applies to an initially spherical capsule only (shape is ") +
-                  name_of(s.shape.type) + ")");
+                  name_of(s.capsule().shape.type) + ")");
     else if (!o.wants(sim::Observable::taylor))
-      r.error(doc::reference.path, "incompatible_fields",
+      r.error(r.path_of(doc::reference), "incompatible_fields",
               "linear_theory compares taylor_D: add \"taylor\" to outputs.series");
   }
 
@@ -451,17 +487,66 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
   r.finish();
 }
 
-// The capsule plus the delta kernel's reach (4 grid spacings) must fit in one period, or the
+// Where capsule i's paths are in the job: "/capsule" for the one-capsule shorthand.
+std::string capsule_path(std::size_t i, bool several) {
+  return several ? "/capsules/" + std::to_string(i) : std::string("/capsule");
+}
+
+// Each capsule plus the delta kernel's reach (4 grid spacings) must fit in one period, or the
 // membrane would feel its own periodic image through the kernel.
 void check_box(FieldReader& r, const sim::Scene& s) {
-  const double extent = capsule_extent(s.shape);
   const double h = s.domain.box / s.domain.grid;
-  const double needed = extent + 4 * h;
-  if (!(needed < s.domain.box))
-    r.error(doc::box.path, "box_too_small",
-            "box " + format_number(s.domain.box) + " must exceed the capsule extent " + format_number(extent) +
-                " plus 4 grid spacings (" + format_number(4 * h) + "): " + format_number(needed) +
-                "; enlarge box or refine grid");
+  for (const auto& c : s.capsules) {
+    const double extent = capsule_extent(c.shape);
+    const double needed = extent + 4 * h;
+    if (!(needed < s.domain.box)) {
+      r.error(doc::box.path, "box_too_small",
+              "box " + format_number(s.domain.box) + " must exceed the capsule extent " + format_number(extent) +
+                  " plus 4 grid spacings (" + format_number(4 * h) + "): " + format_number(needed) +
+                  "; enlarge box or refine grid");
+      return;
+    }
+  }
+}
+
+// Capsules moved off the placement point must not overlap at t = 0 (periodic images included),
+// nor reach the force planes (near y = 0, where the shear is driven): checked with each capsule's
+// bounding sphere (radius extent/2) plus the kernel's half-width 2h, so conservative for
+// non-spherical shapes.
+void check_placement(FieldReader& r, const sim::Scene& s, bool several) {
+  const double L = s.domain.box, h = L / s.domain.grid;
+  const double y0 = 0.5 * L + 0.5 * h;  // about the placement point's y (the driver puts it there)
+  for (std::size_t i = 0; i < s.capsules.size(); ++i) {
+    const auto& a = s.capsules[i];
+    const double ra = 0.5 * capsule_extent(a.shape);
+    const std::string where = child_path(capsule_path(i, several), "center");
+    if (a.center != std::array<double, 3>{0, 0, 0}) {
+      const double lo = y0 + a.center[1] - ra - 2 * h, hi = y0 + a.center[1] + ra + 2 * h;
+      if (!(lo > h && hi < L))
+        r.error(where, "out_of_range",
+                "the capsule reaches y in [" + format_number(lo) + ", " + format_number(hi) + "], across the force planes at "
+                "y = 0 and " + format_number(h) + " (the box is [0, " + format_number(L) + "]): keep |center y| + " +
+                format_number(ra + 2 * h) + " within the half box");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& b = s.capsules[j];
+      const double rb = 0.5 * capsule_extent(b.shape);
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double d = a.center[k] - b.center[k];
+        d -= L * std::round(d / L);  // nearest periodic image
+        d2 += d * d;
+      }
+      const double needed = ra + rb + 2 * h;
+      if (std::sqrt(d2) < needed) {
+        r.error(where, "overlapping_capsules",
+                "capsule " + std::to_string(i) + " starts " + format_number(std::sqrt(d2)) + " from capsule " +
+                    std::to_string(j) + " (nearest periodic image); their bounding spheres and the kernel need " +
+                    format_number(needed));
+        break;
+      }
+    }
+  }
 }
 
 // A name shows up in file names, log lines and web pages: a small safe alphabet keeps it inert in
@@ -471,12 +556,12 @@ void check_name(FieldReader& r, const std::string& name) {
     return std::isalnum(c) || c == ' ' || std::string_view("._-+=,:()").find(char(c)) != std::string_view::npos;
   };
   if (name.empty()) {
-    r.error(doc::name.path, "invalid_name", "must not be empty");
+    r.error(r.path_of(doc::name), "invalid_name", "must not be empty");
     return;
   }
   for (std::size_t i = 0; i < name.size(); ++i)
     if (!allowed(static_cast<unsigned char>(name[i]))) {
-      r.error(doc::name.path, "invalid_name",
+      r.error(r.path_of(doc::name), "invalid_name",
               "byte " + std::to_string(i) + " ('" + quote_excerpt(name, i, 1) +
                   "') is not allowed: use letters, digits, space and . _ - + = , : ( )");
       return;
@@ -485,7 +570,8 @@ void check_name(FieldReader& r, const std::string& name) {
 
 // Snapshots are whole meshes: their count times the node count bounds what a job writes to disk.
 void check_snapshot_volume(FieldReader& r, const sim::Scene& s) {
-  const double nodes = 6.0 * s.mesh.n * s.mesh.n + 2;
+  double nodes = 0;
+  for (const auto& c : s.capsules) nodes += 6.0 * c.mesh.n * c.mesh.n + 2;
   const double volume = nodes * double(s.outputs.snapshot_times.size());
   if (volume > max_snapshot_nodes)
     r.error(doc::snapshot_times.path, "too_much_output",
@@ -543,13 +629,17 @@ sim::Scene parse_job(const json& job) {
   const bool name_given = r.has(doc::name);
   s.name = r.string(doc::name).value_or("job");
   if (name_given) check_name(r, s.name);
-  const bool shape_ok = read_capsule(r.object(doc::capsule), s);
+  const bool several = r.has(doc::capsules);
+  const bool shape_ok = read_capsules(r, s);
   const auto reynolds = read_flow(r.object(doc::flow), s.flow);
   const bool domain_ok = read_domain(r.object(doc::domain), s.domain);
   read_numerics(r.object(doc::numerics), s.numerics, reynolds);
   const bool time_ok = read_time(r.object(doc::time), s.time);
   read_outputs(r.object(doc::outputs), s, time_ok, shape_ok);
-  if (shape_ok && domain_ok) check_box(r, s);
+  if (shape_ok && domain_ok) {
+    check_box(r, s);
+    check_placement(r, s, several);
+  }
   check_snapshot_volume(r, s);
   r.finish();
 
@@ -557,15 +647,16 @@ sim::Scene parse_job(const json& job) {
   return s;
 }
 
-json normalised_spec(const sim::Scene& s, const json& original) {
-  json shape = {{"type", name_of(s.shape.type)}};
-  if (s.shape.type == sim::ShapeType::spheroid) shape["aspect"] = s.shape.aspect;
-  if (s.shape.type != sim::ShapeType::sphere) {
-    shape["tilt_deg"] = s.shape.tilt_deg;
-    shape["reference_radius"] = name_of(s.shape.reference_radius);
-  }
+namespace {
 
-  const auto& m = s.membrane;
+json capsule_json(const sim::CapsuleSpec& c, const json& original) {
+  json shape = {{"type", name_of(c.shape.type)}};
+  if (c.shape.type == sim::ShapeType::spheroid) shape["aspect"] = c.shape.aspect;
+  if (c.shape.type != sim::ShapeType::sphere) {
+    shape["tilt_deg"] = c.shape.tilt_deg;
+    shape["reference_radius"] = name_of(c.shape.reference_radius);
+  }
+  const auto& m = c.membrane;
   json membrane = {{"law", name_of(m.law)}, {"G", m.G}};
   switch (m.law) {
     case sim::LawType::neo_hookean: break;
@@ -576,8 +667,27 @@ json normalised_spec(const sim::Scene& s, const json& original) {
   if (m.bending.modulus > 0)
     membrane["bending"] = {{"modulus", m.bending.modulus}, {"spontaneous_curvature", m.bending.spontaneous_curvature}};
   // Physical inputs are reported next to the G (and beta) derived from them: both forms.
-  const json::json_pointer physical(doc::physical.path);
-  if (original.contains(physical)) membrane["physical"] = original.at(physical);
+  const json::json_pointer physical("/membrane/physical");
+  if (original.is_object() && original.contains(physical)) membrane["physical"] = original.at(physical);
+  return {{"shape", shape},
+          {"center", c.center},
+          {"mesh", {{"type", name_of(c.mesh.type)}, {"n", c.mesh.n}}},
+          {"membrane", membrane}};
+}
+
+}  // namespace
+
+json normalised_spec(const sim::Scene& s, const json& original) {
+  // One capsule keeps the shorthand (every stored one-capsule spec reads as before); several are
+  // an array, each with its own physical inputs echoed.
+  json capsules;
+  if (original.is_object() && original.contains("capsules") && original["capsules"].is_array()) {
+    capsules = json::array();
+    for (std::size_t i = 0; i < s.capsules.size(); ++i)
+      capsules.push_back(capsule_json(s.capsules[i], i < original["capsules"].size() ? original["capsules"][i] : json()));
+  } else {
+    capsules = capsule_json(s.capsule(), original.is_object() ? original.value("capsule", json()) : json());
+  }
 
   const auto& o = s.outputs;
   json series = json::array();
@@ -591,8 +701,7 @@ json normalised_spec(const sim::Scene& s, const json& original) {
 
   return {
       {"name", s.name},
-      {"capsule",
-       {{"shape", shape}, {"mesh", {{"type", name_of(s.mesh.type)}, {"n", s.mesh.n}}}, {"membrane", membrane}}},
+      {capsules.is_array() ? "capsules" : "capsule", capsules},
       {"flow", {{"type", "simple_shear"}, {"driver", name_of(s.flow.driver)}, {"reynolds", s.flow.reynolds}}},
       {"domain", {{"box", s.domain.box}, {"grid", s.domain.grid}}},
       {"numerics",

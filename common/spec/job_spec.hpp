@@ -22,6 +22,8 @@ inline constexpr double max_samples = 1e5;
 inline constexpr std::size_t max_output_times = 100;
 inline constexpr double max_snapshot_nodes = 2e6;
 inline constexpr std::size_t max_name_length = 100;
+// Most capsules in one job (each is a mesh of its own; a guard, not a physical limit).
+inline constexpr std::size_t max_capsules = 16;
 
 // Throws SpecException listing every error found, each naming its JSON path.
 sim::Scene parse_job(const nlohmann::json& job);

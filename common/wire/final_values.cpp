@@ -40,7 +40,7 @@ std::optional<double> series_value_at(const sim::MemorySink& sink, const std::st
   return std::nullopt;
 }
 
-FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& sink) {
+FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& sink, std::size_t capsule) {
   FinalValues f;
   if (!sink.samples.empty()) {
     const auto& last = sink.samples.back();
@@ -48,15 +48,20 @@ FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& 
     // Each observable's final values (sim/observables.cpp), from the columns the run recorded.
     for (const auto& o : sim::observables())
       for (const auto& rule : o.finals)
-        if (const auto it = last.values.find(rule.column); it != last.values.end())
+        if (const auto it = last.values.find(sim::capsule_column(rule.column, capsule)); it != last.values.end())
           put(f, rule.key, it->second - rule.offset);
   } else {
     f.t = summary.final_t;
   }
-  if (summary.tank_treading) put(f, "tank_treading_period", summary.tank_treading->period);
-  if (!sink.histograms.empty())
-    if (const auto within = strain_fraction_within(sink.histograms.back().second, 0.0075))
-      put(f, "strain_fraction_within_0.75pct", *within);
+  const auto& tt = capsule == 0 ? summary.tank_treading
+                   : capsule < summary.capsules.size() ? summary.capsules[capsule].tank_treading
+                                                        : std::optional<sim::TankTreading>();
+  if (tt) put(f, "tank_treading_period", tt->period);
+  for (auto h = sink.histograms.rbegin(); h != sink.histograms.rend(); ++h)
+    if (std::size_t(h->second.capsule) == capsule) {
+      if (const auto within = strain_fraction_within(h->second, 0.0075)) put(f, "strain_fraction_within_0.75pct", *within);
+      break;
+    }
   return f;
 }
 

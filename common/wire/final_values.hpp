@@ -23,9 +23,11 @@ struct FinalValues {
   std::map<std::string, double> values;  // finite values only
 };
 
-FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& sink);
+// Capsule `capsule`'s final values (0: the only one of a one-capsule job).
+FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& sink, std::size_t capsule = 0);
 
-// A series column at time t, linearly interpolated between samples; nothing outside the samples.
+// A series column (its stored name: capsule_column) at time t, linearly interpolated between
+// samples; nothing outside the samples.
 std::optional<double> series_value_at(const sim::MemorySink& sink, const std::string& column, double t);
 
 // The area fraction of a histogram with |E/E0 - 1| below `bound`, when its bin edges fall on the

@@ -2,6 +2,7 @@
 
 #include "accuracy_json.hpp"
 #include "final_values.hpp"
+#include "sim/observables.hpp"
 
 #include <cmath>
 #include <set>
@@ -19,21 +20,26 @@ void put_finite(json& obj, const char* key, double v) {
   if (finite(v)) obj[key] = v;
 }
 
-// Columns are every key seen in any sample; a row that lacks one of them or holds a non-finite
-// value is dropped whole, so that every column stays aligned with "t".
-json series_json(const std::vector<sim::Sample>& samples) {
+// Capsule c's columns, under their plain names. Columns are every key of that capsule seen in any
+// sample; a row that lacks one of them or holds a non-finite value is dropped whole, so that every
+// column stays aligned with "t".
+json series_json(const std::vector<sim::Sample>& samples, std::size_t capsule) {
   std::set<std::string> columns;
   for (const auto& s : samples)
-    for (const auto& [key, value] : s.values) columns.insert(key);
+    for (const auto& [key, value] : s.values)
+      if (const auto k = sim::split_capsule_column(key); k.capsule == capsule) columns.insert(k.column);
 
   json out = {{"t", json::array()}};
   for (const auto& c : columns) out[c] = json::array();
   for (const auto& s : samples) {
-    bool ok = finite(s.t) && s.values.size() == columns.size();
-    for (const auto& [key, value] : s.values) ok = ok && finite(value);
+    bool ok = finite(s.t);
+    for (const auto& c : columns) {
+      const auto it = s.values.find(sim::capsule_column(c, capsule));
+      ok = ok && it != s.values.end() && finite(it->second);
+    }
     if (!ok) continue;
     out["t"].push_back(s.t);
-    for (const auto& [key, value] : s.values) out[key].push_back(value);
+    for (const auto& c : columns) out[c].push_back(s.values.at(sim::capsule_column(c, capsule)));
   }
   return out;
 }
@@ -51,10 +57,10 @@ json reference_json(const sim::LinearTheoryReference& lt) {
   return {{"linear_theory", {{"t", t}, {"taylor_D", d}}}, {"error", error}};
 }
 
-json histograms_json(const std::vector<std::pair<double, sim::StrainHistogram>>& hs) {
+json histograms_json(const std::vector<std::pair<double, sim::StrainHistogram>>& hs, std::size_t capsule) {
   json out = json::array();
   for (const auto& [t, h] : hs) {
-    if (!finite(t)) continue;
+    if (!finite(t) || std::size_t(h.capsule) != capsule) continue;
     json centres = json::array(), weights = json::array();
     for (std::size_t i = 0; i < h.centres.size() && i < h.weights.size(); ++i)
       if (finite(h.centres[i]) && finite(h.weights[i])) {
@@ -68,10 +74,10 @@ json histograms_json(const std::vector<std::pair<double, sim::StrainHistogram>>&
   return out;
 }
 
-json profiles_json(const std::vector<sim::Profile>& ps) {
+json profiles_json(const std::vector<sim::Profile>& ps, std::size_t capsule) {
   json out = json::array();
   for (const auto& p : ps) {
-    if (!finite(p.t)) continue;
+    if (!finite(p.t) || std::size_t(p.capsule) != capsule) continue;
     json loops = json::array();
     for (const auto& loop : p.loops) {
       json points = json::array();
@@ -98,7 +104,9 @@ json work_json(const sim::WorkCounters& w) {
           {"plane_force_bytes", w.plane_force_bytes}};
 }
 
-json error_json(const sim::RunSummary& s) {
+std::size_t capsule_count(const json& spec);
+
+json error_json(const sim::RunSummary& s, const json& spec) {
   json e = {{"code", s.error_code.empty() ? std::string("failed") : s.error_code},
             {"message", s.error_message}};
   if (s.instability) {
@@ -106,9 +114,46 @@ json error_json(const sim::RunSummary& s) {
     e["step"] = i.step;
     put_finite(e, "t", i.t);
     e["worst_element"] = i.worst_element;
+    if (capsule_count(spec) > 1) e["capsule"] = i.capsule;
     put_finite(e, "dt_stable_estimate", i.dt_stable_estimate);
   }
   return e;
+}
+
+json motion_json(const sim::MotionSummary& m) {
+  // Finite by construction: the tracker takes only finite angles.
+  json motion = {{"regime", m.regime},
+                 {"flips", m.flips},
+                 {"rotation_deg", m.rotation_deg},
+                 {"late_inclination_deg", {m.late_min_deg, m.late_max_deg}}};
+  if (m.flip_period) motion["flip_period"] = *m.flip_period;
+  return motion;
+}
+
+// The tank-treading block of a capsule: its period, or why it has none (it tumbled).
+std::optional<json> tank_treading_json(const json& spec, const std::optional<sim::MotionSummary>& motion,
+                                       const std::optional<sim::TankTreading>& tt) {
+  if (tt) {
+    json out = {{"elements", tt->elements}};
+    put_finite(out, "period", tt->period);
+    return out;
+  }
+  const json::json_pointer asked("/outputs/tank_treading");
+  if (motion && motion->tumbling() && spec.contains(asked) && spec.at(asked) == true)
+    return json{{"note", "no period: the capsule tumbled (its long axis passed the velocity-gradient "
+                         "direction " + std::to_string(motion->flips) +
+                         " time(s)), and eqs 35-37 assume a steady shape; see \"motion\""}};
+  return std::nullopt;
+}
+
+json final_json(const FinalValues& final) {
+  json f = {{"t", final.t}};
+  for (const auto& [key, value] : final.values) f[key] = value;
+  return f;
+}
+
+std::size_t capsule_count(const json& spec) {
+  return spec.contains("capsules") && spec["capsules"].is_array() ? spec["capsules"].size() : 1;
 }
 
 bool asked_for_series(const json& spec) {
@@ -132,49 +177,49 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
                  const std::vector<std::pair<double, std::string>>& snapshot_files) {
   json r = {{"id", id}, {"status", to_string(summary.status)}, {"spec", normalised_spec}};
   if (summary.status != sim::RunSummary::Status::succeeded || !summary.error_code.empty())
-    r["error"] = error_json(summary);
+    r["error"] = error_json(summary, normalised_spec);
 
-  if (asked_for_series(normalised_spec) || !sink.samples.empty()) r["series"] = series_json(sink.samples);
+  // Capsule 0 at the top level, as in every one-capsule result; all of them in "capsules" when
+  // the job has several.
+  const bool wants_series = asked_for_series(normalised_spec) || !sink.samples.empty();
+  if (wants_series) r["series"] = series_json(sink.samples, 0);
   if (summary.linear_theory) r["reference"] = reference_json(*summary.linear_theory);
-  if (!sink.histograms.empty()) r["histograms"] = histograms_json(sink.histograms);
-  if (!sink.profiles.empty()) r["profiles"] = profiles_json(sink.profiles);
+  if (!histograms_json(sink.histograms, 0).empty()) r["histograms"] = histograms_json(sink.histograms, 0);
+  if (!profiles_json(sink.profiles, 0).empty()) r["profiles"] = profiles_json(sink.profiles, 0);
   if (!snapshot_files.empty()) {
     json snaps = json::array();
     for (const auto& [t, file] : snapshot_files)
       if (finite(t)) snaps.push_back({{"t", t}, {"file", file}});
     r["snapshots"] = snaps;
   }
-  if (summary.motion) {
-    // Finite by construction: the tracker takes only finite angles.
-    const auto& m = *summary.motion;
-    json motion = {{"regime", m.regime},
-                   {"flips", m.flips},
-                   {"rotation_deg", m.rotation_deg},
-                   {"late_inclination_deg", {m.late_min_deg, m.late_max_deg}}};
-    if (m.flip_period) motion["flip_period"] = *m.flip_period;
-    r["motion"] = motion;
-  }
-  const json::json_pointer asked_tt("/outputs/tank_treading");
-  if (summary.tumbled() && normalised_spec.contains(asked_tt) && normalised_spec.at(asked_tt) == true)
-    r["tank_treading"] = {{"note", "no period: the capsule tumbled (its long axis passed the velocity-gradient "
-                                   "direction " + std::to_string(summary.motion->flips) +
-                                   " time(s)), and eqs 35-37 assume a steady shape; see \"motion\""}};
-  if (summary.tank_treading) {
-    json tt = {{"elements", summary.tank_treading->elements}};
-    put_finite(tt, "period", summary.tank_treading->period);
-    r["tank_treading"] = tt;
+  if (summary.motion) r["motion"] = motion_json(*summary.motion);
+  if (auto tt = tank_treading_json(normalised_spec, summary.motion, summary.tank_treading)) r["tank_treading"] = *tt;
+  const std::size_t capsules = capsule_count(normalised_spec);
+  if (capsules > 1) {
+    json all = json::array();
+    for (std::size_t c = 0; c < capsules; ++c) {
+      json e = {{"index", c}};
+      if (wants_series) e["series"] = series_json(sink.samples, c);
+      const FinalValues fc = final_values(summary, sink, c);
+      if (!fc.values.empty()) e["final"] = final_json(fc);
+      if (const json h = histograms_json(sink.histograms, c); !h.empty()) e["histograms"] = h;
+      if (const json p = profiles_json(sink.profiles, c); !p.empty()) e["profiles"] = p;
+      if (c < summary.capsules.size()) {
+        const auto& out = summary.capsules[c];
+        if (out.motion) e["motion"] = motion_json(*out.motion);
+        if (auto tt = tank_treading_json(normalised_spec, out.motion, out.tank_treading)) e["tank_treading"] = *tt;
+      }
+      all.push_back(e);
+    }
+    r["capsules"] = all;
   }
 
   json runtime = {{"steps", summary.steps}};
   put_finite(runtime, "wall_s", summary.wall_s);
   put_finite(runtime, "step_ms", summary.step_ms);
   r["runtime"] = runtime;
-  const FinalValues final = final_values(summary, sink);
-  if (!final.values.empty()) {
-    json f = {{"t", final.t}};
-    for (const auto& [key, value] : final.values) f[key] = value;
-    r["final"] = f;
-  }
+  const FinalValues final = final_values(summary, sink, 0);
+  if (!final.values.empty()) r["final"] = final_json(final);
   r["accuracy"] = accuracy_json(summary, sink, final);
 
   json mesh = {{"nodes", summary.nodes}, {"elements", summary.elements}};

@@ -21,15 +21,16 @@ using Clock = std::chrono::steady_clock;
 double step_seconds(int grid, int mesh_n) {
   sim::Scene sc;
   sc.name = "calibration";
-  sc.mesh.n = mesh_n;
-  sc.membrane.G = 0.05;
+  sc.capsule().mesh.n = mesh_n;
+  sc.capsule().membrane.G = 0.05;
   sc.domain.grid = grid;
   sc.time.dt = 0.001;
   sc.numerics.threads = 1;
   sc.numerics.planning = sim::FftPlanning::estimate;
-  const sim::TriMesh mesh = sim::build_initial_mesh(sc);
+  const auto meshes = sim::build_capsule_meshes(sc);
+  const sim::TriMesh mesh = sim::concatenate(meshes);
   sim::WorkCounters work;
-  sim::CoupledSystem sys(sc, mesh, work);
+  sim::CoupledSystem sys(sc, meshes, work);
   std::vector<sim::Vec3> u, u_mem;
   sys.velocity(mesh.nodes, u, u_mem);  // warm-up
   const int reps = 8;

@@ -36,10 +36,12 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   c.constants = k;
   const double fluid_s_per_unit = k.fluid_s_per_unit, node_s = k.node_s;
   const long long N = sc.domain.grid;
-  const int n = sc.mesh.n;
   c.steps = std::lround(sc.time.end / sc.time.dt);
-  c.nodes = 6 * n * n + 2;  // cubed sphere
-  c.elements = 12 * n * n;
+  for (const auto& capsule : sc.capsules) {
+    const long n = capsule.mesh.n;
+    c.nodes += 6 * n * n + 2;  // cubed sphere
+    c.elements += 12 * n * n;
+  }
 
   // The solver's own count of its grid fields (common/sim/fluid_solver.hpp).
   const bool navier_stokes = sc.flow.reynolds > 0;

@@ -4,6 +4,7 @@
 #include "api/job_endpoints.hpp"
 #include "api/series_table.hpp"
 #include "api/sweep_endpoints.hpp"
+#include "sim/observables.hpp"
 #include "store/output_tables.hpp"
 #include "wire/sweep_table.hpp"
 
@@ -26,14 +27,24 @@ std::string joined(const std::vector<std::string>& v) {
   return s.empty() ? "(none: the job records no series)" : s;
 }
 
-// The job's columns: those its spec asks for, then any other field found in the samples.
-std::vector<std::string> available_columns(const JobRecord& job, const std::vector<SampleRow>& rows) {
-  auto columns = series_columns(json::parse(job.normalised_spec));
+// A capsule's columns: those its spec asks for, then any other of its fields found in the samples.
+std::vector<std::string> available_columns(const JobRecord& job, const std::vector<SampleRow>& rows,
+                                           std::size_t capsule) {
+  auto columns = series_columns(json::parse(job.normalised_spec), capsule);
   if (rows.empty()) return columns;
   const json first = json::parse(rows.front().values_json);  // named: items() must not outlive it
-  for (const auto& [key, value] : first.items())
-    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+  for (const auto& [key, value] : first.items()) {
+    const auto k = sim::split_capsule_column(key);
+    if (k.capsule == capsule && std::find(columns.begin(), columns.end(), k.column) == columns.end())
+      columns.push_back(k.column);
+  }
   return columns;
+}
+
+// ?capsule=N of a job with several capsules (default 0), or the 400 refusing it.
+ParamOr<long long> capsule_param(const ApiCall& call, const JobRecord& job) {
+  const long long count = (long long)capsule_count(json::parse(job.normalised_spec));
+  return integer_param(call.target, "capsule", 0, count - 1);
 }
 
 }  // namespace
@@ -76,9 +87,13 @@ ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {
   const auto after = integer_param(call.target, "after_seq", -1, std::numeric_limits<long long>::max());
   if (const auto* refusal = std::get_if<ApiResponse>(&after)) return *refusal;
 
+  const auto capsule = capsule_param(call, *job);
+  if (const auto* refusal = std::get_if<ApiResponse>(&capsule)) return *refusal;
+
   SeriesTable table;
+  table.capsule = std::size_t(std::get<0>(capsule).value_or(0));
   table.rows = read_samples(ctx.store.db(), call.id, std::get<0>(after).value_or(-1));
-  const auto available = available_columns(*job, table.rows);
+  const auto available = available_columns(*job, table.rows, table.capsule);
   if (const auto fields = list_param(call.target, "fields")) {
     for (const auto& f : *fields)
       if (std::find(available.begin(), available.end(), f) == available.end())
@@ -91,6 +106,7 @@ ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {
 
   if (csv) return {200, "text/csv; charset=utf-8", to_csv(table), {}};
   json body = head(*job);
+  if (capsule_count(json::parse(job->normalised_spec)) > 1) body["capsule"] = table.capsule;
   body["columns"] = table.columns;
   body["count"] = table.rows.size();
   body["series"] = to_json(table);
@@ -100,10 +116,14 @@ ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {
 ApiResponse job_histograms(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
+  const bool several = capsule_count(json::parse(job->normalised_spec)) > 1;
   json list = json::array();
-  for (const auto& h : read_histograms(ctx.store.db(), call.id))
-    list.push_back({{"t", h.t}, {"bin_width", h.bin_width}, {"centres", json::parse(h.centres)},
-                    {"weights", json::parse(h.weights)}});
+  for (const auto& h : read_histograms(ctx.store.db(), call.id)) {
+    json e = {{"t", h.t}, {"bin_width", h.bin_width}, {"centres", json::parse(h.centres)},
+              {"weights", json::parse(h.weights)}};
+    if (several) e["capsule"] = h.capsule;
+    list.push_back(std::move(e));
+  }
   json body = head(*job);
   body["histograms"] = list;
   return json_response(200, body);
@@ -112,9 +132,13 @@ ApiResponse job_histograms(ApiContext& ctx, const ApiCall& call) {
 ApiResponse job_profiles(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
+  const bool several = capsule_count(json::parse(job->normalised_spec)) > 1;
   json list = json::array();
-  for (const auto& p : read_profiles(ctx.store.db(), call.id))
-    list.push_back({{"t", p.t}, {"loops", json::parse(p.loops)}});
+  for (const auto& p : read_profiles(ctx.store.db(), call.id)) {
+    json e = {{"t", p.t}, {"loops", json::parse(p.loops)}};
+    if (several) e["capsule"] = p.capsule;
+    list.push_back(std::move(e));
+  }
   json body = head(*job);
   body["profiles"] = list;
   return json_response(200, body);

@@ -16,14 +16,22 @@ std::string number_text(double v) { return json(v).dump(); }
 
 }  // namespace
 
-std::vector<std::string> series_columns(const json& normalised_spec) {
+std::vector<std::string> series_columns(const json& normalised_spec, std::size_t capsule) {
   // The normalised spec is a valid job: its scene says which observables, and which of their
   // optional columns, the run records (sim/observables.hpp).
   try {
-    return sim::series_columns(spec::parse_job(normalised_spec));
+    const sim::Scene scene = spec::parse_job(normalised_spec);
+    if (capsule >= scene.capsules.size()) return {};
+    return sim::series_columns(scene, capsule);
   } catch (const spec::SpecException&) {
     return {};  // a job stored by an older daemon whose spec no longer parses: no columns known
   }
+}
+
+std::size_t capsule_count(const json& normalised_spec) {
+  return normalised_spec.contains("capsules") && normalised_spec["capsules"].is_array()
+             ? normalised_spec["capsules"].size()
+             : 1;
 }
 
 json to_json(const SeriesTable& table) {
@@ -34,7 +42,7 @@ json to_json(const SeriesTable& table) {
     t.push_back(row.t);
     const json values = json::parse(row.values_json);
     for (std::size_t c = 0; c < table.columns.size(); ++c)
-      cols[c].push_back(values.value(table.columns[c], json()));  // null if a sample lacks it
+      cols[c].push_back(values.value(sim::capsule_column(table.columns[c], table.capsule), json()));  // null if lacking
   }
   json out = {{"seq", seq}, {"t", t}};
   for (std::size_t c = 0; c < table.columns.size(); ++c) out[table.columns[c]] = std::move(cols[c]);
@@ -50,7 +58,8 @@ std::string to_csv(const SeriesTable& table) {
     const json values = json::parse(row.values_json);
     for (const auto& c : table.columns) {
       out += ",";
-      if (const auto it = values.find(c); it != values.end() && it->is_number()) out += number_text(it->get<double>());
+      if (const auto it = values.find(sim::capsule_column(c, table.capsule)); it != values.end() && it->is_number())
+        out += number_text(it->get<double>());
     }
     out += "\n";
   }

@@ -13,10 +13,14 @@ std::vector<spec::SpecError> check_limits(const sim::Scene& scene, const ServerL
     errors.push_back({"/domain/grid", "limit_exceeded",
                       "grid " + std::to_string(scene.domain.grid) + " exceeds this server's limit of " +
                           std::to_string(limits.max_grid) + " (--max-grid)"});
-  if (scene.mesh.n > limits.max_mesh_n)
-    errors.push_back({"/capsule/mesh/n", "limit_exceeded",
-                      "mesh n " + std::to_string(scene.mesh.n) + " exceeds this server's limit of " +
-                          std::to_string(limits.max_mesh_n) + " (--max-mesh-n)"});
+  for (std::size_t c = 0; c < scene.capsules.size(); ++c) {
+    const int n = scene.capsules[c].mesh.n;
+    if (n > limits.max_mesh_n)
+      errors.push_back({scene.capsules.size() > 1 ? "/capsules/" + std::to_string(c) + "/mesh/n" : "/capsule/mesh/n",
+                        "limit_exceeded",
+                        "mesh n " + std::to_string(n) + " exceeds this server's limit of " +
+                            std::to_string(limits.max_mesh_n) + " (--max-mesh-n)"});
+  }
   const double steps = std::round(scene.time.end / scene.time.dt);  // as the engine counts them
   if (steps > limits.max_steps)
     errors.push_back({"/time/dt", "limit_exceeded",

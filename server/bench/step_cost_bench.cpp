@@ -33,9 +33,9 @@ double ms_since(Clock::time_point t0) {
 Scene bench_scene(int grid, int n, int threads, int steps) {
   Scene sc;
   sc.name = "bench";
-  sc.membrane.law = LawType::neo_hookean;
-  sc.membrane.G = 0.0125;
-  sc.mesh.n = n;
+  sc.capsule().membrane.law = LawType::neo_hookean;
+  sc.capsule().membrane.G = 0.0125;
+  sc.capsule().mesh.n = n;
   sc.domain.grid = grid;
   sc.time.dt = 0.001;
   sc.time.end = steps * sc.time.dt;
@@ -73,9 +73,10 @@ struct Phases {
 // taylor/area/volume job sampled every 10th step), averaged over `steps` after two warm-up steps.
 Phases step_phases_ms(int grid, int n, int threads, int steps) {
   const Scene sc = bench_scene(grid, n, threads, steps);
-  const TriMesh mesh = build_initial_mesh(sc);
+  const auto meshes = build_capsule_meshes(sc);
+  const TriMesh mesh = concatenate(meshes);
   WorkCounters work;
-  CoupledSystem sys(sc, mesh, work);
+  CoupledSystem sys(sc, meshes, work);
   Positions x = mesh.nodes;
   std::vector<Vec3> u, u_mem;
   Phases p, warm;

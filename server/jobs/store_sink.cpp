@@ -34,7 +34,8 @@ void StoreSink::on_sample(const sim::Sample& s) {
 
 void StoreSink::on_histogram(double t, const sim::StrainHistogram& h) {
   MemorySink::on_histogram(t, h);
-  pending_.histograms.push_back({histogram_seq_++, t, h.bin_width, json(h.centres).dump(), json(h.weights).dump()});
+  pending_.histograms.push_back(
+      {histogram_seq_++, t, h.bin_width, json(h.centres).dump(), json(h.weights).dump(), h.capsule});
   maybe_flush();
 }
 
@@ -46,7 +47,7 @@ void StoreSink::on_profile(const sim::Profile& p) {
     for (const auto& q : loop) points.push_back({q.x(), q.y()});
     loops.push_back(std::move(points));
   }
-  pending_.profiles.push_back({profile_seq_++, p.t, loops.dump()});
+  pending_.profiles.push_back({profile_seq_++, p.t, loops.dump(), p.capsule});
   maybe_flush();
 }
 

@@ -50,18 +50,20 @@ struct JobEvent {
 struct SampleRow {
   long long seq = 0;
   double t = 0;
-  std::string values_json;  // {"taylor_D": ..., ...}
+  std::string values_json;  // {"taylor_D": ..., "taylor_D@1": ..., ...}: capsule c > 0 as "column@c"
 };
 struct HistogramRow {
   long long seq = 0;
   double t = 0;
   double bin_width = 0;
   std::string centres, weights;  // JSON arrays
+  int capsule = 0;
 };
 struct ProfileRow {
   long long seq = 0;
   double t = 0;
   std::string loops;  // JSON [[[x, y], ...], ...]
+  int capsule = 0;
 };
 struct OutputBatch {
   std::vector<SampleRow> samples;

@@ -14,16 +14,16 @@ void insert_outputs(Database& db, long long job_id, const OutputBatch& batch) {
   }
   if (!batch.histograms.empty()) {
     auto st = db.prepare(
-        "INSERT INTO histograms (job_id, seq, t, bin_width, centres, weights) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+        "INSERT INTO histograms (job_id, seq, t, bin_width, centres, weights, capsule) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (const auto& h : batch.histograms) {
-      st.bind_all(job_id, h.seq, h.t, h.bin_width, h.centres, h.weights).run();
+      st.bind_all(job_id, h.seq, h.t, h.bin_width, h.centres, h.weights, h.capsule).run();
       st.reset();
     }
   }
   if (!batch.profiles.empty()) {
-    auto st = db.prepare("INSERT INTO profiles (job_id, seq, t, loops) VALUES (?1, ?2, ?3, ?4)");
+    auto st = db.prepare("INSERT INTO profiles (job_id, seq, t, loops, capsule) VALUES (?1, ?2, ?3, ?4, ?5)");
     for (const auto& p : batch.profiles) {
-      st.bind_all(job_id, p.seq, p.t, p.loops).run();
+      st.bind_all(job_id, p.seq, p.t, p.loops, p.capsule).run();
       st.reset();
     }
   }
@@ -45,18 +45,19 @@ std::vector<SampleRow> read_samples(Database& db, long long job_id, long long af
 
 std::vector<HistogramRow> read_histograms(Database& db, long long job_id) {
   auto st = db.prepare(
-      "SELECT seq, t, bin_width, centres, weights FROM histograms WHERE job_id = ?1 ORDER BY seq");
+      "SELECT seq, t, bin_width, centres, weights, capsule FROM histograms WHERE job_id = ?1 ORDER BY seq");
   st.bind_all(job_id);
   std::vector<HistogramRow> rows;
-  while (st.step()) rows.push_back({st.integer(0), st.real(1), st.real(2), st.text(3), st.text(4)});
+  while (st.step())
+    rows.push_back({st.integer(0), st.real(1), st.real(2), st.text(3), st.text(4), int(st.integer(5))});
   return rows;
 }
 
 std::vector<ProfileRow> read_profiles(Database& db, long long job_id) {
-  auto st = db.prepare("SELECT seq, t, loops FROM profiles WHERE job_id = ?1 ORDER BY seq");
+  auto st = db.prepare("SELECT seq, t, loops, capsule FROM profiles WHERE job_id = ?1 ORDER BY seq");
   st.bind_all(job_id);
   std::vector<ProfileRow> rows;
-  while (st.step()) rows.push_back({st.integer(0), st.real(1), st.text(2)});
+  while (st.step()) rows.push_back({st.integer(0), st.real(1), st.text(2), int(st.integer(3))});
   return rows;
 }
 

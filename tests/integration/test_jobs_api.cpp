@@ -213,3 +213,38 @@ TEST_CASE("health reports the workers and the schema lists the documented fields
   CHECK(has_G);
   CHECK(has_priority);
 }
+
+TEST_CASE("a job of two capsules: its series per capsule, histograms saying whose, a capsules array", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  json one = tiny_job(0.04);
+  json job = {{"name", "pair"},
+              {"capsules", {one["capsule"], one["capsule"]}},
+              {"domain", {{"box", 8.0}, {"grid", 16}}},
+              {"time", one["time"]},
+              {"outputs", {{"every", 0.02}, {"series", {"taylor", "centroid"}}, {"histograms", {{"times", {0.04}}}}}}};
+  job["capsules"][0]["center"] = {-2, 0, 0};
+  job["capsules"][1]["center"] = {2, 0, 0};
+  job["outputs"].erase("reference");
+  const std::string id = submit(d, job);
+  REQUIRE(wait_for_status(d, id, "succeeded", std::chrono::seconds(60)));
+
+  const json s0 = d.get("/v1/jobs/" + id + "/series").json();
+  const json s1 = d.get("/v1/jobs/" + id + "/series?capsule=1").json();
+  CHECK(s0.at("capsule") == 0);
+  CHECK(s1.at("capsule") == 1);
+  CHECK(s1.at("columns") == json::array({"taylor_D", "centroid_x", "centroid_y", "centroid_z"}));
+  // Capsule 1 started 4a further along the flow than capsule 0.
+  CHECK(s1["series"]["centroid_x"][0].get<double>() - s0["series"]["centroid_x"][0].get<double>() ==
+        Approx(4.0).margin(1e-6));
+  CHECK(d.get("/v1/jobs/" + id + "/series?capsule=2").status == 400);
+  const std::string csv = d.get("/v1/jobs/" + id + "/series?capsule=1&fields=centroid_x&format=csv").body;
+  CHECK(csv.rfind("seq,t,centroid_x\n", 0) == 0);
+
+  const json h = d.get("/v1/jobs/" + id + "/histograms").json().at("histograms");
+  REQUIRE(h.size() == 2);
+  CHECK(h[0].at("capsule") != h[1].at("capsule"));
+  const json result = d.get("/v1/jobs/" + id + "/result").json();
+  REQUIRE(result.at("capsules").size() == 2);
+  CHECK(result["capsules"][1]["series"]["centroid_x"] == s1["series"]["centroid_x"]);
+}

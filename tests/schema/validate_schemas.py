@@ -71,8 +71,18 @@ def check_results(source, ghostflowd, job_schema, result_schema):
     blowup["capsule"]["membrane"]["G"] = 0.0005
     blowup["outputs"] = {"every": 0.05, "series": ["taylor"]}
 
+    # Two capsules, one with bending: the capsules array and the per-capsule outputs.
+    pair = {"name": "pair", "capsules": [copy.deepcopy(quick["capsule"]), copy.deepcopy(quick["capsule"])],
+            "domain": {"box": 8.0, "grid": 32}, "time": {"dt": 0.004, "end": 0.04},
+            "outputs": {"every": 0.02, "series": ["taylor", "centroid", "energy"], "histograms": {"times": [0.04]},
+                        "profiles": {"times": [0.04]}, "tank_treading": True}}
+    pair["capsules"][0]["center"] = [-2, 0, 0]
+    pair["capsules"][1]["center"] = [2, 0, 0]
+    pair["capsules"][1]["membrane"]["bending"] = {"modulus": 0.01}
+
     with tempfile.TemporaryDirectory() as tmp:
-        for job, want_rc, want_status in [(quick, 0, "succeeded"), (everything, 0, "succeeded"), (blowup, 1, "failed")]:
+        for job, want_rc, want_status in [(quick, 0, "succeeded"), (everything, 0, "succeeded"), (blowup, 1, "failed"),
+                                          (pair, 0, "succeeded")]:
             rc, out, err = run_ghostflowd(ghostflowd, job, pathlib.Path(tmp))
             check(rc == want_rc, f"ghostflowd run {job['name']} exits {rc} (want {want_rc})" + ("" if rc == want_rc else ": " + err[-500:]))
             try:
@@ -89,6 +99,9 @@ def check_results(source, ghostflowd, job_schema, result_schema):
                   + ("" if e is None else f": fails at {pointer(e) or '/'}: {e.message}"))
             if job is quick:
                 check_cancelled_before_start(result, result_schema)
+            if job is pair:
+                check(len(result.get("capsules", [])) == 2 and "bending_energy" in result["capsules"][1].get("series", {}),
+                      "pair: a capsules array, capsule 1 with its bending energy")
 
 
 def check_cancelled_before_start(quick_result, result_schema):

@@ -11,13 +11,13 @@ namespace {
 
 Scene oblate_ghost(double beta, int grid) {
   Scene s;
-  s.shape.type = ShapeType::spheroid;
-  s.shape.aspect = 0.5;
-  s.shape.tilt_deg = 45;
-  s.shape.reference_radius = ReferenceRadius::equal_area;
-  s.membrane.law = LawType::evans_skalak;
-  s.membrane.G = 0.03;
-  s.membrane.beta = beta;
+  s.capsule().shape.type = ShapeType::spheroid;
+  s.capsule().shape.aspect = 0.5;
+  s.capsule().shape.tilt_deg = 45;
+  s.capsule().shape.reference_radius = ReferenceRadius::equal_area;
+  s.capsule().membrane.law = LawType::evans_skalak;
+  s.capsule().membrane.G = 0.03;
+  s.capsule().membrane.beta = beta;
   s.domain.grid = grid;
   return s;
 }
@@ -46,13 +46,13 @@ TEST_CASE("grid, beta, reference radius and shape must all match", "[paper_refer
   CHECK(paper_values_for(oblate_ghost(60, 48)).empty());
   CHECK(paper_values_for(oblate_ghost(50, 64)).empty());
   Scene volume_radius = oblate_ghost(60, 64);
-  volume_radius.shape.reference_radius = ReferenceRadius::equal_volume;  // another G for the same cell
+  volume_radius.capsule().shape.reference_radius = ReferenceRadius::equal_volume;  // another G for the same cell
   CHECK(paper_values_for(volume_radius).empty());
   Scene box8 = oblate_ghost(60, 64);
   box8.domain.box = 8;
   CHECK(paper_values_for(box8).empty());
   Scene fine_mesh = oblate_ghost(60, 64);
-  fine_mesh.mesh.n = 100;
+  fine_mesh.capsule().mesh.n = 100;
   CHECK(paper_values_for(fine_mesh).empty());
 }
 
@@ -63,20 +63,20 @@ TEST_CASE("Table IV's misprinted '10, 64^3' row is beta 100 on 64^3", "[paper_re
 
 TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3; Fig 5's D(0.7) at G 0.1", "[paper_reference]") {
   Scene s;
-  s.shape.type = ShapeType::spheroid;
-  s.shape.aspect = 0.5;
-  s.shape.reference_radius = ReferenceRadius::equal_volume;
-  s.shape.tilt_deg = 45;
-  s.membrane.law = LawType::quadratic;
-  s.membrane.G = 0.025;
+  s.capsule().shape.type = ShapeType::spheroid;
+  s.capsule().shape.aspect = 0.5;
+  s.capsule().shape.reference_radius = ReferenceRadius::equal_volume;
+  s.capsule().shape.tilt_deg = 45;
+  s.capsule().membrane.law = LawType::quadratic;
+  s.capsule().membrane.G = 0.025;
   s.domain.grid = 64;
   CHECK(find(paper_values_for(s), "taylor_D")->value == Approx(0.3865));
   {
     Scene other = s;
-    other.membrane.alpha = {0, 1.0, 0.5};  // not the neo-Hookean coefficients of eq 23
+    other.capsule().membrane.alpha = {0, 1.0, 0.5};  // not the neo-Hookean coefficients of eq 23
     CHECK(paper_values_for(other).empty());
     other = s;
-    other.shape.tilt_deg = 0;  // the transient, and the paper's run, started at 45 degrees
+    other.capsule().shape.tilt_deg = 0;  // the transient, and the paper's run, started at 45 degrees
     CHECK(paper_values_for(other).empty());
     other = s;
     other.flow.reynolds = 0.5;  // not the paper's Stokes-like flow
@@ -85,7 +85,7 @@ TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3; Fig 5's D(0.7)
   s.domain.grid = 32;
   CHECK(find(paper_values_for(s), "taylor_D")->value == Approx(0.3865 * 0.969));
   s.domain.grid = 64;
-  s.membrane.G = 0.1;
+  s.capsule().membrane.G = 0.1;
   const auto v = paper_values_for(s);
   REQUIRE(v.size() == 1);
   CHECK(v[0].t == Approx(0.7));
@@ -94,13 +94,13 @@ TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3; Fig 5's D(0.7)
 
 TEST_CASE("the neo-Hookean sphere of Fig 2 carries the paper's own error against linear theory", "[paper_reference]") {
   Scene s;
-  s.membrane.law = LawType::neo_hookean;
-  s.membrane.G = 0.0125;
+  s.capsule().membrane.law = LawType::neo_hookean;
+  s.capsule().membrane.G = 0.0125;
   s.domain.grid = 32;
   const auto v = paper_values_for(s);
   REQUIRE(v.size() == 1);
   CHECK(v[0].quantity == "linear_theory_error");
   CHECK(v[0].value == Approx(0.030));
-  s.membrane.G = 0.05;  // no published number
+  s.capsule().membrane.G = 0.05;  // no published number
   CHECK(paper_values_for(s).empty());
 }

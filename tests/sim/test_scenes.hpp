@@ -8,9 +8,9 @@ namespace ghostflow::test {
 inline sim::Scene sphere_scene(sim::LawType law, double G, int grid, double dt, double end) {
   sim::Scene sc;
   sc.name = "test";
-  sc.membrane.law = law;
-  sc.membrane.G = G;
-  sc.membrane.beta = 10;
+  sc.capsule().membrane.law = law;
+  sc.capsule().membrane.G = G;
+  sc.capsule().membrane.beta = 10;
   sc.domain.grid = grid;
   sc.time.dt = dt;
   sc.time.end = end;

@@ -77,7 +77,7 @@ TEST_CASE("a very stiff capsule in shear rotates at gamma_dot/2 without deformin
   Scene sc = sphere(LawType::evans_skalak, 2e-4, 32, 5e-5, 0.1);
   sc.outputs.reference = Reference::none;
   sc.outputs.every = 0.1;
-  sc.mesh.n = 12;
+  sc.capsule().mesh.n = 12;
   sc.outputs.snapshot_times = {sc.time.end};
   const TriMesh mesh = build_initial_mesh(sc);
   MemorySink sink;
@@ -140,7 +140,7 @@ TEST_CASE("the predicted explicit limit separates stable from unstable time step
   sc.outputs.reference = Reference::none;
   const StableDtEstimate est = estimate_stable_dt(sc);
   const double h = sc.domain.box / sc.domain.grid;
-  const double rule = 41 * h * sc.membrane.G / (sc.membrane.beta + 1);  // physics.md
+  const double rule = 41 * h * sc.capsule().membrane.G / (sc.capsule().membrane.beta + 1);  // physics.md
   std::cout << "ES beta 10 G 0.01 32^3: predicted dt_max " << est.dt_max << " (" << est.iterations
             << " iterations), rule of thumb 41 h G/(beta+1) = " << rule << "\n";
   CHECK(est.dt_max == Approx(rule).epsilon(0.25));
@@ -156,7 +156,7 @@ TEST_CASE("the predicted explicit limit separates stable from unstable time step
 
 TEST_CASE("a Stokes job that asks only for taylor does only that work", "[simulation][work]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.02);
-  sc.mesh.n = 8;
+  sc.capsule().mesh.n = 8;
   sc.outputs.series = {Observable::taylor};
   sc.outputs.reference = Reference::none;
   sc.flow.driver = Driver::imposed;
@@ -183,7 +183,7 @@ TEST_CASE("a Stokes job that asks only for taylor does only that work", "[simula
 
 TEST_CASE("histograms, profiles, snapshots and tank treading are computed when asked", "[simulation][work]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.1);
-  sc.mesh.n = 8;
+  sc.capsule().mesh.n = 8;
   sc.outputs.reference = Reference::none;
   sc.outputs.histogram_times = {0.05, -1};
   sc.outputs.profile_times = {0.0, 0.1};
@@ -201,7 +201,7 @@ TEST_CASE("histograms, profiles, snapshots and tank treading are computed when a
 
 TEST_CASE("Navier-Stokes at a ghost-cell Reynolds number matches the Stokes run", "[simulation][ns]") {
   Scene st = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 0.1);
-  st.mesh.n = 8;
+  st.capsule().mesh.n = 8;
   Scene ns = st;
   ns.flow.reynolds = 5e-4;
   MemorySink a, b;
@@ -224,7 +224,7 @@ struct CancelAfter : MemorySink {
 
 TEST_CASE("a cancelled job stops at the next step", "[simulation]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 10.0);
-  sc.mesh.n = 8;
+  sc.capsule().mesh.n = 8;
   CancelAfter sink(5);
   const RunSummary r = run_simulation(sc, sink);
   CHECK(r.status == RunSummary::Status::cancelled);
@@ -233,7 +233,7 @@ TEST_CASE("a cancelled job stops at the next step", "[simulation]") {
 
 TEST_CASE("the initial mesh sits on the zero-velocity plane of the force-plane flow", "[simulation]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 32, 0.001, 0.1);
-  sc.mesh.n = 6;
+  sc.capsule().mesh.n = 6;
   const TriMesh m = build_initial_mesh(sc);
   Vec3 c = Vec3::Zero();
   for (const auto& p : m.nodes) c += p;
@@ -250,4 +250,59 @@ TEST_CASE("a run that throws still ends with a failed summary naming the error",
   CHECK(r.status == RunSummary::Status::failed);
   CHECK(r.error_code == "internal_error");
   CHECK(r.error_message.find("even") != std::string::npos);
+}
+
+namespace {
+
+// Two identical neo-Hookean spheres on the same streamline, `gap` apart along the flow, about the
+// box centre, in exact (imposed) shear.
+Scene capsule_pair(double separation) {
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 32, 0.004, 0.4);
+  sc.domain.box = 8.0;
+  sc.flow.driver = Driver::imposed;
+  sc.capsule().mesh.n = 8;
+  sc.capsules.push_back(sc.capsule());
+  sc.capsules[0].center = {-0.5 * separation, 0, 0};
+  sc.capsules[1].center = {0.5 * separation, 0, 0};
+  sc.outputs.series = {Observable::taylor, Observable::volume, Observable::centroid};
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("several capsules: one pass over all nodes, diagnostics and outcomes per capsule", "[simulation][capsules]") {
+  const Scene sc = capsule_pair(4.0);
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  CHECK(r.nodes == 2 * (6 * 8 * 8 + 2));
+  REQUIRE(r.capsules.size() == 2);
+  CHECK(r.work.spreads == r.steps);  // both capsules spread in one pass per step
+  const auto& last = sink.samples.back().values;
+  REQUIRE(last.count("taylor_D"));
+  REQUIRE(last.count("taylor_D@1"));
+  // Point reflection through the box centre maps the pair onto itself in exact shear: both
+  // capsules deform alike, to the mesh's own asymmetry (its triangulation is not exactly symmetric).
+  const double D0 = last.at("taylor_D"), D1 = last.at("taylor_D@1");
+  std::cout << "symmetric pair 4a apart: D = " << D0 << " and " << D1 << "\n";
+  CHECK(D0 == Approx(D1).epsilon(1e-3));
+  CHECK(last.at("centroid_y") - 4.0 == Approx(-(last.at("centroid_y@1") - 4.0)).margin(1e-3));
+  // Their centroids started 4a apart along x at the centre line and stay on it (y), mirror images.
+  CHECK(last.at("centroid_x@1") - last.at("centroid_x") == Approx(4.0).margin(0.05));
+}
+
+TEST_CASE("several capsules: far apart, each deforms as it would alone", "[simulation][capsules]") {
+  // 4a apart in an 8a box (4a to the next image too): the disturbance of a capsule decays as
+  // r^-2, so each should be within a few per cent of a lone capsule in the same box.
+  const Scene pair = capsule_pair(4.0);
+  Scene alone = pair;
+  alone.capsules.resize(1);
+  alone.capsules[0].center = {0, 0, 0};
+  MemorySink a, b;
+  REQUIRE(run_simulation(pair, a).status == RunSummary::Status::succeeded);
+  REQUIRE(run_simulation(alone, b).status == RunSummary::Status::succeeded);
+  const double D_pair = a.samples.back().values.at("taylor_D"), D_alone = b.samples.back().values.at("taylor_D");
+  std::cout << "D(0.4) in a pair 4a apart " << D_pair << ", alone " << D_alone << "\n";
+  CHECK(D_pair == Approx(D_alone).epsilon(0.05));
+  CHECK(D_pair != D_alone);  // they do feel each other
 }

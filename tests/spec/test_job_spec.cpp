@@ -80,19 +80,19 @@ TEST_CASE("the example scenes carry what their names say", "[spec]") {
     return parse_job(json::parse(in));
   };
   const sim::Scene nh = load("sphere_neo_hookean.json");
-  CHECK(nh.membrane.G == 0.0125);
+  CHECK(nh.capsule().membrane.G == 0.0125);
   CHECK(nh.domain.grid == 32);
   CHECK(nh.outputs.reference == sim::Reference::linear_theory);
   CHECK(nh.outputs.wants(sim::Observable::element_area));
 
   const sim::Scene oblate = load("oblate_neo_hookean.json");
-  CHECK(oblate.shape.type == sim::ShapeType::spheroid);
-  CHECK(oblate.membrane.law == sim::LawType::quadratic);
-  CHECK(oblate.membrane.alpha[1] == Approx(2.0 / 3.0));
-  CHECK(oblate.membrane.alpha[2] == Approx(1.0 / 3.0));
+  CHECK(oblate.capsule().shape.type == sim::ShapeType::spheroid);
+  CHECK(oblate.capsule().membrane.law == sim::LawType::quadratic);
+  CHECK(oblate.capsule().membrane.alpha[1] == Approx(2.0 / 3.0));
+  CHECK(oblate.capsule().membrane.alpha[2] == Approx(1.0 / 3.0));
 
   const sim::Scene es = load("oblate_evans_skalak.json");
-  CHECK(es.shape.reference_radius == sim::ReferenceRadius::equal_area);
+  CHECK(es.capsule().shape.reference_radius == sim::ReferenceRadius::equal_area);
   CHECK(es.outputs.tank_treading);
   CHECK(es.outputs.histogram_times == std::vector<double>{es.time.end});
 
@@ -104,7 +104,7 @@ TEST_CASE("defaults are filled in and the normalised spec shows them", "[spec]")
   const json job = minimal_job();
   const sim::Scene s = parse_job(job);
   CHECK(s.name == "job");
-  CHECK(s.mesh.n == 36);
+  CHECK(s.capsule().mesh.n == 36);
   CHECK(s.flow.driver == sim::Driver::force_planes);
   CHECK(s.flow.reynolds == 0);
   CHECK(s.domain.box == 4.0);
@@ -146,15 +146,15 @@ TEST_CASE("physical inputs give G = eta*gamma_dot*a/mu = 0.0100 and beta = K/mu"
       "viscosity_cP": 1.2, "shear_rate_per_s": 15, "radius_cm": 3.338e-4,
       "modulus_dyn_per_cm": 6e-3, "area_modulus_dyn_per_cm": 0.06}})");
   const sim::Scene s = parse_job(job);
-  INFO("G = " << s.membrane.G);
-  CHECK(s.membrane.G == Approx(0.0100).epsilon(2e-3));
-  CHECK(s.membrane.G == Approx(0.012 * 15 * 3.338e-4 / 6e-3).epsilon(1e-12));
-  CHECK(s.membrane.beta == Approx(10.0));
+  INFO("G = " << s.capsule().membrane.G);
+  CHECK(s.capsule().membrane.G == Approx(0.0100).epsilon(2e-3));
+  CHECK(s.capsule().membrane.G == Approx(0.012 * 15 * 3.338e-4 / 6e-3).epsilon(1e-12));
+  CHECK(s.capsule().membrane.beta == Approx(10.0));
   // Evans-Skalak G is based on mu itself, so Ca = G.
-  CHECK(s.membrane.G / sim::shear_modulus_in_law_units(s.membrane) == Approx(s.membrane.G));
+  CHECK(s.capsule().membrane.G / sim::shear_modulus_in_law_units(s.capsule().membrane) == Approx(s.capsule().membrane.G));
 
   const json n = normalised_spec(s, job);
-  CHECK(n["capsule"]["membrane"]["G"].get<double>() == Approx(s.membrane.G));
+  CHECK(n["capsule"]["membrane"]["G"].get<double>() == Approx(s.capsule().membrane.G));
   CHECK(n["capsule"]["membrane"]["beta"].get<double>() == Approx(10.0));
   CHECK(n["capsule"]["membrane"]["physical"]["viscosity_cP"] == 1.2);
 }
@@ -164,10 +164,10 @@ TEST_CASE("physical inputs for a neo-Hookean membrane give Ca = 3 G", "[spec]") 
   job["capsule"]["membrane"] = json::parse(R"({"law": "neo_hookean", "physical": {
       "viscosity_cP": 1.2, "shear_rate_per_s": 15, "radius_cm": 3.338e-4, "modulus_dyn_per_cm": 0.018}})");
   const sim::Scene s = parse_job(job);
-  const double Ca = s.membrane.G / sim::shear_modulus_in_law_units(s.membrane);
-  INFO("G = " << s.membrane.G << ", Ca = " << Ca);
-  CHECK(s.membrane.G == Approx(0.012 * 15 * 3.338e-4 / 0.018));
-  CHECK(Ca == Approx(3 * s.membrane.G));
+  const double Ca = s.capsule().membrane.G / sim::shear_modulus_in_law_units(s.capsule().membrane);
+  INFO("G = " << s.capsule().membrane.G << ", Ca = " << Ca);
+  CHECK(s.capsule().membrane.G == Approx(0.012 * 15 * 3.338e-4 / 0.018));
+  CHECK(Ca == Approx(3 * s.capsule().membrane.G));
 }
 
 TEST_CASE("G and physical together are refused", "[spec]") {
@@ -213,7 +213,7 @@ TEST_CASE("a quadratic law needs exactly one of alpha and preset, with a3 > 0", 
   job["capsule"]["membrane"]["alpha"] = {0, 0.5};
   CHECK(has_error(job, "/capsule/membrane/alpha"));
   job["capsule"]["membrane"]["alpha"] = {0.1, 0.6, 0.3};
-  CHECK(parse_job(job).membrane.alpha[0] == 0.1);
+  CHECK(parse_job(job).capsule().membrane.alpha[0] == 0.1);
 }
 
 TEST_CASE("a law's field used with another law is reported where it does not apply", "[spec]") {
@@ -456,4 +456,89 @@ TEST_CASE("at most 100 errors are reported, then one that says there are more", 
   CHECK(errors[0].code == "unknown_field");
   CHECK(errors.back().code == "too_many_errors");
   CHECK(errors.back().path.empty());
+}
+
+namespace {
+
+// Two neo-Hookean spheres side by side along the flow in a box big enough for both.
+json two_capsule_job() {
+  return json::parse(R"({
+    "capsules": [
+      {"shape": {"type": "sphere"}, "center": [-1.5, 0, 0], "mesh": {"n": 8}, "membrane": {"law": "neo_hookean", "G": 0.05}},
+      {"shape": {"type": "sphere"}, "center": [1.5, 0.5, 0], "mesh": {"n": 10}, "membrane": {"law": "evans_skalak", "G": 0.02, "beta": 10}}
+    ],
+    "domain": {"box": 8.0, "grid": 32},
+    "time": {"dt": 0.002, "end": 0.1},
+    "outputs": {"series": ["taylor", "centroid"]}
+  })");
+}
+
+}  // namespace
+
+TEST_CASE("capsules: several capsules, each with its own shape, mesh, membrane and center", "[spec][capsules]") {
+  const sim::Scene s = parse_job(two_capsule_job());
+  REQUIRE(s.capsules.size() == 2);
+  CHECK(s.capsules[0].center == std::array<double, 3>{-1.5, 0, 0});
+  CHECK(s.capsules[1].center == std::array<double, 3>{1.5, 0.5, 0});
+  CHECK(s.capsules[1].mesh.n == 10);
+  CHECK(s.capsules[1].membrane.law == sim::LawType::evans_skalak);
+  // The normalised spec keeps the array, and reads back as the same scene.
+  const json n = normalised_spec(s, two_capsule_job());
+  REQUIRE(n.contains("capsules"));
+  CHECK_FALSE(n.contains("capsule"));
+  const sim::Scene again = parse_job(n);
+  CHECK(again.capsules[1].center == s.capsules[1].center);
+  CHECK(again.capsules[1].membrane.beta == 10);
+  // The one-capsule shorthand stays a shorthand, with its center filled in.
+  const json one = normalised_spec(parse_job(minimal_job()), minimal_job());
+  REQUIRE(one.contains("capsule"));
+  CHECK(one["capsule"]["center"] == json::array({0.0, 0.0, 0.0}));
+}
+
+TEST_CASE("capsules: errors name the item's path; capsule and capsules together are refused", "[spec][capsules]") {
+  json job = two_capsule_job();
+  job["capsules"][1]["membrane"]["G"] = -1;
+  job["capsules"][0]["mesh"]["nn"] = 3;
+  CHECK(has_error(job, "/capsules/1/membrane/G", "out_of_range"));
+  CHECK(has_error(job, "/capsules/0/mesh/nn", "unknown_field"));
+
+  job = two_capsule_job();
+  job["capsule"] = job["capsules"][0];
+  CHECK(has_error(job, "/capsules", "conflicting_fields"));
+
+  job = two_capsule_job();
+  job.erase("capsules");
+  CHECK(has_error(job, "/capsule", "missing_field"));
+
+  job = two_capsule_job();
+  job["capsules"] = json::array();
+  CHECK(has_error(job, "/capsules", "wrong_type"));
+  job["capsules"] = json::array({1});
+  CHECK(has_error(job, "/capsules/0", "wrong_type"));
+
+  job = two_capsule_job();
+  job["capsules"][1]["center"] = {1, 2};
+  CHECK(has_error(job, "/capsules/1/center", "wrong_type"));
+}
+
+TEST_CASE("capsules must not overlap at t = 0, periodic images included, nor reach the force planes", "[spec][capsules]") {
+  json job = two_capsule_job();
+  job["capsules"][1]["center"] = {0.5, 0, 0};  // 2 apart: two unit spheres touch
+  const auto errors = errors_of(job);
+  REQUIRE(error_at(errors, "/capsules/1/center"));
+  CHECK(error_at(errors, "/capsules/1/center")->code == "overlapping_capsules");
+
+  job = two_capsule_job();
+  // 6.5 apart in a box of 8: their nearest images are 1.5 apart.
+  job["capsules"][0]["center"] = {-3.25, 0, 0};
+  job["capsules"][1]["center"] = {3.25, 0, 0};
+  CHECK(has_error(job, "/capsules/1/center", "overlapping_capsules"));
+
+  job = two_capsule_job();
+  job["capsules"][1]["center"] = {1.5, 2.9, 0};  // reaches the top of the box, where the planes are
+  CHECK(has_error(job, "/capsules/1/center", "out_of_range"));
+
+  job = two_capsule_job();
+  job["outputs"] = {{"series", {"taylor"}}, {"reference", "linear_theory"}};
+  CHECK(has_error(job, "/outputs/reference", "incompatible_fields"));
 }

@@ -199,3 +199,43 @@ TEST_CASE("spec errors become {error: first, errors: all}", "[wire]") {
     }
   }
 }
+
+TEST_CASE("a job of several capsules gets a capsules array; capsule 0 stays at the top level", "[wire]") {
+  json spec = spec_with_series();
+  spec["capsules"] = json::array({json::object(), json::object()});
+  sim::MemorySink sink;
+  for (int i = 0; i < 3; ++i) {
+    sim::Sample s = sample(0.1 * i, 0.01 * i, 1.0);
+    s.values["taylor_D@1"] = 0.02 * i;
+    s.values["area_ratio@1"] = 1.0 + 0.001 * i;
+    sink.on_sample(s);
+  }
+  sim::StrainHistogram h;
+  h.bin_width = 0.005;
+  h.centres = {0};
+  h.weights = {1};
+  h.capsule = 1;
+  sink.histograms = {{0.2, h}};
+  sim::RunSummary r = plain_summary();
+  sim::MotionSummary steady;
+  steady.regime = "steady";
+  r.capsules = {{steady, std::nullopt}, {steady, std::nullopt}};
+  r.motion = steady;
+  const json out = result_json("7", spec, r, sink, {});
+  // The top level is capsule 0's, under the plain names, as for one capsule.
+  CHECK(out["series"]["taylor_D"].back() == 0.02);
+  CHECK_FALSE(out["series"].contains("taylor_D@1"));
+  CHECK_FALSE(out.contains("histograms"));  // the only histogram is capsule 1's
+  REQUIRE(out["capsules"].size() == 2);
+  const json& c1 = out["capsules"][1];
+  CHECK(c1["index"] == 1);
+  CHECK(c1["series"]["taylor_D"].back() == 0.04);
+  CHECK(c1["final"]["area_change"].get<double>() == Approx(0.002));
+  CHECK(c1["final"]["strain_fraction_within_0.75pct"] == 1.0);
+  CHECK(c1["histograms"].size() == 1);
+  CHECK(c1["motion"]["regime"] == "steady");
+  CHECK(out["capsules"][0]["final"]["taylor_D"] == out["final"]["taylor_D"]);
+  // One capsule: no array, exactly as before.
+  const json single = result_json("8", spec_with_series(), plain_summary(), sim::MemorySink{}, {});
+  CHECK_FALSE(single.contains("capsules"));
+}
