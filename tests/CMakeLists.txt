@@ -46,3 +46,15 @@ target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_SOURCE_
 add_dependencies(ghostflow_integration_tests ghostflowd)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
                      PROPERTIES LABELS integration TIMEOUT 120)
+
+# Fuzzing (tests/fuzz): libFuzzer targets on the job parser and on the API's request handling, with
+# bounded runs under the ctest label `fuzz`. Needs clang; it instruments the project libraries in
+# this build tree with ASan and UBSan, so keep it to a build directory of its own (build-fuzz).
+option(GHOSTFLOW_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(GHOSTFLOW_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(fuzz)
+  else()
+    message(WARNING "GHOSTFLOW_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++); the fuzz targets are left out")
+  endif()
+endif()

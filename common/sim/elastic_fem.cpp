@@ -51,7 +51,7 @@ ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads,
   A0_.resize(ne);
   elem_grad_.resize(ne);
   J_.assign(ne, 1.0);
-  node_elems_.resize(ref.nodes.size());
+  std::vector<std::vector<int>> slots(ref.nodes.size());
   for (std::size_t e = 0; e < ne; ++e) {
     const Triangle& t = ref.tris[e];
     const Vec3 e1 = ref.nodes[t[1]] - ref.nodes[t[0]];
@@ -66,9 +66,14 @@ ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads,
     A0_[e] = 0.5 * std::abs(Dm.determinant());
     total_A0_ += A0_[e];
     for (int v = 0; v < 3; ++v) {
-      node_elems_[t[v]].emplace_back(int(e), v);
+      slots[t[v]].push_back(int(3 * e + v));
       tris_[e][v] = int(first_ + t[v]);
     }
+  }
+  node_start_.assign(1, 0);
+  for (const auto& s : slots) {
+    node_slot_.insert(node_slot_.end(), s.begin(), s.end());
+    node_start_.push_back(int(node_slot_.size()));
   }
 }
 
@@ -115,11 +120,12 @@ void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3
 }
 
 void ElasticFem::gather(std::vector<Vec3>& out) const {
-  const std::size_t nn = node_elems_.size();
+  const std::size_t nn = node_count();
+  const Vec3* rows = elem_grad_.front().data();  // 3 rows per element, contiguous
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t n = 0; n < nn; ++n) {
     Vec3 g = Vec3::Zero();
-    for (const auto& [e, v] : node_elems_[n]) g += elem_grad_[e][v];
+    for (int k = node_start_[n]; k < node_start_[n + 1]; ++k) g += rows[node_slot_[k]];
     out[first_ + n] -= g;  // the force is minus the energy gradient
   }
 }

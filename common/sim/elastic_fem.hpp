@@ -33,7 +33,7 @@ class ElasticFem final : public ForceTerm {
   // Triangles in the run's global node numbering.
   const std::vector<Triangle>& triangles() const { return tris_; }
   double reference_area() const { return total_A0_; }
-  std::size_t node_count() const { return node_elems_.size(); }
+  std::size_t node_count() const { return node_start_.size() - 1; }
   std::size_t first_node() const { return first_; }
   const StrainEnergy& law() const { return law_; }
 
@@ -49,9 +49,11 @@ class ElasticFem final : public ForceTerm {
   int threads_;
   std::size_t first_ = 0;
   // Per-element nodal energy gradients (or their derivative along a direction), gathered per node
-  // through node_elems_ so that the element loop and the node loop both run in parallel.
+  // so that the element loop and the node loop both run in parallel without atomics. The gather
+  // list is flat (CSR): node n's entries are node_slot_[node_start_[n] .. node_start_[n + 1]),
+  // each the index of one row of elem_grad_ (3 e + local vertex).
   std::vector<std::array<Vec3, 3>> elem_grad_;
-  std::vector<std::vector<std::pair<int, int>>> node_elems_;  // local node -> (element, local vertex)
+  std::vector<int> node_start_, node_slot_;
   std::vector<double> J_;
 };
 

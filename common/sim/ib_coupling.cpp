@@ -99,15 +99,30 @@ void IbCoupling::spread(const std::vector<Vec3>& force, double* __restrict fx,
           gy[k] = w * force[n].y();
           gz[k] = w * force[n].z();
         }
+        // Most stencils do not wrap in z: their four z-cells are consecutive, and the 4-wide
+        // updates of each (x, y) row vectorise. The others take the indexed path.
+        const bool contiguous = s.iz[3] == s.iz[0] + 3;
         for (int a = 0; a < 4; ++a) {
           for (int b = 0; b < 4; ++b) {
             const double wab = s.wx[a] * s.wy[b];
             const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-            for (int k = 0; k < 4; ++k) {
-              const std::size_t i = row + s.iz[k];
-              fx[i] += wab * gx[k];
-              fy[i] += wab * gy[k];
-              fz[i] += wab * gz[k];
+            if (contiguous) {
+              double* __restrict px = fx + row + s.iz[0];
+              double* __restrict py = fy + row + s.iz[0];
+              double* __restrict pz = fz + row + s.iz[0];
+#pragma omp simd
+              for (int k = 0; k < 4; ++k) {
+                px[k] += wab * gx[k];
+                py[k] += wab * gy[k];
+                pz[k] += wab * gz[k];
+              }
+            } else {
+              for (int k = 0; k < 4; ++k) {
+                const std::size_t i = row + s.iz[k];
+                fx[i] += wab * gx[k];
+                fy[i] += wab * gy[k];
+                fz[i] += wab * gz[k];
+              }
             }
           }
         }
@@ -127,18 +142,36 @@ void IbCoupling::interpolate(const double* __restrict ux, const double* __restri
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t n = 0; n < st_.size(); ++n) {
     const Stencil& s = st_[n];
+    // Sum over z first (per (x, y) row), then weigh the 16 rows: 4-wide loads where the z-cells
+    // are consecutive, as in spread.
+    const bool contiguous = s.iz[3] == s.iz[0] + 3;
     double vx = 0, vy = 0, vz = 0;
     for (int a = 0; a < 4; ++a) {
       for (int b = 0; b < 4; ++b) {
-        const double wab = s.wx[a] * s.wy[b];
         const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-        for (int c = 0; c < 4; ++c) {
-          const double w = wab * s.wz[c];
-          const std::size_t i = row + s.iz[c];
-          vx += w * ux[i];
-          vy += w * uy[i];
-          vz += w * uz[i];
+        double rx = 0, ry = 0, rz = 0;
+        if (contiguous) {
+          const double* __restrict px = ux + row + s.iz[0];
+          const double* __restrict py = uy + row + s.iz[0];
+          const double* __restrict pz = uz + row + s.iz[0];
+#pragma omp simd reduction(+ : rx, ry, rz)
+          for (int c = 0; c < 4; ++c) {
+            rx += s.wz[c] * px[c];
+            ry += s.wz[c] * py[c];
+            rz += s.wz[c] * pz[c];
+          }
+        } else {
+          for (int c = 0; c < 4; ++c) {
+            const std::size_t i = row + s.iz[c];
+            rx += s.wz[c] * ux[i];
+            ry += s.wz[c] * uy[i];
+            rz += s.wz[c] * uz[i];
+          }
         }
+        const double wab = s.wx[a] * s.wy[b];
+        vx += wab * rx;
+        vy += wab * ry;
+        vz += wab * rz;
       }
     }
     u[n] = Vec3(vx, vy, vz);

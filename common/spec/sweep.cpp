@@ -32,7 +32,10 @@ std::string path_problem(const json& base, const std::string& dotted) {
   for (std::size_t i = 0; i < segments.size(); ++i) {
     if (!is_member_name(segments[i]))
       return "'" + segments[i] + "' is not a field name (letters, digits and _; no array indices)";
-    if (i + 1 == segments.size() || !node) break;
+    // Every segment's name is checked, also past an object the job does not have yet: a later
+    // "~", "" or "100000000" would otherwise reach the JSON pointer that builds the child.
+    if (i + 1 == segments.size()) break;
+    if (!node) continue;
     const auto it = node->find(segments[i]);
     if (it == node->end()) {
       node = nullptr;  // created as an object when the child is built

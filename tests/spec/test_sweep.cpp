@@ -99,6 +99,10 @@ TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no
   CHECK(refused("a~b"));
   CHECK(refused("time..dt"));
   CHECK(refused("sweep.x"));
+  // Past an object the job does not have (found by fuzz_job_parser: tests/fuzz/findings/).
+  CHECK(refused("o.h.~"));
+  CHECK(refused("o.h..t"));
+  CHECK(refused("a.b.100000000"));
 }
 
 TEST_CASE("many small axes cannot overflow the child count past its limit", "[spec][sweep]") {

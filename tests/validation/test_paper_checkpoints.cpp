@@ -24,11 +24,11 @@ Scene base(LawType law, double G, int grid, double dt, double end) {
 
 Scene oblate_ghost(double beta, Integrator integ) {
   Scene sc = base(LawType::evans_skalak, 0.03, 32, 0.001, 10.0);
-  sc.shape.type = ShapeType::spheroid;
-  sc.shape.aspect = 0.5;
-  sc.shape.tilt_deg = 45;
-  sc.shape.reference_radius = ReferenceRadius::equal_area;
-  sc.membrane.beta = beta;
+  sc.capsule().shape.type = ShapeType::spheroid;
+  sc.capsule().shape.aspect = 0.5;
+  sc.capsule().shape.tilt_deg = 45;
+  sc.capsule().shape.reference_radius = ReferenceRadius::equal_area;
+  sc.capsule().membrane.beta = beta;
   sc.numerics.integrator = integ;
   sc.outputs.tank_treading = true;
   return sc;

@@ -144,6 +144,33 @@ void fig9_discoid(std::vector<RecordRow>& rows, const std::map<std::string, json
                   signed_percent((area_max - 0.0525) / 0.0525), wall(*r), "fig9_biconcave_G0.583"});
 }
 
+// The paper's open case with what it said was missing: the same discoid with a red cell's bending
+// modulus (not a scene of the paper: its rows compare with the paper's unstable run in words).
+void fig9_discoid_with_bending(std::vector<RecordRow>& rows, const std::map<std::string, json>& results) {
+  const json* r = find(results, "fig9_biconcave_G0.583_bending");
+  if (!r || !r->contains("series")) return;
+  const json& s = (*r)["series"];
+  const auto range = [&](const char* column, std::size_t from) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = from; i < s[column].size(); ++i) {
+      lo = std::min(lo, s[column][i].get<double>());
+      hi = std::max(hi, s[column][i].get<double>());
+    }
+    return num(lo, 3) + " .. " + num(hi, 3);
+  };
+  const std::size_t half = s["t"].size() / 2;
+  std::string ours = (*r)["status"].get<std::string>() + " to gd*t " + num((*r)["final"].value("t", 0.0), 3);
+  if (r->contains("motion")) ours += ", " + (*r)["motion"].value("regime", std::string()) + ", " +
+                                     std::to_string((*r)["motion"].value("flips", 0)) + " flips";
+  const std::string entry = "Fig 9 + red-cell bending (kb 0.0027)";
+  const std::string stem = "fig9_biconcave_G0.583_bending";
+  rows.push_back({entry, "outcome", "unstable without bending, before gd*t 5", ours, "", wall(*r), stem});
+  rows.push_back({entry, "E/E0 over the run", "0.676 .. 1.31 (without bending)",
+                  range("element_area_min", 0) + " (min) / " + range("element_area_max", 0) + " (max)", "", wall(*r), stem});
+  rows.push_back({entry, "taylor_D, second half", "", range("taylor_D", half), "", wall(*r), stem});
+  rows.push_back({entry, "inclination_deg, second half", "", range("inclination_deg", half), "", wall(*r), stem});
+}
+
 // A trend the paper states in words: `quantity` over the jobs in order should move one way.
 void trend(std::vector<RecordRow>& rows, const std::map<std::string, json>& results, const std::string& entry,
            const std::string& quantity, const std::vector<std::string>& stems, bool increasing,
@@ -217,6 +244,7 @@ std::vector<RecordRow> record_rows(const std::map<std::string, json>& results) {
   trend(rows, results, "Table V, beta 10 ... 100, 64^3", "tank_treading_period", betas, false, "decreases");
   motions(rows, results);
   fig9_discoid(rows, results);
+  fig9_discoid_with_bending(rows, results);
   return rows;
 }
 
