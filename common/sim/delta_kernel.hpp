@@ -27,6 +27,28 @@ inline double peskin4_phi(double r) {
   return 0.0;
 }
 
+// sin and cos of the quarter turn (pi/2) f for f in [0, 1], to within an ulp or two of libm,
+// without its argument reduction: reflected onto [0, pi/4] (sin(pi/2 - a) = cos a) and evaluated
+// with the minimax polynomials of Cephes (S. L. Moshier, sin.c: sincof, coscof), accurate to
+// ~1e-16 there. Three of these per node per step were the largest cost of locating the nodes
+// (libm's sincos is ~110 instructions); these are ~25 and vectorise.
+inline void quarter_turn_sincos(double f, double& sn, double& cs) {
+  const bool upper = f > 0.5;
+  const double a = (upper ? 1.0 - f : f) * (M_PI * 0.5);  // in [0, pi/4]
+  const double z = a * a;
+  const double s_a = a + a * z *
+                             ((((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                                  2.75573136213857245213e-6) * z - 1.98412698295895385996e-4) * z +
+                                8.33333333332211858878e-3) * z) - 1.66666666666666307295e-1);
+  const double c_a = 1.0 - 0.5 * z +
+                     z * z *
+                         (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                             2.75573141792967388112e-7) * z + 2.48015872888517045348e-5) * z -
+                           1.38888888888730564116e-3) * z + 4.16666666666665929218e-2);
+  sn = upper ? c_a : s_a;
+  cs = upper ? s_a : c_a;
+}
+
 inline Weights1D kernel_weights(KernelType k, double s) {
   Weights1D out;
   const double fl = std::floor(s);
@@ -34,7 +56,8 @@ inline Weights1D kernel_weights(KernelType k, double s) {
   const double f = s - fl;  // in [0,1): distances to nodes i0..i0+3 are f+1, f, f-1, f-2
   if (k == KernelType::cosine) {
     // cos(pi(r)/2) for the four offsets differ by quarter turns: one cos/sin pair suffices.
-    const double c = std::cos(M_PI * 0.5 * f), sn = std::sin(M_PI * 0.5 * f);
+    double sn, c;
+    quarter_turn_sincos(f, sn, c);
     out.w[0] = 0.25 * (1.0 - sn);  // r = f+1: cos(pi/2 (f+1)) = -sin
     out.w[1] = 0.25 * (1.0 + c);   // r = f
     out.w[2] = 0.25 * (1.0 + sn);  // r = f-1: cos(pi/2 (f-1)) = sin

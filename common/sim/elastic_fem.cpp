@@ -1,5 +1,7 @@
 #include "elastic_fem.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -79,8 +81,17 @@ ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads,
 
 void ElasticFem::add_forces(const Positions& x, std::vector<Vec3>& force) {
   const std::size_t ne = tris_.size();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) {
+  // One contiguous range of elements per thread, as a static schedule would give.
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
+    element_gradients(ne * me / threads, ne * (me + 1) / threads, x);
+  }
+  gather(force);
+}
+
+void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Positions& x) {
+  for (std::size_t e = begin; e < end; ++e) {
     const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
     const EnergyDensity w = law_.evaluate(s.I, s.J);
     // dI/dF = 2F; dJ/dF = J F C^-1 = F adj(C) / J.
@@ -88,7 +99,6 @@ void ElasticFem::add_forces(const Positions& x, std::vector<Vec3>& force) {
     store_rows(elem_grad_[e], A0_[e] * P * Dm_inv_[e].transpose());
     J_[e] = s.J;
   }
-  gather(force);
 }
 
 void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {

@@ -38,8 +38,12 @@ class ElasticFem final : public ForceTerm {
   const StrainEnergy& law() const { return law_; }
 
  private:
-  // Adds -sign * (per-element gradient rows) into out, node by node (gather, no atomics).
+  // Adds minus the per-element gradient rows into out, node by node (gather, no atomics).
   void gather(std::vector<Vec3>& out) const;
+  // The energy gradient rows of elements [begin, end), and their area ratios: the hot loop,
+  // compiled twice (target_clones) for the project's baseline and for x86-64-v3 (AVX2, FMA).
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradients(std::size_t begin, std::size_t end,
+                                                                           const Positions& x);
 
   std::vector<Triangle> tris_;
   std::vector<Eigen::Matrix2d> Dm_inv_;

@@ -1,5 +1,7 @@
 #include "ib_coupling.hpp"
 
+#include <omp.h>
+
 namespace ghostflow::sim {
 
 IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
@@ -84,46 +86,53 @@ void IbCoupling::spread(const std::vector<Vec3>& force, FluidSolver& fluid) cons
 
 void IbCoupling::spread(const std::vector<Vec3>& force, double* __restrict fx,
                         double* __restrict fy, double* __restrict fz) const {
-  const PeriodicGrid& g = grid_;
-  const double inv_h3 = 1.0 / (g.h * g.h * g.h);
+  const double inv_h3 = 1.0 / (grid_.h * grid_.h * grid_.h);
   for (const auto& colour : colours_) {
 #pragma omp parallel for num_threads(threads_) schedule(dynamic)
     for (std::size_t c = 0; c < colour.size(); ++c) {
-      for (int n : slabs_[colour[c]]) {
-        const Stencil& s = st_[n];
-        // The z weights times the force, shared by all 16 (x, y) rows of the stencil.
-        double gx[4], gy[4], gz[4];
-        for (int k = 0; k < 4; ++k) {
-          const double w = s.wz[k] * inv_h3;
-          gx[k] = w * force[n].x();
-          gy[k] = w * force[n].y();
-          gz[k] = w * force[n].z();
-        }
-        // Most stencils do not wrap in z: their four z-cells are consecutive, and the 4-wide
-        // updates of each (x, y) row vectorise. The others take the indexed path.
-        const bool contiguous = s.iz[3] == s.iz[0] + 3;
-        for (int a = 0; a < 4; ++a) {
-          for (int b = 0; b < 4; ++b) {
-            const double wab = s.wx[a] * s.wy[b];
-            const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-            if (contiguous) {
-              double* __restrict px = fx + row + s.iz[0];
-              double* __restrict py = fy + row + s.iz[0];
-              double* __restrict pz = fz + row + s.iz[0];
+      const auto& slab = slabs_[colour[c]];
+      spread_nodes(slab.data(), slab.size(), st_.data(), force.data(), inv_h3, grid_, fx, fy, fz);
+    }
+  }
+}
+
+void IbCoupling::spread_nodes(const int* nodes, std::size_t count, const Stencil* stencils, const Vec3* force,
+                              double inv_h3, const PeriodicGrid& g, double* __restrict fx, double* __restrict fy,
+                              double* __restrict fz) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const int n = nodes[i];
+    const Stencil& s = stencils[n];
+    // The z weights times the force, shared by all 16 (x, y) rows of the stencil.
+    double gx[4], gy[4], gz[4];
+    for (int k = 0; k < 4; ++k) {
+      const double w = s.wz[k] * inv_h3;
+      gx[k] = w * force[n].x();
+      gy[k] = w * force[n].y();
+      gz[k] = w * force[n].z();
+    }
+    // Most stencils do not wrap in z: their four z-cells are consecutive, and the 4-wide
+    // updates of each (x, y) row vectorise. The others take the indexed path.
+    const bool contiguous = s.iz[3] == s.iz[0] + 3;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) {
+        const double wab = s.wx[a] * s.wy[b];
+        const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
+        if (contiguous) {
+          double* __restrict px = fx + row + s.iz[0];
+          double* __restrict py = fy + row + s.iz[0];
+          double* __restrict pz = fz + row + s.iz[0];
 #pragma omp simd
-              for (int k = 0; k < 4; ++k) {
-                px[k] += wab * gx[k];
-                py[k] += wab * gy[k];
-                pz[k] += wab * gz[k];
-              }
-            } else {
-              for (int k = 0; k < 4; ++k) {
-                const std::size_t i = row + s.iz[k];
-                fx[i] += wab * gx[k];
-                fy[i] += wab * gy[k];
-                fz[i] += wab * gz[k];
-              }
-            }
+          for (int k = 0; k < 4; ++k) {
+            px[k] += wab * gx[k];
+            py[k] += wab * gy[k];
+            pz[k] += wab * gz[k];
+          }
+        } else {
+          for (int k = 0; k < 4; ++k) {
+            const std::size_t j = row + s.iz[k];
+            fx[j] += wab * gx[k];
+            fy[j] += wab * gy[k];
+            fz[j] += wab * gz[k];
           }
         }
       }
@@ -137,11 +146,22 @@ void IbCoupling::interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) con
 
 void IbCoupling::interpolate(const double* __restrict ux, const double* __restrict uy,
                              const double* __restrict uz, std::vector<Vec3>& u) const {
-  const PeriodicGrid& g = grid_;
   u.resize(st_.size());
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t n = 0; n < st_.size(); ++n) {
-    const Stencil& s = st_[n];
+  const std::size_t n = st_.size();
+  // One contiguous range of nodes per thread, as a static schedule would give.
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
+    const std::size_t begin = n * me / threads, end = n * (me + 1) / threads;
+    interpolate_nodes(begin, end, st_.data(), grid_, ux, uy, uz, u.data());
+  }
+}
+
+void IbCoupling::interpolate_nodes(std::size_t begin, std::size_t end, const Stencil* stencils, const PeriodicGrid& g,
+                                   const double* __restrict ux, const double* __restrict uy,
+                                   const double* __restrict uz, Vec3* u) {
+  for (std::size_t n = begin; n < end; ++n) {
+    const Stencil& s = stencils[n];
     // Sum over z first (per (x, y) row), then weigh the 16 rows: 4-wide loads where the z-cells
     // are consecutive, as in spread.
     const bool contiguous = s.iz[3] == s.iz[0] + 3;

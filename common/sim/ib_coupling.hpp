@@ -41,6 +41,15 @@ class IbCoupling {
     int ix[4], iy[4], iz[4];
     double wx[4], wy[4], wz[4];
   };
+  // The per-node kernels of spread and interpolate, compiled twice (target_clones): for the
+  // baseline the project builds for, and for x86-64-v3 (AVX2, FMA), chosen once at load time by
+  // what the CPU supports. The z-rows of a stencil are 4 doubles: one AVX2 register.
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void spread_nodes(
+      const int* nodes, std::size_t count, const Stencil* stencils, const Vec3* force, double inv_h3,
+      const PeriodicGrid& g, double* fx, double* fy, double* fz);
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void interpolate_nodes(
+      std::size_t begin, std::size_t end, const Stencil* stencils, const PeriodicGrid& g, const double* ux,
+      const double* uy, const double* uz, Vec3* u);
   PeriodicGrid grid_;
   KernelType kernel_;
   int threads_;

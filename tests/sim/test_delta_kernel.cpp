@@ -81,3 +81,15 @@ TEST_CASE("the cosine kernel matches eq 8 of the paper", "[kernel]") {
   }
   CHECK(cosine_phi(2.0) == 0.0);
 }
+
+TEST_CASE("the quarter-turn sin and cos agree with libm to an ulp or two on [0, 1]", "[kernel]") {
+  double worst = 0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double f = i / 200000.0;
+    double s, c;
+    ghostflow::sim::quarter_turn_sincos(f, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(M_PI * 0.5 * f)), std::abs(c - std::cos(M_PI * 0.5 * f))});
+  }
+  INFO("max |error| " << worst);
+  CHECK(worst < 4e-16);
+}
