@@ -101,6 +101,49 @@ void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Pos
   }
 }
 
+namespace {
+
+// The derivative of an element's energy gradient rows along the edge-matrix change dDs (the
+// directional derivative of P = 2 W_I F + (W_J / J) F adj(C), then A0 dP Dm^-T).
+Mat32 gradient_derivative(const ElementStrain& s, const EnergyDensity& w, const Eigen::Matrix2d& Dm_inv, double A0,
+                          const Mat32& dDs) {
+  const Mat32 dF = dDs * Dm_inv;
+  const Eigen::Matrix2d adjC = adjugate(s.C);
+  const Eigen::Matrix2d dC = dF.transpose() * s.F + s.F.transpose() * dF;
+  const double dI = 2.0 * (s.F.array() * dF.array()).sum();
+  const double dJ = ((s.F * adjC).array() * dF.array()).sum() / s.J;
+  const double dW_I = w.W_II * dI + w.W_IJ * dJ;
+  const double dW_J = w.W_IJ * dI + w.W_JJ * dJ;
+  const double c = w.W_J / s.J;
+  const double dc = dW_J / s.J - w.W_J * dJ / (s.J * s.J);
+  const Mat32 dP = 2.0 * dW_I * s.F + 2.0 * w.W_I * dF + dc * (s.F * adjC) + c * (dF * adjC + s.F * adjugate(dC));
+  return A0 * dP * Dm_inv.transpose();
+}
+
+}  // namespace
+
+void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vector<Eigen::Triplet<double>>& entries) const {
+  entries.reserve(entries.size() + 81 * tris_.size());
+  for (std::size_t e = 0; e < tris_.size(); ++e) {
+    const Triangle& t = tris_[e];
+    const ElementStrain s = strain_of(x, t, Dm_inv_[e]);
+    const EnergyDensity w = law_.evaluate(s.I, s.J);
+    for (int v = 0; v < 3; ++v)
+      for (int c = 0; c < 3; ++c) {
+        // A unit move of vertex v along axis c changes the edge matrix Ds = [x1 - x0, x2 - x0].
+        Mat32 dDs = Mat32::Zero();
+        const double d0 = v == 1 ? 1.0 : v == 0 ? -1.0 : 0.0, d1 = v == 2 ? 1.0 : v == 0 ? -1.0 : 0.0;
+        dDs(c, 0) = d0;
+        dDs(c, 1) = d1;
+        std::array<Vec3, 3> rows;
+        store_rows(rows, gradient_derivative(s, w, Dm_inv_[e], A0_[e], dDs));
+        for (int r = 0; r < 3; ++r)
+          for (int k = 0; k < 3; ++k)
+            entries.emplace_back(3 * t[r] + k, 3 * t[v] + c, scale * rows[r][k]);
+      }
+  }
+}
+
 void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {
   const std::size_t ne = tris_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
@@ -111,20 +154,7 @@ void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3
     Mat32 dDs;
     dDs.col(0) = v[t[1]] - v[t[0]];
     dDs.col(1) = v[t[2]] - v[t[0]];
-    const Mat32 dF = dDs * Dm_inv_[e];
-    const Eigen::Matrix2d adjC = adjugate(s.C);
-    const Eigen::Matrix2d dC = dF.transpose() * s.F + s.F.transpose() * dF;
-    // Directional derivatives of the invariants and of the law's first derivatives.
-    const double dI = 2.0 * (s.F.array() * dF.array()).sum();
-    const double dJ = ((s.F * adjC).array() * dF.array()).sum() / s.J;
-    const double dW_I = w.W_II * dI + w.W_IJ * dJ;
-    const double dW_J = w.W_IJ * dI + w.W_JJ * dJ;
-    const double c = w.W_J / s.J;
-    const double dc = dW_J / s.J - w.W_J * dJ / (s.J * s.J);
-    // P = 2 W_I F + (W_J / J) F adj(C), differentiated along dF.
-    const Mat32 dP = 2.0 * dW_I * s.F + 2.0 * w.W_I * dF + dc * (s.F * adjC) +
-                     c * (dF * adjC + s.F * adjugate(dC));
-    store_rows(elem_grad_[e], A0_[e] * dP * Dm_inv_[e].transpose());
+    store_rows(elem_grad_[e], gradient_derivative(s, w, Dm_inv_[e], A0_[e], dDs));
   }
   gather(out);
 }

@@ -12,6 +12,7 @@
 #include "strain_energy.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 
 namespace ghostflow::sim {
 
@@ -26,6 +27,12 @@ class ElasticFem final : public ForceTerm {
   void add_forces(const Positions& x, std::vector<Vec3>& force) override;
   double energy(const Positions& x) const override;
   void add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) override;
+
+  // The Hessian of this term's energy at x, as (row, column, value) entries over the global
+  // coordinates 3 node + component, each entry times `scale` (duplicates are summed by the sparse
+  // matrix that takes them). Exact, from the laws' second derivatives: for the implicit step's
+  // preconditioner.
+  void add_hessian_entries(const Positions& x, double scale, std::vector<Eigen::Triplet<double>>& entries) const;
 
   // Area ratio J = E/E0 of every element from the last add_forces() call.
   const std::vector<double>& area_ratio() const { return J_; }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <Eigen/SparseCore>
 
 #include <iostream>
 #include <random>
@@ -158,5 +159,34 @@ TEST_CASE("the force derivative is the action of a symmetric Hessian: u.(H v) = 
     }
     INFO(name << ": v.Hu " << vHu << ", u.Hv " << uHv);
     CHECK(std::abs(vHu - uHv) < 1e-12 * norm);
+  }
+}
+
+TEST_CASE("the assembled Hessian times v is minus the force derivative along v", "[membrane]") {
+  const TriMesh mesh = make_cubed_sphere(5, 1.0);
+  const Positions x = deformed(mesh, 0.05, 13);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> gauss;
+  Eigen::VectorXd v(3 * x.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = gauss(rng);
+  std::vector<Vec3> vv(x.size());
+  for (std::size_t n = 0; n < x.size(); ++n) vv[n] = v.segment<3>(3 * n);
+  for (auto& [name, law] : laws()) {
+    ElasticFem m(mesh, law, 1);
+    std::vector<Eigen::Triplet<double>> entries;
+    m.add_hessian_entries(x, 1.0, entries);
+    Eigen::SparseMatrix<double> H(v.size(), v.size());
+    H.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::VectorXd Hv = H * v;
+    std::vector<Vec3> dF(x.size(), Vec3::Zero());
+    m.add_force_derivative(x, vv, dF);
+    double worst = 0, scale = 0;
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      worst = std::max(worst, (Hv.segment<3>(3 * n) + dF[n]).norm());
+      scale = std::max(scale, dF[n].norm());
+    }
+    INFO(name << ": max |H v + dF| " << worst << " (max |dF| " << scale << ")");
+    CHECK(worst < 1e-12 * scale);
+    CHECK((Eigen::MatrixXd(H) - Eigen::MatrixXd(H).transpose()).cwiseAbs().maxCoeff() < 1e-9 * Eigen::MatrixXd(H).cwiseAbs().maxCoeff());
   }
 }
