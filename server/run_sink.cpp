@@ -49,6 +49,9 @@ RunSink::RunSink(std::filesystem::path output_dir, std::string file_stem)
     : output_dir_(std::move(output_dir)), file_stem_(std::move(file_stem)) {}
 
 void RunSink::on_snapshot(double t, const std::string& vtk) {
+  // A failed run writes its last good state even when it asked for no snapshots.
+  std::error_code ec;
+  std::filesystem::create_directories(output_dir_, ec);
   const auto path = output_dir_ / (file_stem_ + "_t" + time_label(t) + ".vtk");
   std::ofstream out(path, std::ios::binary);
   out << vtk;

@@ -88,7 +88,6 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
 
 RunSnapshots::RunSnapshots(const Scene& sc, const MembraneForces& membrane, long steps, WorkCounters& work)
     : sc_(sc), work_(work), steps_(steps_of(sc.outputs.snapshot_times, sc.time.dt, steps)) {
-  if (steps_.empty()) return;
   for (std::size_t c = 0; c < membrane.capsule_count(); ++c) {
     const auto& e = membrane.elastic(c);
     tris_.insert(tris_.end(), e.triangles().begin(), e.triangles().end());
@@ -97,12 +96,15 @@ RunSnapshots::RunSnapshots(const Scene& sc, const MembraneForces& membrane, long
 }
 
 void RunSnapshots::at_step(long step, double t, const Positions& x, ResultSink& sink) {
-  if (!steps_.count(step)) return;
+  if (steps_.count(step)) write(t, x, sink, "");
+}
+
+void RunSnapshots::write(double t, const Positions& x, ResultSink& sink, const std::string& what) {
   element_areas(x, tris_, areas_);
   std::vector<double> ratio(areas_.size());
   for (std::size_t e = 0; e < ratio.size(); ++e) ratio[e] = areas_[e] / reference_[e];
   std::ostringstream title;
-  title << sc_.name << " t=" << t;
+  title << sc_.name << " t=" << t << (what.empty() ? "" : ", " + what);
   sink.on_snapshot(t, membrane_vtk(x, tris_, ratio, title.str()));
   ++work_.snapshots;
 }

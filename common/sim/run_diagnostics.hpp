@@ -55,6 +55,8 @@ class RunSnapshots {
  public:
   RunSnapshots(const Scene& sc, const MembraneForces& membrane, long steps, WorkCounters& work);
   void at_step(long step, double t, const Positions& x, ResultSink& sink);
+  // A snapshot whatever the schedule (the last good state of a failed run); `what` goes in its title.
+  void write(double t, const Positions& x, ResultSink& sink, const std::string& what);
 
  private:
   const Scene& sc_;

@@ -3,7 +3,9 @@
 #include "simulation.hpp"
 
 #include "coupled_system.hpp"
+#include "inertia_limits.hpp"
 #include "linear_theory.hpp"
+#include "mesh_health.hpp"
 #include "run_diagnostics.hpp"
 #include "stability_watch.hpp"
 #include "stable_dt_estimate.hpp"
@@ -67,6 +69,40 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
   r.instability = rep;
 }
 
+std::string text(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// Resolution and wrinkling of each capsule at the end (or at the last good state of a failed run).
+// Resolution: Peskin's rule wants node spacings below h/2, which the paper's own 7,778-node mesh
+// does not meet on 64^3 at rest; what a user must hear about is a membrane that stretched past it
+// during the run (its longest edge half as long again as at the start), or past h itself.
+void assess_membranes(RunSummary& r, const Scene& sc, const MembraneForces& membranes,
+                      const std::vector<TriMesh>& reference, const Positions& x) {
+  const double h = sc.domain.box / sc.domain.grid;
+  for (std::size_t c = 0; c < membranes.capsule_count(); ++c) {
+    const MeshHealth m = mesh_health(x, membranes.elastic(c).triangles());
+    const double edge0 = mesh_quality(reference[c]).edge_max;
+    const std::string who = membranes.capsule_count() > 1 ? "capsule " + std::to_string(c) + ": " : "";
+    if (m.edge_max > h || (m.edge_max > 0.5 * h && m.edge_max > 1.5 * edge0))
+      r.warnings.push_back(
+          {"under_resolved_membrane",
+           who + "element edges grew from " + text(edge0) + " to " + text(m.edge_max) + " a, against a grid spacing h = " +
+               text(h) + ": past h/2 the kernel leaks between nodes and the grid no longer sees the membrane's "
+               "strain there; refine the mesh (capsule.mesh.n) and the grid, or lower G"});
+    if (m.dihedral_max_deg > wrinkle_deg)
+      r.warnings.push_back(
+          {"membrane_wrinkling",
+           who + "neighbouring elements meet at up to " + text(m.dihedral_max_deg) + " degrees (" +
+               text(100 * m.wrinkled_fraction) + " % of edges above " + text(wrinkle_deg) +
+               "): the membrane wrinkles or folds at the mesh scale, which a membrane without bending stiffness does "
+               "under compression; add capsule.membrane.bending, or read the result as mesh-dependent"});
+  }
+}
+
 void attach_linear_theory(RunSummary& r, const Scene& sc, const RunDiagnostics& diag) {
   if (sc.outputs.reference != Reference::linear_theory || diag.sample_times().empty()) return;
   LinearTheoryReference ref;
@@ -112,6 +148,23 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
   }
   RunSnapshots snapshots(sc, membranes, steps, r.work);
   const auto integrator = make_time_integrator(sc.numerics.integrator);
+  if (sc.flow.reynolds > 0) {
+    // The spec layer refuses time steps the explicit advection cannot take; this says whether
+    // the grid resolves the flow at all.
+    const InertiaLimits in = inertia_limits(sc);
+    if (in.cell_reynolds > max_resolved_cell_reynolds)
+      r.warnings.push_back(
+          {"unresolved_inertia",
+           "the cell Reynolds number reynolds * U * h = " + text(in.cell_reynolds) + " (U = " + text(in.speed) +
+               ", the shear's largest speed) is above " + text(max_resolved_cell_reynolds) +
+               ": the grid does not resolve the flow's shear layers and the explicit advection oscillates between "
+               "cells; refine the grid to N >= " +
+               std::to_string(int(std::ceil(sc.flow.reynolds * in.speed * sc.domain.box / max_resolved_cell_reynolds))) +
+               " or lower reynolds"});
+  }
+  // The positions at the start of the current step: the last state that passed every check, kept
+  // for the snapshot of a failed run.
+  Positions x_good = x;
   // Which capsule an alarm or a diagnosis is about, when there are several.
   const auto about = [&](std::size_t c) { return capsules > 1 ? "capsule " + std::to_string(c) + ": " : std::string(); };
   // Every capsule's diagnostics due at this step, their columns in one sample.
@@ -139,6 +192,7 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
     // Capsule 0's watch looks at every node's velocity; each watch at its own capsule's shape.
     std::optional<Alarm> alarm = watches[0].check_velocity(integrator->begin_step(sys, x));
     if (!alarm) {
+      x_good = x;
       integrator->end_step(sys, x, dt);
       for (std::size_t c = 0; c < capsules && !alarm; ++c)
         if ((alarm = watches[c].check_positions(x, membranes.elastic(c).area_ratio(), step))) {
@@ -149,6 +203,10 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
     if (!alarm) alarm = diagnose(step, t);
     if (alarm) {
       fail_unstable(r, sc, sys, mesh, step, t, *alarm);
+      // Every failed run keeps its last good state, so a user can see where it broke.
+      snapshots.write(t - dt, x_good, sink, "last good state before the failure");
+      r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
+      assess_membranes(r, sc, membranes, meshes, x_good);
       break;
     }
     r.steps = step;
@@ -172,6 +230,7 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
     r.motion = r.capsules[0].motion;
     r.tank_treading = r.capsules[0].tank_treading;
     attach_linear_theory(r, sc, diags[0]);
+    assess_membranes(r, sc, membranes, meshes, x);
   }
   r.wall_s = seconds_since(t_start);
   return r;

@@ -46,6 +46,14 @@ struct LinearTheoryReference {
   double taylor_D_max_rel = 0;    // max relative error over samples with D_lin >= 0.25 D_lin(end)
 };
 
+// Something a user should know about a result that is not a failure: the numbers are there, but
+// part of what produced them is outside what the discretisation resolves. `code` is stable
+// (common/wire/error_codes.cpp lists them), `message` says what and what to refine.
+struct RunWarning {
+  std::string code;
+  std::string message;
+};
+
 // What each capsule of a run did (capsule 0's is also RunSummary::motion and ::tank_treading).
 struct CapsuleOutcome {
   std::optional<MotionSummary> motion;
@@ -62,6 +70,7 @@ struct RunSummary {
   std::optional<TankTreading> tank_treading;  // only for a capsule that did not tumble
   std::optional<MotionSummary> motion;         // whenever the run cut shear-plane sections
   std::vector<CapsuleOutcome> capsules;        // one per capsule, for a run that succeeded
+  std::vector<RunWarning> warnings;
   std::optional<LinearTheoryReference> linear_theory;
   std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;

@@ -1,6 +1,7 @@
 #include "job_spec.hpp"
 
 #include "sim/geometry.hpp"
+#include "sim/inertia_limits.hpp"
 #include "sim/mesh.hpp"
 #include "sim/observables.hpp"
 #include "json_input.hpp"
@@ -487,6 +488,18 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
   r.finish();
 }
 
+// The explicit advection of a Navier-Stokes run is stable only below a time step that falls with
+// the Reynolds number (sim/inertia_limits.hpp): refuse what cannot be stable.
+void check_inertia(FieldReader& r, const sim::Scene& s) {
+  const sim::InertiaLimits in = sim::inertia_limits(s);
+  if (s.time.dt > in.dt_max())
+    r.error(doc::dt.path, "unstable_time_step",
+            "with reynolds " + format_number(s.flow.reynolds) + " and a shear of speed up to " + format_number(in.speed) +
+                " the explicit advection is stable only for dt <= " + format_number(in.dt_max()) +
+                " (2/(reynolds U^2) = " + format_number(in.dt_advective) + ", h/U = " + format_number(in.dt_cfl) +
+                "; got " + format_number(s.time.dt) + "): reduce dt or reynolds");
+}
+
 // Where capsule i's paths are in the job: "/capsule" for the one-capsule shorthand.
 std::string capsule_path(std::size_t i, bool several) {
   return several ? "/capsules/" + std::to_string(i) : std::string("/capsule");
@@ -640,6 +653,7 @@ sim::Scene parse_job(const json& job) {
     check_box(r, s);
     check_placement(r, s, several);
   }
+  if (domain_ok && time_ok && reynolds && *reynolds > 0) check_inertia(r, s);
   check_snapshot_volume(r, s);
   r.finish();
 

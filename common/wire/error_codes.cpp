@@ -42,12 +42,17 @@ const std::vector<ErrorCode>& error_codes() {
       {"invalid_path", S::spec, 422, "a sweep key that is not a settable dotted path"},
       {"too_many_children", S::spec, 422, "a sweep that expands into more than 256 jobs"},
       {"too_many_errors", S::spec, 422, "more than 100 errors: the first 100 are listed"},
+      {"unstable_time_step", S::spec, 422, "a time step the explicit advection of a Navier-Stokes run cannot take"},
 
       {"numerical_instability", S::job, 0, "the run blew up; the error names the step, the time and the largest stable dt"},
       {"cancelled", S::job, 0, "the job was cancelled"},
       {"invalid_spec", S::job, 0, "a stored job no longer parses (a daemon upgrade tightened validation)"},
       {"unwritable_snapshot_dir", S::job, 0, "the snapshot directory could not be created"},
       {"store_error", S::job, 0, "the job store failed while the job ran"},
+
+      {"under_resolved_membrane", S::warning, 0, "element edges grew longer than the grid spacing: the kernel leaks between nodes"},
+      {"membrane_wrinkling", S::warning, 0, "neighbouring elements meet at more than 30 degrees: the membrane wrinkles or folds at the mesh scale"},
+      {"unresolved_inertia", S::warning, 0, "the cell Reynolds number exceeds 2: the grid does not resolve the flow at this Reynolds number"},
   };
   return table;
 }
@@ -71,6 +76,7 @@ const char* to_string(ErrorSource s) {
     case ErrorSource::spec: return "spec";
     case ErrorSource::server: return "server";
     case ErrorSource::job: return "job";
+    case ErrorSource::warning: return "warning";
   }
   return "?";
 }

@@ -15,12 +15,13 @@ enum class ErrorSource {
   spec,     // the job spec (422, with a JSON path)
   server,   // this daemon's limits and state
   job,      // how a job ended (its result's error)
+  warning,  // something a finished result should say about itself (its result's warnings)
 };
 
 struct ErrorCode {
   std::string_view code;
   ErrorSource source;
-  int http_status;  // 0: a job outcome, never a response status
+  int http_status;  // 0: a job outcome or warning, never a response status
   std::string_view meaning;
 };
 

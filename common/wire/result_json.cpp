@@ -214,6 +214,12 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
     r["capsules"] = all;
   }
 
+  if (!summary.warnings.empty()) {
+    json w = json::array();
+    for (const auto& warning : summary.warnings) w.push_back({{"code", warning.code}, {"message", warning.message}});
+    r["warnings"] = w;
+  }
+
   json runtime = {{"steps", summary.steps}};
   put_finite(runtime, "wall_s", summary.wall_s);
   put_finite(runtime, "step_ms", summary.step_ms);

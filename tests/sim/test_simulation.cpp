@@ -306,3 +306,44 @@ TEST_CASE("several capsules: far apart, each deforms as it would alone", "[simul
   CHECK(D_pair == Approx(D_alone).epsilon(0.05));
   CHECK(D_pair != D_alone);  // they do feel each other
 }
+
+TEST_CASE("a mesh coarser than the grid gets a warning that the kernel leaks between its nodes", "[simulation][warnings]") {
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 32, 0.002, 0.01);
+  sc.capsule().mesh.n = 4;  // edges of about 0.4 a on a grid of h = 0.125 a
+  MemorySink sink;
+  const RunSummary coarse = run_simulation(sc, sink);
+  REQUIRE(coarse.status == RunSummary::Status::succeeded);
+  REQUIRE(coarse.warnings.size() == 1);
+  CHECK(coarse.warnings[0].code == "under_resolved_membrane");
+  CHECK_THAT(coarse.warnings[0].message, Catch::Contains("refine the mesh"));
+  sc.capsule().mesh.n = 24;
+  MemorySink fine_sink;
+  CHECK(run_simulation(sc, fine_sink).warnings.empty());
+}
+
+TEST_CASE("a Navier-Stokes run whose grid does not resolve the flow says so", "[simulation][warnings]") {
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 16, 0.001, 0.005);
+  sc.capsule().mesh.n = 8;
+  sc.flow.reynolds = 100;  // cell Reynolds number 100 * 2 * 0.25 = 50
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  bool warned = false;
+  for (const auto& w : r.warnings) warned |= w.code == "unresolved_inertia";
+  CHECK(warned);
+}
+
+TEST_CASE("a failed run keeps its last good state as a VTK snapshot", "[simulation][stability]") {
+  Scene sc = ghostflow::test::sphere_scene(LawType::evans_skalak, 0.01, 16, 0.05, 2.0);  // far past the limit
+  sc.capsule().mesh.n = 8;
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::failed);
+  REQUIRE(sink.snapshots.size() == 1);
+  CHECK(sink.snapshots[0].first == Approx(r.instability->t - sc.time.dt));
+  CHECK_THAT(sink.snapshots[0].second, Catch::Contains("last good state"));
+  CHECK_THAT(r.error_message, Catch::Contains("last good state"));
+  // The state written is finite: the VTK has no nan or inf.
+  CHECK(sink.snapshots[0].second.find("nan") == std::string::npos);
+  CHECK(sink.snapshots[0].second.find("inf") == std::string::npos);
+}

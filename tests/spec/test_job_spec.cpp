@@ -542,3 +542,15 @@ TEST_CASE("capsules must not overlap at t = 0, periodic images included, nor rea
   job["outputs"] = {{"series", {"taylor"}}, {"reference", "linear_theory"}};
   CHECK(has_error(job, "/outputs/reference", "incompatible_fields"));
 }
+
+TEST_CASE("a Navier-Stokes time step the explicit advection cannot take is refused at /time/dt", "[spec]") {
+  json job = minimal_job();
+  job["flow"] = {{"reynolds", 1000}};
+  job["time"] = {{"dt", 0.01}, {"end", 0.5}};  // 2/(Re U^2) = 5e-4 for U = 2
+  const auto errors = errors_of(job);
+  REQUIRE(error_at(errors, "/time/dt"));
+  CHECK(error_at(errors, "/time/dt")->code == "unstable_time_step");
+  CHECK_THAT(error_at(errors, "/time/dt")->message, Catch::Contains("0.0005"));
+  job["time"]["dt"] = 4e-4;
+  CHECK(errors_of(job).empty());
+}

@@ -100,3 +100,12 @@ TEST_CASE("a refusal's status comes from the table; an undeclared code is a bug"
   CHECK_THROWS_AS(wire::http_status_of("no_such_code"), std::logic_error);
   CHECK_THROWS_AS(wire::http_status_of("cancelled"), std::logic_error);  // a job outcome, not a refusal
 }
+
+TEST_CASE("result.schema.json lists exactly the declared warning codes", "[wire][docs]") {
+  const json schema = json::parse(source_text("schema/result.schema.json"));
+  const json listed = schema.at("/properties/warnings/items/properties/code/enum"_json_pointer);
+  std::set<std::string> declared;
+  for (const auto& e : wire::error_codes())
+    if (e.source == wire::ErrorSource::warning) declared.insert(std::string(e.code));
+  CHECK(std::set<std::string>(listed.begin(), listed.end()) == declared);
+}

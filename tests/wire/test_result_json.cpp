@@ -239,3 +239,12 @@ TEST_CASE("a job of several capsules gets a capsules array; capsule 0 stays at t
   const json single = result_json("8", spec_with_series(), plain_summary(), sim::MemorySink{}, {});
   CHECK_FALSE(single.contains("capsules"));
 }
+
+TEST_CASE("warnings reach the result with their codes; a clean run has none", "[wire]") {
+  sim::RunSummary r = plain_summary();
+  CHECK_FALSE(result_json("1", spec_with_series(), r, sim::MemorySink{}, {}).contains("warnings"));
+  r.warnings.push_back({"under_resolved_membrane", "element edges grew to 0.2 a"});
+  const json out = result_json("1", spec_with_series(), r, sim::MemorySink{}, {});
+  REQUIRE(out["warnings"].size() == 1);
+  CHECK(out["warnings"][0]["code"] == "under_resolved_membrane");
+}
