@@ -25,6 +25,7 @@ int serve_main(int argc, char** argv) {
     return 0;
   }
   ghostflow::server::resolve_thread_defaults(options, cores);
+  ghostflow::server::resolve_memory_defaults(options.limits);
   return ghostflow::server::serve_command(options);
 }
 

@@ -56,7 +56,7 @@ int serve_command(const ServeOptions& o) {
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());
 
-    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers});
+    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget});
     ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost};
 
     boost::asio::io_context io(1);

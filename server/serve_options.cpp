@@ -50,6 +50,16 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
   serve.add_option("--max-queue", o.limits.max_queue, "most queued jobs; more: 503 queue_full")
       ->capture_default_str()
       ->check(CLI::Range(1LL, 10000000LL));
+  serve.add_option("--max-job-memory", o.limits.max_job_memory,
+                   "most memory one job may need (fluid + mesh + outputs, estimated; 512M, 4G, ...); more: 422. "
+                   "Default: the budget")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(0LL, 1LL << 50));
+  serve.add_option("--memory-budget", o.limits.memory_budget,
+                   "memory all running jobs together may need; a queued job waits until its estimate fits. "
+                   "Default: 3/4 of this machine's memory")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(0LL, 1LL << 50));
   serve.add_option("--log-level", o.log_level, "trace, debug, info, warn or error (logs go to stderr)")
       ->capture_default_str()
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));

@@ -1,6 +1,7 @@
 #include "api/cost_model.hpp"
 
 #include "sim/fluid_solver.hpp"
+#include "sim/observables.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,27 @@ constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, pla
 // and per element (reference shape, law state), rounded up from the structures in common/sim.
 constexpr long long bytes_per_node = 1024, bytes_per_element = 256;
 constexpr long long double_bytes = sizeof(double);
+// Outputs held until the end of the run: a sample column costs ~120 bytes in memory (a map entry
+// of the engine's sample, and its text in the result JSON); a histogram bin or a profile point
+// ~50; a VTK snapshot ~120 bytes per node while it is written.
+constexpr long long bytes_per_sample_value = 120, bytes_per_bin = 50, bytes_per_profile_point = 50;
+constexpr long long bytes_per_snapshot_node = 120;
+// A stable run keeps E/E0 within (0.02, 50) (the stability watch), so a histogram has at most
+// 50/bin_width bins; a profile about as many points as the membrane has elements along its section.
+constexpr double max_strain_range = 50;
+
+long long output_bytes(const sim::Scene& sc, long long nodes) {
+  const double samples = std::floor(sc.time.end / sc.outputs.every) + 2;
+  std::size_t columns = 0;
+  for (std::size_t c = 0; c < sc.capsules.size(); ++c) columns += sim::series_columns(sc, c).size();
+  double bytes = samples * double(columns + 1) * bytes_per_sample_value;
+  const double capsules = double(sc.capsules.size());
+  bytes += capsules * double(sc.outputs.histogram_times.size()) * std::min(1e6, max_strain_range / sc.outputs.histogram_bin_width) *
+           bytes_per_bin;
+  bytes += capsules * double(sc.outputs.profile_times.size()) * 4.0 * std::sqrt(double(nodes)) * bytes_per_profile_point;
+  if (!sc.outputs.snapshot_times.empty()) bytes += double(nodes) * bytes_per_snapshot_node;
+  return (long long)bytes;
+}
 
 double planning_solves(sim::FftPlanning p) {
   switch (p) {
@@ -30,6 +52,8 @@ double planning_solves(sim::FftPlanning p) {
 }
 
 }  // namespace
+
+long long estimate_memory(const sim::Scene& scene) { return estimate_cost(scene).memory_bytes; }
 
 CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   CostEstimate c;
@@ -48,7 +72,8 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   c.fluid_bytes = sim::fluid_solver_bytes(sim::PeriodicGrid(int(N), sc.domain.box), navier_stokes);
   if (sc.flow.driver == sim::Driver::force_planes) c.fluid_bytes += N * double_bytes;
   c.mesh_bytes = c.nodes * bytes_per_node + c.elements * bytes_per_element;
-  c.memory_bytes = c.fluid_bytes + c.mesh_bytes;
+  c.output_bytes = output_bytes(sc, c.nodes);
+  c.memory_bytes = c.fluid_bytes + c.mesh_bytes + c.output_bytes;
 
   const double speedup = std::pow(double(std::max(1, sc.numerics.threads)), thread_exponent);
   const double fluid_s =
@@ -67,6 +92,7 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"memory_bytes", c.memory_bytes},
           {"fluid_bytes", c.fluid_bytes},
           {"mesh_bytes", c.mesh_bytes},
+          {"output_bytes", c.output_bytes},
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
           {"run_time_s", c.run_time_s},

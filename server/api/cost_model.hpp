@@ -17,7 +17,9 @@ struct CostEstimate {
   int elements = 0;
   long long fluid_bytes = 0;  // grid arrays of the fluid solver (and the force-plane profile)
   long long mesh_bytes = 0;   // membrane state, forces and delta-kernel stencils
-  long long memory_bytes = 0;
+  long long output_bytes = 0; // what the run holds of its outputs until the end (samples, histograms,
+                              // profiles, the result JSON)
+  long long memory_bytes = 0; // fluid + mesh + outputs: what --max-job-memory and --memory-budget count
   double step_s = 0;
   double setup_s = 0;  // FFTW planning and mesh generation
   double run_time_s = 0;
@@ -25,6 +27,8 @@ struct CostEstimate {
 };
 
 CostEstimate estimate_cost(const sim::Scene& scene, const CostConstants& constants = {});
+// The memory part alone (it needs no calibration): fluid + mesh + outputs, in bytes.
+long long estimate_memory(const sim::Scene& scene);
 nlohmann::json to_json(const CostEstimate& c);
 
 }  // namespace ghostflow::server

@@ -17,7 +17,15 @@ struct ServerLimits {
   int max_mesh_n = 100;                  // capsule.mesh.n
   double max_steps = spec::max_steps;    // time.end / time.dt (the spec layer's own bound by default)
   long long max_queue = 1000;            // queued jobs; more: 503 queue_full
+  // Memory (fluid + mesh + outputs, from the cost model's estimate), in bytes. 0 for the budget:
+  // three quarters of this machine's memory, found at start-up. A job over either is refused; the
+  // workers start a queued job only when its estimate fits in what the running ones leave.
+  long long max_job_memory = 0;          // 0: the budget
+  long long memory_budget = 0;           // across all running jobs
 };
+
+// Fills in the memory limits left at 0 from the machine's physical memory.
+void resolve_memory_defaults(ServerLimits& limits);
 
 // Errors (with JSON paths, for a 422) of a scene that the spec layer accepted.
 std::vector<spec::SpecError> check_limits(const sim::Scene& scene, const ServerLimits& limits);

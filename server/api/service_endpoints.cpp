@@ -15,7 +15,8 @@ using json = nlohmann::json;
 
 json limits_json(const ServerLimits& l) {
   return {{"max_body_bytes", l.max_body_bytes}, {"max_grid", l.max_grid}, {"max_mesh_n", l.max_mesh_n},
-          {"max_steps", l.max_steps}, {"max_queue", l.max_queue}};
+          {"max_steps", l.max_steps}, {"max_queue", l.max_queue},
+          {"max_job_memory_bytes", l.max_job_memory}, {"memory_budget_bytes", l.memory_budget}};
 }
 
 }  // namespace
@@ -27,6 +28,7 @@ ApiResponse health(ApiContext& ctx, const ApiCall&) {
                              {"workers", ctx.workers},
                              {"threads_per_job", ctx.threads_per_job},
                              {"running", ctx.pool.running()},
+                             {"reserved_memory_bytes", ctx.pool.reserved_memory()},
                              {"queued", ctx.store.count(JobStatus::queued)},
                              {"uptime_s", unix_now() - ctx.started_at},
                              {"limits", limits_json(ctx.limits)}});

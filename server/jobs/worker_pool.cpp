@@ -1,7 +1,9 @@
 #include "jobs/worker_pool.hpp"
 
+#include "api/cost_model.hpp"
 #include "jobs/job_runner.hpp"
 #include "jobs/wisdom_file.hpp"
+#include "spec/job_spec.hpp"
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -30,6 +32,16 @@ void record_store_failure(JobStore& store, const JobRecord& job, int worker, con
   } catch (const std::exception& again) {
     spdlog::critical("job.unrecorded id={} error=\"{}\" (left running; requeued at the next start)", job.id,
                      again.what());
+  }
+}
+
+// The memory a stored job will need (its normalised spec is valid; an unreadable one is left to
+// run_job, which fails it, so it costs nothing here).
+long long memory_of(const JobRecord& job) {
+  try {
+    return estimate_memory(spec::parse_job(nlohmann::json::parse(job.normalised_spec)));
+  } catch (const std::exception&) {
+    return 0;
   }
 }
 
@@ -63,6 +75,11 @@ int WorkerPool::running() const {
   return int(running_.size());
 }
 
+long long WorkerPool::reserved_memory() const {
+  std::lock_guard lock(mutex_);
+  return reserved_total_;
+}
+
 void WorkerPool::shutdown() {
   {
     std::lock_guard lock(mutex_);
@@ -79,8 +96,21 @@ std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, St
   std::unique_lock lock(mutex_);
   while (!stopping_) {
     try {
-      if (auto job = store.claim_next("worker " + std::to_string(index))) {
+      long long needed = 0;
+      // The queue's head runs when its estimate fits beside the running jobs, or alone.
+      const auto fits = [&](const JobRecord& next) {
+        needed = memory_of(next);
+        const bool ok = settings_.memory_budget <= 0 || reserved_total_ == 0 ||
+                        reserved_total_ + needed <= settings_.memory_budget;
+        if (!ok)
+          spdlog::debug("job.waiting_for_memory id={} needs={} reserved={} budget={}", next.id, needed,
+                        reserved_total_, settings_.memory_budget);
+        return ok;
+      };
+      if (auto job = store.claim_next_if("worker " + std::to_string(index), fits)) {
         running_[job->id] = &flag;
+        reserved_[job->id] = needed;
+        reserved_total_ += needed;
         return job;
       }
       wake_.wait_for(lock, idle_poll);
@@ -111,6 +141,9 @@ void WorkerPool::work(int index) {
     {
       std::lock_guard lock(mutex_);
       running_.erase(job->id);
+      reserved_total_ -= reserved_[job->id];
+      reserved_.erase(job->id);
+      wake_.notify_all();  // memory is free again: a waiting queue head may fit now
     }
     save_wisdom(settings_.wisdom_file, "worker" + std::to_string(index));
   }

@@ -21,6 +21,9 @@ struct WorkerPoolSettings {
   std::filesystem::path snapshots_root;  // VTK snapshots: <root>/<job id>/
   std::filesystem::path wisdom_file;     // FFTW wisdom, saved after each job
   int workers = 1;
+  // Memory all running jobs together may need (their estimates, api/cost_model); 0: no budget. A
+  // worker claims the queue's head only when it fits beside the running jobs (or runs alone).
+  long long memory_budget = 0;
 };
 
 class WorkerPool {
@@ -34,6 +37,8 @@ class WorkerPool {
   // Asks a job running here to stop (within one step). False if it is not running here.
   bool request_cancel(long long id);
   int running() const;
+  // The memory estimates of the running jobs, summed.
+  long long reserved_memory() const;
   // Stops claiming, asks every running job to stop (they are requeued, see job_runner.hpp) and
   // joins the workers. Idempotent.
   void shutdown();
@@ -47,6 +52,8 @@ class WorkerPool {
   std::condition_variable wake_;
   bool stopping_ = false;
   std::map<long long, StopFlag*> running_;  // flags live on their worker's stack while it runs
+  std::map<long long, long long> reserved_;  // memory estimate of each running job
+  long long reserved_total_ = 0;
   std::vector<std::thread> threads_;
 };
 

@@ -195,21 +195,29 @@ void JobStore::add_event(long long id, const std::string& event, const std::stri
   insert_event(db_, id, unix_now(), event, detail);
 }
 
-std::optional<JobRecord> JobStore::claim_next(const std::string& detail) {
+std::optional<JobRecord> JobStore::claim_next_if(const std::string& detail,
+                                                 const std::function<bool(const JobRecord&)>& admit) {
   const double now = unix_now();
   Transaction tx(db_);
-  auto st = db_.prepare(
-      std::string("UPDATE jobs SET status = 'running', started_at = ?1, finished_at = NULL, attempts = attempts + 1 "
-                  "WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY priority DESC, id LIMIT 1) "
-                  "RETURNING ") +
-      job_columns);
-  st.bind_all(now);
-  if (!st.step()) return std::nullopt;  // nothing queued: the transaction rolls back, harmlessly
-  JobRecord job = read_job(st);
-  st.run();  // RETURNING: the update completes when the statement is stepped to the end
+  auto next = db_.prepare(std::string("SELECT ") + job_columns +
+                          " FROM jobs WHERE status = 'queued' ORDER BY priority DESC, id LIMIT 1");
+  if (!next.step()) return std::nullopt;
+  JobRecord job = read_job(next);
+  if (!admit(job)) return std::nullopt;  // rolls back: nothing changed
+  auto st = db_.prepare("UPDATE jobs SET status = 'running', started_at = ?2, finished_at = NULL, "
+                        "attempts = attempts + 1 WHERE id = ?1 AND status = 'queued'");
+  st.bind_all(job.id, now).run();
+  job.status = JobStatus::running;
+  job.started_at = now;
+  job.finished_at.reset();
+  ++job.attempts;
   insert_event(db_, job.id, now, "started", detail + ", attempt " + std::to_string(job.attempts));
   tx.commit();
   return job;
+}
+
+std::optional<JobRecord> JobStore::claim_next(const std::string& detail) {
+  return claim_next_if(detail, [](const JobRecord&) { return true; });
 }
 
 void JobStore::write_outputs(long long id, const OutputBatch& batch, const std::string& progress) {

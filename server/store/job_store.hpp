@@ -10,6 +10,7 @@
 #include "store/sqlite_db.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -74,6 +75,10 @@ class JobStore {
   // The next queued job (highest priority, then oldest) becomes running. `detail` goes into the
   // "started" event (which worker, which attempt).
   std::optional<JobRecord> claim_next(const std::string& detail);
+  // The same, only if `admit` accepts the next queued job (priority, then FIFO); otherwise it
+  // stays queued and nothing is claimed: the queue's head waits (for memory, say) rather than
+  // being overtaken.
+  std::optional<JobRecord> claim_next_if(const std::string& detail, const std::function<bool(const JobRecord&)>& admit);
   // Appends outputs and the latest progress of a running job.
   void write_outputs(long long id, const OutputBatch& batch, const std::string& progress);
   // The last outputs, the terminal status, error and result, in one transaction.

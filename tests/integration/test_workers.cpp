@@ -66,3 +66,41 @@ TEST_CASE("a higher priority runs first, and equal priorities run in submission 
   CHECK(started(high_query) < started(high_body));
   CHECK(started(high_body) < started(low));
 }
+
+TEST_CASE("memory budgets: a job over --max-job-memory is refused, a queued job waits for the budget", "[integration]") {
+  long long need_long = 0, need_short = 0;
+  {
+    TempDir dir;
+    Daemon d(dir.path(), {"--workers", "1"});
+    const auto estimate = [&](const json& job) {
+      const auto dry = d.post("/v1/jobs?dry_run=true", job.dump());
+      REQUIRE(dry.status == 200);
+      return dry.json().at("estimate").at("memory_bytes").get<long long>();
+    };
+    need_long = estimate(tiny_job(100.0, "first"));
+    need_short = estimate(tiny_job(0.04, "second"));
+    REQUIRE(need_short > 0);
+    REQUIRE(need_long > need_short);  // its outputs are longer
+  }
+  {
+    TempDir dir;
+    Daemon d(dir.path(), {"--workers", "1", "--max-job-memory", std::to_string(need_short - 1)});
+    const auto r = d.post("/v1/jobs", tiny_job(0.04).dump());
+    INFO(r.body);
+    REQUIRE(r.status == 422);
+    CHECK(r.json().at("error").at("code") == "limit_exceeded");
+    CHECK(r.json().at("error").at("message").get<std::string>().find("--max-job-memory") != std::string::npos);
+  }
+  TempDir dir;
+  // Room for the long job and half the short one: two workers, but one job at a time.
+  Daemon d(dir.path(), {"--workers", "2", "--memory-budget", std::to_string(need_long + need_short / 2)});
+  const std::string first = submit(d, tiny_job(100.0, "first"));
+  REQUIRE(wait_until_running(d, first, 1, 20s));
+  const std::string second = submit(d, tiny_job(0.04, "second"));
+  // The second would find a worker but not the memory: it stays queued while the first runs.
+  REQUIRE(wait_until_running(d, first, 5, 20s));
+  CHECK(job_status(d, second).at("status") == "queued");
+  CHECK(d.get("/v1/health").json().at("reserved_memory_bytes") == need_long);
+  REQUIRE(d.post("/v1/jobs/" + first + "/cancel").status == 202);
+  CHECK(wait_for_status(d, second, "succeeded", 30s));
+}

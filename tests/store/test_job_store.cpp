@@ -66,3 +66,26 @@ TEST_CASE("a sweep that cannot be stored whole is not stored at all", "[store]")
   CHECK(store.db().scalar("SELECT count(*) FROM jobs") == 0);
   CHECK(store.db().scalar("SELECT count(*) FROM events") == 0);
 }
+
+TEST_CASE("claim_next_if claims the queue's head only when admitted; otherwise it stays queued", "[store]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long low = store.submit({"low", 0, "{}", "{}"});
+  const long long high = store.submit({"high", 5, "{}", "{}"});
+  long long offered = 0;
+  const auto refuse = [&](const JobRecord& j) {
+    offered = j.id;
+    return false;
+  };
+  CHECK_FALSE(store.claim_next_if("worker 1", refuse));
+  CHECK(offered == high);  // the head by priority, not overtaken by the other
+  CHECK(store.find(high)->status == JobStatus::queued);
+  CHECK(store.find(high)->attempts == 0);
+  const auto claimed = store.claim_next_if("worker 1", [](const JobRecord&) { return true; });
+  REQUIRE(claimed);
+  CHECK(claimed->id == high);
+  CHECK(claimed->status == JobStatus::running);
+  CHECK(claimed->attempts == 1);
+  CHECK(store.find(high)->status == JobStatus::running);
+  CHECK(store.claim_next("worker 2")->id == low);
+}
