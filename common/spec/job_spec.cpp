@@ -691,6 +691,18 @@ json capsule_json(const sim::CapsuleSpec& c, const json& original) {
 
 }  // namespace
 
+sim::Scene parse_normalised(const json& normalised) {
+  json job = normalised;
+  const auto drop_physical = [](json& capsule) {
+    if (capsule.is_object() && capsule.contains("membrane") && capsule["membrane"].is_object())
+      capsule["membrane"].erase("physical");
+  };
+  if (job.is_object() && job.contains("capsule")) drop_physical(job["capsule"]);
+  if (job.is_object() && job.contains("capsules") && job["capsules"].is_array())
+    for (auto& c : job["capsules"]) drop_physical(c);
+  return parse_job(job);
+}
+
 json normalised_spec(const sim::Scene& s, const json& original) {
   // One capsule keeps the shorthand (every stored one-capsule spec reads as before); several are
   // an array, each with its own physical inputs echoed.

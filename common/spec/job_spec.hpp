@@ -32,6 +32,11 @@ sim::Scene parse_job(const nlohmann::json& job);
 // physical membrane inputs are taken from it, everything else comes from the scene.
 nlohmann::json normalised_spec(const sim::Scene& scene, const nlohmann::json& original);
 
+// The scene of a normalised spec (as stored with every job). Its membranes carry G (and beta, kb)
+// next to the physical inputs they came from, which parse_job would call conflicting: the echoes
+// are dropped before parsing. Throws SpecException like parse_job.
+sim::Scene parse_normalised(const nlohmann::json& normalised);
+
 // Largest extent of the undeformed capsule, in units of the reference radius a (a sphere: 2).
 double capsule_extent(const sim::ShapeSpec& shape);
 

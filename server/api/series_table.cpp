@@ -20,7 +20,7 @@ std::vector<std::string> series_columns(const json& normalised_spec, std::size_t
   // The normalised spec is a valid job: its scene says which observables, and which of their
   // optional columns, the run records (sim/observables.hpp).
   try {
-    const sim::Scene scene = spec::parse_job(normalised_spec);
+    const sim::Scene scene = spec::parse_normalised(normalised_spec);
     if (capsule >= scene.capsules.size()) return {};
     return sim::series_columns(scene, capsule);
   } catch (const spec::SpecException&) {

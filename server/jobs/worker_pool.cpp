@@ -39,7 +39,7 @@ void record_store_failure(JobStore& store, const JobRecord& job, int worker, con
 // run_job, which fails it, so it costs nothing here).
 long long memory_of(const JobRecord& job) {
   try {
-    return estimate_memory(spec::parse_job(nlohmann::json::parse(job.normalised_spec)));
+    return estimate_memory(spec::parse_normalised(nlohmann::json::parse(job.normalised_spec)));
   } catch (const std::exception&) {
     return 0;
   }

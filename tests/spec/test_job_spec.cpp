@@ -554,3 +554,18 @@ TEST_CASE("a Navier-Stokes time step the explicit advection cannot take is refus
   job["time"]["dt"] = 4e-4;
   CHECK(errors_of(job).empty());
 }
+
+TEST_CASE("a normalised spec with physical inputs reads back as the same scene", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"] = json::parse(R"({"law": "evans_skalak", "physical": {"viscosity_cP": 1.2,
+      "shear_rate_per_s": 15, "radius_cm": 3.338e-4, "modulus_dyn_per_cm": 6e-3, "area_modulus_dyn_per_cm": 0.06,
+      "bending_modulus_erg": 1.8e-12}})");
+  const sim::Scene s = parse_job(job);
+  const json n = normalised_spec(s, job);
+  REQUIRE(n["capsule"]["membrane"].contains("physical"));  // echoed beside G
+  CHECK_THROWS_AS(parse_job(n), SpecException);          // G and physical together
+  const sim::Scene again = ghostflow::spec::parse_normalised(n);
+  CHECK(again.capsule().membrane.G == s.capsule().membrane.G);
+  CHECK(again.capsule().membrane.beta == s.capsule().membrane.beta);
+  CHECK(again.capsule().membrane.bending.modulus == s.capsule().membrane.bending.modulus);
+}
