@@ -109,4 +109,9 @@ void CoupledSystem::mobility(const Positions& x, const std::vector<Vec3>& f, std
   ib_.interpolate(*fluid, u);
 }
 
+void CoupledSystem::linear_response(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {
+  membrane_.force_derivative(x, v, dforce_);
+  mobility(x, dforce_, out);
+}
+
 }  // namespace ghostflow::sim

@@ -38,6 +38,8 @@ class CoupledSystem final : public VelocityField {
   // Navier-Stokes job builds a Stokes solver for this on first use (the linearised explicit step
   // is a Stokes one).
   void mobility(const Positions& x, const std::vector<Vec3>& f, std::vector<Vec3>& u);
+  // out = S(x) dF(x)[v]: the membrane's force derivative along v through the mobility.
+  void linear_response(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) override;
 
   bool navier_stokes() const { return sc_.flow.reynolds > 0; }
   MembraneForces& membrane() { return membrane_; }
@@ -57,7 +59,7 @@ class CoupledSystem final : public VelocityField {
   std::unique_ptr<FluidSolver> fluid_;
   std::unique_ptr<FluidSolver> stokes_for_mobility_;  // Navier-Stokes jobs only, built on demand
   WorkCounters& work_;
-  std::vector<Vec3> force_;
+  std::vector<Vec3> force_, dforce_;
   std::vector<double> u_bg_;
   bool located_ = false;  // the force arrays are zero until the first spread
 };

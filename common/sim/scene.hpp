@@ -15,7 +15,9 @@ enum class LawType { neo_hookean, evans_skalak, skalak, quadratic };
 enum class Driver { force_planes, imposed };
 enum class Symbols { finite_difference, spectral };
 enum class KernelType { cosine, peskin4 };
-enum class Integrator { euler, rk2 };
+enum class Integrator { euler, rk2, semi_implicit, ros2 };
+// The steps that solve a linear system with the membrane's Jacobian (semi_implicit.hpp): Stokes only.
+inline bool linearly_implicit(Integrator i) { return i == Integrator::semi_implicit || i == Integrator::ros2; }
 enum class FftPlanning { estimate, measure, patient };
 enum class Reference { none, linear_theory };
 // Time series a job may record; their names, columns and computation are declared once in
@@ -69,6 +71,10 @@ struct NumericsSpec {
   Symbols symbols = Symbols::finite_difference;
   KernelType kernel = KernelType::cosine;
   Integrator integrator = Integrator::euler;
+  // The linearly implicit steps' Krylov solves (semi_implicit, ros2): relative residual reached, and the most iterations
+  // before the step counts as failed.
+  double implicit_tolerance = 1e-4;
+  int implicit_max_iterations = 500;
   FftPlanning planning = FftPlanning::measure;
   int threads = 1;  // FFTW and loop threads for this job
 };

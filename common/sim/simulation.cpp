@@ -29,9 +29,13 @@ void check_scene(const Scene& sc) {
     throw std::invalid_argument("the imposed shear driver is Stokes-only (reynolds must be 0)");
   if (sc.flow.reynolds > 0 && sc.numerics.integrator == Integrator::rk2)
     throw std::invalid_argument("rk2 needs two fluid solves per step and is Stokes-only");
+  if (sc.flow.reynolds > 0 && linearly_implicit(sc.numerics.integrator))
+    throw std::invalid_argument("the linearly implicit steps linearise the Stokes mobility and are Stokes-only");
   if (sc.domain.grid < 8 || sc.domain.grid % 2) throw std::invalid_argument("grid must be even, >= 8");
   if (!(sc.time.dt > 0) || !(sc.time.end > 0)) throw std::invalid_argument("dt and end must be > 0");
 }
+
+const char* name_of_step(Integrator i) { return i == Integrator::ros2 ? "ros2" : "semi-implicit"; }
 
 void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const TriMesh& mesh, long step, double t,
                    const Alarm& alarm) {
@@ -57,7 +61,10 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
         << " (this job has dt = " << sc.time.dt << ")";
   else
     msg << ". The largest stable dt could not be estimated";
-  if (rep.dt_stable_estimate > 0 && sc.time.dt > 0.9 * rep.dt_stable_estimate)
+  if (linearly_implicit(sc.numerics.integrator))
+    msg << "; the " << name_of_step(sc.numerics.integrator) << " step is not bound by that limit, so the failure is nonlinear: halve dt, or refine "
+           "the grid or the mesh";
+  else if (rep.dt_stable_estimate > 0 && sc.time.dt > 0.9 * rep.dt_stable_estimate)
     msg << ": reduce dt below about " << 0.8 * rep.dt_stable_estimate;
   else
     msg << "; dt is within the linear limit, so the membrane itself has failed (for example "
@@ -74,6 +81,26 @@ std::string text(double v) {
   s.precision(3);
   s << v;
   return s.str();
+}
+
+void record_solve(ImplicitSolveStats& st, const LinearSolveReport& solve) {
+  st.solves += solve.solves;
+  st.iterations += solve.iterations;
+  st.iterations_max = std::max(st.iterations_max, solve.iterations);
+  st.residual_max = std::max(st.residual_max, solve.residual);
+}
+
+// A linearly implicit step whose Krylov solve did not reach its tolerance: the step was not taken.
+void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const LinearSolveReport& solve) {
+  std::ostringstream msg;
+  msg << "the " << name_of_step(sc.numerics.integrator) << " step's linear solve did not converge at step " << step << " (gamma_dot t = " << t
+      << "): relative residual " << solve.residual << " after " << solve.iterations
+      << " GMRES iterations, tolerance " << sc.numerics.implicit_tolerance << ". The linearisation no longer "
+      << "describes the step (the membrane moves too far in one dt): halve dt (this job has dt = " << sc.time.dt
+      << "), or raise numerics.implicit_max_iterations (" << sc.numerics.implicit_max_iterations << ").";
+  r.status = RunSummary::Status::failed;
+  r.error_code = "implicit_solve_failed";
+  r.error_message = msg.str();
 }
 
 // Resolution and wrinkling of each capsule at the end (or at the last good state of a failed run).
@@ -147,7 +174,9 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
     watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size());
   }
   RunSnapshots snapshots(sc, membranes, steps, r.work);
-  const auto integrator = make_time_integrator(sc.numerics.integrator);
+  const auto integrator = make_time_integrator(sc.numerics);
+  if (linearly_implicit(sc.numerics.integrator))
+    r.implicit = ImplicitSolveStats{.tolerance = sc.numerics.implicit_tolerance};
   if (sc.flow.reynolds > 0) {
     // The spec layer refuses time steps the explicit advection cannot take; this says whether
     // the grid resolves the flow at all.
@@ -194,6 +223,16 @@ RunSummary run_simulation(const Scene& sc, ResultSink& sink) {
     if (!alarm) {
       x_good = x;
       integrator->end_step(sys, x, dt);
+      if (const auto solve = integrator->last_solve()) {
+        record_solve(*r.implicit, *solve);
+        if (!solve->converged) {
+          fail_solve(r, sc, step, t, *solve);
+          snapshots.write(t - dt, x_good, sink, "last good state before the failure");
+          r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
+          assess_membranes(r, sc, membranes, meshes, x_good);
+          break;
+        }
+      }
       for (std::size_t c = 0; c < capsules && !alarm; ++c)
         if ((alarm = watches[c].check_positions(x, membranes.elastic(c).area_ratio(), step))) {
           alarm->reason = about(c) + alarm->reason;

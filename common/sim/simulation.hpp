@@ -60,6 +60,16 @@ struct CapsuleOutcome {
   std::optional<TankTreading> tank_treading;
 };
 
+// What the semi-implicit step's linear solves did over a run.
+struct ImplicitSolveStats {
+  long solves = 0;      // linear systems (semi_implicit one a step, ros2 two)
+  long iterations = 0;  // GMRES iterations, summed over the solves
+  int iterations_max = 0;  // the most in one step
+  double residual_max = 0;  // the largest relative residual a step was taken with
+  double tolerance = 0;
+  double iterations_mean() const { return solves > 0 ? double(iterations) / double(solves) : 0.0; }
+};
+
 struct RunSummary {
   enum class Status { succeeded, failed, cancelled };
   Status status = Status::succeeded;
@@ -71,6 +81,7 @@ struct RunSummary {
   std::optional<MotionSummary> motion;         // whenever the run cut shear-plane sections
   std::vector<CapsuleOutcome> capsules;        // one per capsule, for a run that succeeded
   std::vector<RunWarning> warnings;
+  std::optional<ImplicitSolveStats> implicit;  // semi-implicit runs only
   std::optional<LinearTheoryReference> linear_theory;
   std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;

@@ -1,5 +1,7 @@
 #include "time_integrator.hpp"
 
+#include "semi_implicit.hpp"
+
 #include <stdexcept>
 
 namespace ghostflow::sim {
@@ -17,10 +19,17 @@ void Heun::end_step(VelocityField& field, Positions& x, double dt) {
   field.end_step();
 }
 
-std::unique_ptr<TimeIntegrator> make_time_integrator(Integrator kind) {
-  switch (kind) {
+void VelocityField::linear_response(const Positions&, const std::vector<Vec3>&, std::vector<Vec3>&) {
+  throw std::logic_error("this velocity field has no linearisation for an implicit step");
+}
+
+std::unique_ptr<TimeIntegrator> make_time_integrator(const NumericsSpec& numerics) {
+  switch (numerics.integrator) {
     case Integrator::euler: return std::make_unique<ForwardEuler>();
     case Integrator::rk2: return std::make_unique<Heun>();
+    case Integrator::semi_implicit:
+      return std::make_unique<SemiImplicitEuler>(numerics.implicit_tolerance, numerics.implicit_max_iterations);
+    case Integrator::ros2: return std::make_unique<Rosenbrock2>(numerics.implicit_tolerance, numerics.implicit_max_iterations);
   }
   throw std::invalid_argument("unknown time integrator");
 }

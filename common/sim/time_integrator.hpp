@@ -6,12 +6,14 @@
 //   begin_step(field, x)    evaluates u(x^n) and returns its membrane part;
 //   end_step(field, x, dt)  moves x to x^{n+1} (more evaluations for multi-stage schemes), then
 //                           ends the field's step (a Navier-Stokes fluid takes its new state).
+// The linearly implicit steps (semi_implicit.hpp) solve linear systems each step.
 // Which integrator may run with which flow is a spec-layer rule (rk2 is Stokes-only); the engine
 // asserts it in check_scene.
 #include "scene.hpp"
 #include "types.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ghostflow::sim {
@@ -24,6 +26,18 @@ class VelocityField {
   virtual void velocity(const Positions& x, std::vector<Vec3>& u, std::vector<Vec3>& u_mem) = 0;
   // Ends the time step: a fluid with a state makes the last velocity() its new state.
   virtual void end_step() {}
+  // out = S(x) dF(x)[v]: the velocity the change of the membrane forces along v induces, the
+  // linearisation an implicit step solves with. A field that cannot linearise (none today) keeps
+  // the default, which throws.
+  virtual void linear_response(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out);
+};
+
+// What the last step's linear solve did (implicit integrators only).
+struct LinearSolveReport {
+  int solves = 1;      // linear systems solved in the step
+  int iterations = 0;  // summed over them
+  double residual = 0;  // |b - A dx| / |b|, recomputed after the solve
+  bool converged = true;
 };
 
 class TimeIntegrator {
@@ -38,6 +52,9 @@ class TimeIntegrator {
     return u_mem_;
   }
   virtual void end_step(VelocityField& field, Positions& x, double dt) = 0;
+  // The last step's linear solve; nullopt for an explicit integrator. A step whose solve did not
+  // converge leaves x unchanged and says so here.
+  virtual std::optional<LinearSolveReport> last_solve() const { return std::nullopt; }
 
  protected:
   std::vector<Vec3> u_, u_mem_;  // at the start of the step
@@ -64,6 +81,7 @@ class Heun final : public TimeIntegrator {
   std::vector<Vec3> u2_, u2_mem_;
 };
 
-std::unique_ptr<TimeIntegrator> make_time_integrator(Integrator kind);
+// `numerics` chooses the integrator and, for the semi-implicit one, its Krylov solve.
+std::unique_ptr<TimeIntegrator> make_time_integrator(const NumericsSpec& numerics);
 
 }  // namespace ghostflow::sim

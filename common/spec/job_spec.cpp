@@ -101,7 +101,12 @@ const FieldDoc grid = declare(field("/domain/grid", F::integer, "N: N^3 fluid no
 const FieldDoc symbols = declare(field("/numerics/symbols", F::string, "Fourier symbols of the derivatives")
                                      .one_of({"finite_difference", "spectral"}).by_default("finite_difference"));
 const FieldDoc kernel = declare(field("/numerics/kernel", F::string, "delta kernel (support 4h)").one_of({"cosine", "peskin4"}).by_default("cosine"));
-const FieldDoc integrator = declare(field("/numerics/integrator", F::string, "membrane time stepping").one_of({"euler", "rk2"}).by_default("euler"));
+const FieldDoc integrator = declare(field("/numerics/integrator", F::string, "membrane time stepping; semi_implicit (linearly implicit Euler) and ros2 (second-order Rosenbrock) for stiff membranes, Stokes only")
+                                        .one_of({"euler", "rk2", "semi_implicit", "ros2"}).by_default("euler"));
+const FieldDoc implicit_tolerance = declare(field("/numerics/implicit_tolerance", F::number, "semi_implicit and ros2 only: relative residual each GMRES solve must reach")
+                                                .gt(0).le(0.01).by_default(1e-4));
+const FieldDoc implicit_max_iterations = declare(field("/numerics/implicit_max_iterations", F::integer, "semi_implicit and ros2 only: GMRES iterations after which a step counts as failed")
+                                                     .ge(1).le(5000).by_default(500));
 const FieldDoc planning = declare(field("/numerics/fft_planning", F::string, "FFTW planner effort").one_of({"estimate", "measure", "patient"}).by_default("measure"));
 const FieldDoc threads = declare(field("/numerics/threads", F::integer, "FFTW and loop threads of this job").ge(1).le(64).by_default(1));
 
@@ -148,7 +153,8 @@ GHOSTFLOW_NAMES(sim::LawType, {sim::LawType::neo_hookean, "neo_hookean"}, {sim::
 GHOSTFLOW_NAMES(sim::Driver, {sim::Driver::force_planes, "force_planes"}, {sim::Driver::imposed, "imposed"});
 GHOSTFLOW_NAMES(sim::Symbols, {sim::Symbols::finite_difference, "finite_difference"}, {sim::Symbols::spectral, "spectral"});
 GHOSTFLOW_NAMES(sim::KernelType, {sim::KernelType::cosine, "cosine"}, {sim::KernelType::peskin4, "peskin4"});
-GHOSTFLOW_NAMES(sim::Integrator, {sim::Integrator::euler, "euler"}, {sim::Integrator::rk2, "rk2"});
+GHOSTFLOW_NAMES(sim::Integrator, {sim::Integrator::euler, "euler"}, {sim::Integrator::rk2, "rk2"},
+                {sim::Integrator::semi_implicit, "semi_implicit"}, {sim::Integrator::ros2, "ros2"});
 GHOSTFLOW_NAMES(sim::FftPlanning, {sim::FftPlanning::estimate, "estimate"}, {sim::FftPlanning::measure, "measure"},
                 {sim::FftPlanning::patient, "patient"});
 GHOSTFLOW_NAMES(sim::Reference, {sim::Reference::none, "none"}, {sim::Reference::linear_theory, "linear_theory"});
@@ -389,6 +395,16 @@ void read_numerics(FieldReader r, sim::NumericsSpec& n, std::optional<double> re
     r.error(r.path_of(doc::integrator), "incompatible_fields",
             "rk2 evaluates the velocity twice a step, which a Navier-Stokes fluid (reynolds > 0) does not support; "
             "use euler, or reynolds 0 (got reynolds " + format_number(*reynolds) + ")");
+  const bool implicit = sim::linearly_implicit(n.integrator);
+  if (implicit && reynolds && *reynolds > 0)
+    r.error(r.path_of(doc::integrator), "incompatible_fields",
+            std::string(name_of(n.integrator)) + " linearises u = S(X) F(X), which holds for Stokes flow only; use euler for "
+            "reynolds > 0 (got reynolds " + format_number(*reynolds) + ")");
+  for (const FieldDoc* f : {&doc::implicit_tolerance, &doc::implicit_max_iterations})
+    if (r.has(*f) && !implicit)
+      r.error(r.path_of(*f), "incompatible_fields", "applies to numerics.integrator semi_implicit and ros2 only");
+  n.implicit_tolerance = r.number(doc::implicit_tolerance).value_or(n.implicit_tolerance);
+  n.implicit_max_iterations = r.integer(doc::implicit_max_iterations).value_or(n.implicit_max_iterations);
   read_enum(r, doc::planning, n.planning);
   n.threads = r.integer(doc::threads).value_or(n.threads);
   r.finish();
@@ -725,17 +741,22 @@ json normalised_spec(const sim::Scene& s, const json& original) {
   if (!o.profile_times.empty()) outputs["profiles"] = {{"times", o.profile_times}};
   if (!o.snapshot_times.empty()) outputs["snapshots"] = {{"times", o.snapshot_times}};
 
+  json numerics = {{"symbols", name_of(s.numerics.symbols)},
+                   {"kernel", name_of(s.numerics.kernel)},
+                   {"integrator", name_of(s.numerics.integrator)},
+                   {"fft_planning", name_of(s.numerics.planning)},
+                   {"threads", s.numerics.threads}};
+  if (sim::linearly_implicit(s.numerics.integrator)) {
+    numerics["implicit_tolerance"] = s.numerics.implicit_tolerance;
+    numerics["implicit_max_iterations"] = s.numerics.implicit_max_iterations;
+  }
+
   return {
       {"name", s.name},
       {capsules.is_array() ? "capsules" : "capsule", capsules},
       {"flow", {{"type", "simple_shear"}, {"driver", name_of(s.flow.driver)}, {"reynolds", s.flow.reynolds}}},
       {"domain", {{"box", s.domain.box}, {"grid", s.domain.grid}}},
-      {"numerics",
-       {{"symbols", name_of(s.numerics.symbols)},
-        {"kernel", name_of(s.numerics.kernel)},
-        {"integrator", name_of(s.numerics.integrator)},
-        {"fft_planning", name_of(s.numerics.planning)},
-        {"threads", s.numerics.threads}}},
+      {"numerics", numerics},
       {"time", {{"dt", s.time.dt}, {"end", s.time.end}}},
       {"outputs", outputs},
   };

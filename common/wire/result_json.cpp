@@ -223,6 +223,13 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
   json runtime = {{"steps", summary.steps}};
   put_finite(runtime, "wall_s", summary.wall_s);
   put_finite(runtime, "step_ms", summary.step_ms);
+  if (const auto& st = summary.implicit) {
+    json implicit = {{"solves", st->solves}, {"iterations_total", st->iterations}, {"iterations_max", st->iterations_max}};
+    put_finite(implicit, "iterations_mean", st->iterations_mean());
+    put_finite(implicit, "residual_max", st->residual_max);
+    put_finite(implicit, "tolerance", st->tolerance);
+    runtime["implicit"] = implicit;
+  }
   r["runtime"] = runtime;
   const FinalValues final = final_values(summary, sink, 0);
   if (!final.values.empty()) r["final"] = final_json(final);

@@ -569,3 +569,32 @@ TEST_CASE("a normalised spec with physical inputs reads back as the same scene",
   CHECK(again.capsule().membrane.beta == s.capsule().membrane.beta);
   CHECK(again.capsule().membrane.bending.modulus == s.capsule().membrane.bending.modulus);
 }
+
+TEST_CASE("the semi-implicit integrator: Stokes only, its solver fields only with it, echoed when used", "[spec]") {
+  json job = minimal_job();
+  job["numerics"] = {{"integrator", "semi_implicit"}, {"implicit_tolerance", 1e-6}, {"implicit_max_iterations", 300}};
+  REQUIRE(errors_of(job).empty());
+  const sim::Scene s = parse_job(job);
+  CHECK(s.numerics.integrator == sim::Integrator::semi_implicit);
+  CHECK(s.numerics.implicit_tolerance == 1e-6);
+  CHECK(s.numerics.implicit_max_iterations == 300);
+  const json n = normalised_spec(s, job);
+  CHECK(n["numerics"]["implicit_tolerance"] == 1e-6);
+  CHECK(ghostflow::spec::parse_normalised(n).numerics.implicit_max_iterations == 300);
+
+  job["flow"] = {{"reynolds", 0.1}};
+  CHECK(has_error(job, "/numerics/integrator", "incompatible_fields"));
+  job["numerics"]["integrator"] = "ros2";
+  CHECK(has_error(job, "/numerics/integrator", "incompatible_fields"));
+  job.erase("flow");
+  CHECK(errors_of(job).empty());
+
+  json explicit_job = minimal_job();
+  explicit_job["numerics"] = {{"implicit_tolerance", 1e-6}};
+  CHECK(has_error(explicit_job, "/numerics/implicit_tolerance", "incompatible_fields"));
+  CHECK_FALSE(normalised_spec(parse_job(minimal_job()), minimal_job())["numerics"].contains("implicit_tolerance"));
+
+  job = minimal_job();
+  job["numerics"] = {{"integrator", "semi_implicit"}, {"implicit_tolerance", 0.5}};
+  CHECK(has_error(job, "/numerics/implicit_tolerance"));
+}

@@ -1,0 +1,108 @@
+#include "stiff_solve.hpp"
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/IterativeSolvers>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ghostflow::sim::detail {
+
+// A = I - c J as an Eigen operator that only knows its product (Eigen's "matrix-free solvers"
+// recipe): GMRES needs nothing else.
+class StepOperator;
+
+}  // namespace ghostflow::sim::detail
+
+namespace Eigen::internal {
+template <>
+struct traits<ghostflow::sim::detail::StepOperator> : public traits<Eigen::SparseMatrix<double>> {};
+}  // namespace Eigen::internal
+
+namespace ghostflow::sim::detail {
+
+class StepOperator : public Eigen::EigenBase<StepOperator> {
+ public:
+  using Scalar = double;
+  using RealScalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
+
+  StepOperator(VelocityField& field, const Positions& x, double c)
+      : field_(field), x_(x), c_(c), n_(Eigen::Index(3 * x.size())) {}
+  Eigen::Index rows() const { return n_; }
+  Eigen::Index cols() const { return n_; }
+  template <typename Rhs>
+  Eigen::Product<StepOperator, Rhs, Eigen::AliasFreeProduct> operator*(const Eigen::MatrixBase<Rhs>& v) const {
+    return Eigen::Product<StepOperator, Rhs, Eigen::AliasFreeProduct>(*this, v.derived());
+  }
+
+  // out = v - c J v, over the flat coordinates 3 node + component.
+  void apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+    const std::size_t nn = x_.size();
+    v_.resize(nn);
+    for (std::size_t i = 0; i < nn; ++i) v_[i] = v.segment<3>(Eigen::Index(3 * i));
+    field_.linear_response(x_, v_, w_);
+    out.resize(n_);
+    for (std::size_t i = 0; i < nn; ++i) out.segment<3>(Eigen::Index(3 * i)) = v_[i] - c_ * w_[i];
+  }
+
+ private:
+  VelocityField& field_;
+  const Positions& x_;
+  double c_;
+  Eigen::Index n_;
+  mutable std::vector<Vec3> v_, w_;
+};
+
+}  // namespace ghostflow::sim::detail
+
+namespace Eigen::internal {
+template <typename Rhs>
+struct generic_product_impl<ghostflow::sim::detail::StepOperator, Rhs, SparseShape, DenseShape, GemvProduct>
+    : generic_product_impl_base<ghostflow::sim::detail::StepOperator, Rhs,
+                                generic_product_impl<ghostflow::sim::detail::StepOperator, Rhs>> {
+  using Scalar = typename Product<ghostflow::sim::detail::StepOperator, Rhs>::Scalar;
+  template <typename Dest>
+  static void scaleAndAddTo(Dest& dst, const ghostflow::sim::detail::StepOperator& lhs, const Rhs& rhs,
+                            const Scalar& alpha) {
+    Eigen::VectorXd out;
+    lhs.apply(rhs, out);
+    dst += alpha * out;
+  }
+};
+}  // namespace Eigen::internal
+
+namespace ghostflow::sim {
+
+LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, double c, const std::vector<Vec3>& b,
+                                     double tolerance, int max_iterations, std::vector<Vec3>& k) {
+  const std::size_t nn = x.size();
+  Eigen::VectorXd rhs(Eigen::Index(3 * nn));
+  for (std::size_t i = 0; i < nn; ++i) rhs.segment<3>(Eigen::Index(3 * i)) = b[i];
+
+  const detail::StepOperator A(field, x, c);
+  Eigen::GMRES<detail::StepOperator, Eigen::IdentityPreconditioner> gmres;
+  gmres.setTolerance(tolerance);
+  gmres.setMaxIterations(max_iterations);
+  // Restarts lose the Krylov space; a stiff step needs ~100 iterations, and a basis of 100 vectors
+  // of 3 x nodes doubles is small next to the fluid grid.
+  gmres.set_restart(std::min(max_iterations, 100));
+  gmres.compute(A);
+  // A zero first guess: Eigen's GMRES measures its tolerance against the first residual, so a
+  // guess (the explicit step, say) would make it stop early by the guess's own accuracy.
+  const Eigen::VectorXd sol = gmres.solve(rhs);
+
+  Eigen::VectorXd Ak;
+  A.apply(sol, Ak);
+  const double bn = rhs.norm();
+  LinearSolveReport report;
+  report.iterations = int(gmres.iterations());
+  report.residual = bn > 0 ? (rhs - Ak).norm() / bn : 0.0;
+  report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= 2 * tolerance;
+  k.resize(nn);
+  for (std::size_t i = 0; i < nn; ++i) k[i] = sol.segment<3>(Eigen::Index(3 * i));
+  return report;
+}
+
+}  // namespace ghostflow::sim

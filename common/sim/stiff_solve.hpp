@@ -1,0 +1,23 @@
+#pragma once
+// The linear system of every linearly implicit step for Stokes flow: with J = S(X) dF(X) the
+// velocity's response to a change of the node positions through the membrane forces (S =
+// interpolate o Stokes o spread, dF = -H the force terms' Hessian-vector products),
+//     (I - c J) k = b,
+// solved matrix-free with restarted GMRES (Eigen's); one product is a force derivative and one
+// spread/solve/interpolate, about the cost of an explicit step.
+//
+// Unpreconditioned on purpose: a sparse near-field mobility (I - c S_near dF) was tried and made it
+// worse, because S_near does not filter the sub-grid force patterns that the kernel's own S
+// filters (README, "Stiff membranes"). The iterations therefore grow with c times the stiffest
+// grid-resolved mode: ~25 at 100x the explicit limit, ~90 at 600x (32^3).
+#include "time_integrator.hpp"
+
+namespace ghostflow::sim {
+
+// k = the solution from a zero first guess; the report carries the recomputed residual
+// |b - (I - c J) k| / |b| and whether it is within twice `tolerance` (GMRES's own estimate and the
+// recomputed residual differ by the round-off of the Arnoldi basis, no more).
+LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, double c, const std::vector<Vec3>& b,
+                                     double tolerance, int max_iterations, std::vector<Vec3>& k);
+
+}  // namespace ghostflow::sim
