@@ -20,6 +20,7 @@ constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, pla
 // and per element (reference shape, law state), rounded up from the structures in common/sim.
 constexpr long long bytes_per_node = 1024, bytes_per_element = 256;
 constexpr long long double_bytes = sizeof(double);
+constexpr double implicit_iterations = 100;  // GMRES iterations a solve the cost model assumes
 // Outputs held until the end of the run: a sample column costs ~120 bytes in memory (a map entry
 // of the engine's sample, and its text in the result JSON); a histogram bin or a profile point
 // ~50; a VTK snapshot ~120 bytes per node while it is written.
@@ -72,13 +73,27 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   c.fluid_bytes = sim::fluid_solver_bytes(sim::PeriodicGrid(int(N), sc.domain.box), navier_stokes);
   if (sc.flow.driver == sim::Driver::force_planes) c.fluid_bytes += N * double_bytes;
   c.mesh_bytes = c.nodes * bytes_per_node + c.elements * bytes_per_element;
+  // The implicit steps' GMRES keeps a Krylov basis of up to 100 vectors (and two more) of 3 doubles
+  // a node (sim/stiff_solve.cpp).
+  if (sim::linearly_implicit(sc.numerics.integrator))
+    c.mesh_bytes += (std::min(sc.numerics.implicit_max_iterations, 100) + 2) * 3 * double_bytes * c.nodes;
   c.output_bytes = output_bytes(sc, c.nodes);
   c.memory_bytes = c.fluid_bytes + c.mesh_bytes + c.output_bytes;
 
   const double speedup = std::pow(double(std::max(1, sc.numerics.threads)), thread_exponent);
   const double fluid_s =
       fluid_s_per_unit * double(N * N * N) * std::log2(double(N)) * (navier_stokes ? navier_stokes_fluid_factor : 1.0);
-  const double solves_per_step = sc.numerics.integrator == sim::Integrator::rk2 ? 2.0 : 1.0;
+  // Velocity evaluations a step. Each GMRES iteration of an implicit step costs about one; how many
+  // a solve takes grows with how far dt is past the explicit limit (README, "Stiff membranes":
+  // ~11 at 7x, ~25 at 100x, ~95 at 600x), which is not known here without a power iteration: the
+  // model takes the stiff cases these steps are for, implicit_iterations a solve.
+  double solves_per_step = 1.0;
+  switch (sc.numerics.integrator) {
+    case sim::Integrator::euler: break;
+    case sim::Integrator::rk2: solves_per_step = 2.0; break;
+    case sim::Integrator::semi_implicit: solves_per_step = 1.0 + implicit_iterations; break;
+    case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_iterations); break;
+  }
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
   c.setup_s = planning_solves(sc.numerics.planning) * fluid_s + 10 * node_s * c.nodes;
   c.run_time_s = c.setup_s + double(c.steps) * c.step_s;
@@ -96,8 +111,9 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
           {"run_time_s", c.run_time_s},
-          {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2] / threads^0.7; "
-                    "expect +-50 %"},
+          {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2; x(1 + 100) for "
+                    "semi_implicit and x2(1 + 100) for ros2, 100 GMRES iterations a solve] / threads^0.7; expect +-50 % "
+                    "(explicit steps), a factor 3 either way (implicit steps: the iterations depend on the stiffness)"},
           {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
                          {"node_s", c.constants.node_s},
                          {"source", c.constants.source}}}};

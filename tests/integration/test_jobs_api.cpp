@@ -187,6 +187,16 @@ TEST_CASE("a dry run returns the normalised spec and estimates without queueing 
   job["flow"]["reynolds"] = 0.1;
   const json ns = d.post("/v1/jobs?dry_run=true", job.dump()).json();
   CHECK(ns.at("estimate").at("fluid_bytes").get<long long>() > e.at("fluid_bytes").get<long long>());
+  job["flow"]["reynolds"] = 0;
+
+  // An implicit step solves a GMRES system each step: its estimate costs each step as ~100
+  // velocity evaluations and counts the Krylov basis in the memory.
+  job["numerics"]["integrator"] = "semi_implicit";
+  const json si = d.post("/v1/jobs?dry_run=true", job.dump()).json();
+  INFO(si.dump());
+  CHECK(si.at("estimate").at("step_s").get<double>() > 50 * e.at("step_s").get<double>());
+  CHECK(si.at("estimate").at("mesh_bytes").get<long long>() >
+        e.at("mesh_bytes").get<long long>() + 100LL * 3 * 8 * (6 * 8 * 8 + 2));
 
   // An invalid job fails the dry run exactly as it would fail a submission.
   job["capsule"]["membrane"]["G"] = -1;
