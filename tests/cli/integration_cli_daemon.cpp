@@ -88,9 +88,12 @@ TEST_CASE("submit --wait runs quick.json to success; fetch, csv and plot take it
 TEST_CASE("cancel stops a long job, and wait then exits 1", "[cli][integration]") {
   Daemon daemon;
   INFO("daemon " << daemon.url());
-  // quick.json run for 1000 shear times: hours of work, so it is surely running when cancelled.
+  // quick.json run for 1000 shear times at a twentieth of its dt: hours of work, so it is surely
+  // running when cancelled. (At its own dt the soft membrane ends on its own, runaway volume at
+  // gd t = 80, after about 13 s, which a loaded machine's status polling could outlast.)
   json job = json::parse(read(quick_job));
   job["name"] = "long";
+  job["time"]["dt"] = 1e-4;
   job["time"]["end"] = 1000;
   const CliRun submit = daemon.cli({"submit", "-"}, 30s, job.dump());
   show(submit);
