@@ -6,7 +6,7 @@
 # Each is registered as a ctest test with the label `fuzz`: a bounded run (GHOSTFLOW_FUZZ_SECONDS,
 # default 60 s) over its seed corpus in tests/fuzz/corpus/. New inputs go to a scratch directory in
 # the build tree, never into the committed corpus; a crashing input is kept in
-# <build>/tests/fuzz/work/<name>/artifacts/.
+# <build>/tests/fuzz/sessions/<name>/artifacts/.
 #
 # The code under test is instrumented too: the project libraries the fuzzers link get AddressSanitizer,
 # UndefinedBehaviorSanitizer (every report fatal) and libFuzzer's coverage instrumentation
@@ -49,7 +49,7 @@ function(ghostflow_fuzzer name)
   add_test(NAME "fuzz: ${name}"
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:fuzz_${name}>
                    -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name} -DSECONDS=${GHOSTFLOW_FUZZ_SECONDS}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sessions/${name} -DSECONDS=${GHOSTFLOW_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   math(EXPR timeout "${GHOSTFLOW_FUZZ_SECONDS} + 120")
   set_tests_properties("fuzz: ${name}" PROPERTIES LABELS fuzz TIMEOUT ${timeout}
