@@ -49,6 +49,7 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   lap(times, &PhaseTimes::forces, t0);
   clear_forces(*fluid_);
   ib_.locate(x);
+  located_x_.clear();  // the mobility's cache no longer describes the stencils
   located_ = true;
   ib_.spread(force_, *fluid_);
   ++work_.spreads;
@@ -102,7 +103,12 @@ void CoupledSystem::mobility(const Positions& x, const std::vector<Vec3>& f, std
     // The last spread into the job's solver used the last located stencils.
     clear_forces(*fluid);
   }
-  ib_.locate(x);
+  // An implicit step's GMRES applies the mobility at one X a hundred times: its stencils are
+  // located once (comparing the positions costs far less than the kernel weights).
+  if (!located_ || x != located_x_) {
+    ib_.locate(x);
+    located_x_ = x;
+  }
   located_ = true;
   ib_.spread(f, *fluid);
   fluid->solve();

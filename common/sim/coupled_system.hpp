@@ -62,6 +62,7 @@ class CoupledSystem final : public VelocityField {
   std::vector<Vec3> force_, dforce_;
   std::vector<double> u_bg_;
   bool located_ = false;  // the force arrays are zero until the first spread
+  Positions located_x_;   // where mobility() last located the stencils (empty: not its own)
 };
 
 }  // namespace ghostflow::sim
