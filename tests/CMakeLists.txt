@@ -53,6 +53,18 @@ target_link_libraries(ghostflow_stability_map PRIVATE ghostflow_sim CLI11::CLI11
 add_subdirectory(schema)
 add_subdirectory(cli)
 
+# Every Catch2 test case must be runnable by its ctest name (check_test_names.cmake says why).
+set(GHOSTFLOW_CATCH_BINARIES "")
+foreach(target ghostflow_tests ghostflow_store_tests ghostflow_server_tests ghostflow_integration_tests
+               ghostflow_cli_tests ghostflow_cli_integration_tests)
+  if(TARGET ${target})
+    list(APPEND GHOSTFLOW_CATCH_BINARIES "$<TARGET_FILE:${target}>")
+  endif()
+endforeach()
+list(JOIN GHOSTFLOW_CATCH_BINARIES "|" GHOSTFLOW_CATCH_BINARIES)
+add_test(NAME "test names: every Catch2 test case is runnable by its ctest name"
+         COMMAND ${CMAKE_COMMAND} "-DBINARIES=${GHOSTFLOW_CATCH_BINARIES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+
 # Integration tests: the real ghostflowd on an ephemeral loopback port with a fresh data directory,
 # driven over raw HTTP (tests/integration/). One daemon per test case, so they may run in parallel.
 find_package(Boost 1.81 REQUIRED)

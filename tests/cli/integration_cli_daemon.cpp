@@ -39,7 +39,7 @@ std::string read(const std::filesystem::path& f) {
 
 }  // namespace
 
-TEST_CASE("submit --wait runs quick.json to success; fetch, csv and plot take its data home", "[cli][integration]") {
+TEST_CASE("submit --wait runs quick.json to success, fetch, csv and plot take its data home", "[cli][integration]") {
   Daemon daemon;
   INFO("daemon " << daemon.url());
 

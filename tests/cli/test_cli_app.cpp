@@ -129,7 +129,7 @@ TEST_CASE("plot needs an output file and either a job id or --input", "[cli][arg
   CHECK(parse({"plot", "--input", "/no/such/file.json", "-o", "p.svg"}).code == exit_code::usage);
 }
 
-TEST_CASE("help exits 0 and names the exit statuses; no subcommand is a usage error", "[cli][args]") {
+TEST_CASE("help exits 0 and names the exit statuses, no subcommand is a usage error", "[cli][args]") {
   const auto h = parse({"--help"});
   CHECK(h.code == exit_code::ok);
   CHECK_THAT(h.out, Catch::Contains("Exit status"));
@@ -138,7 +138,7 @@ TEST_CASE("help exits 0 and names the exit statuses; no subcommand is a usage er
   CHECK(parse({"--timeout", "-1", "list"}).code == exit_code::usage);
 }
 
-TEST_CASE("sweeps pages like list; sweep takes an id and --cancel", "[cli][args]") {
+TEST_CASE("sweeps pages like list, sweep takes an id and --cancel", "[cli][args]") {
   const auto s = parse({"sweeps", "-n", "5", "--offset", "10", "--json"});
   REQUIRE(s.code == parsed_ok);
   CHECK(s.options.command == "sweeps");

@@ -29,7 +29,7 @@ TEST_CASE("both kernels are partitions of unity at every offset", "[kernel]") {
   }
 }
 
-TEST_CASE("Peskin 4-point kernel has a zero first moment; the cosine kernel only at symmetric points",
+TEST_CASE("Peskin 4-point kernel has a zero first moment, the cosine kernel only at symmetric points",
           "[kernel]") {
   double worst_peskin = 0, worst_cos = 0;
   for (int i = 0; i <= 1000; ++i) {

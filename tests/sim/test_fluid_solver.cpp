@@ -150,7 +150,7 @@ TEST_CASE("unsteady Navier-Stokes decays a Taylor-Green vortex at the analytic r
   CHECK(fd == Approx(exact).epsilon(0.01));  // second order in h: rate error h^2/12 ~ 0.3 %
 }
 
-TEST_CASE("a Stokes solver holds forces and velocity and no history; Navier-Stokes holds its state", "[fluid]") {
+TEST_CASE("a Stokes solver holds forces and velocity and no history, Navier-Stokes holds its state", "[fluid]") {
   const PeriodicGrid g(16, 4.0);
   auto st = make_fluid_solver(g, stokes(Symbols::finite_difference));
   FluidOptions o = stokes(Symbols::finite_difference);

@@ -8,7 +8,7 @@
 
 using namespace ghostflow::sim;
 
-TEST_CASE("a smooth sphere has small dihedral angles; a node pushed through its neighbours is a fold", "[mesh_health]") {
+TEST_CASE("a smooth sphere has small dihedral angles, a node pushed through its neighbours is a fold", "[mesh_health]") {
   const TriMesh m = make_cubed_sphere(12, 1.0);
   const MeshHealth smooth = mesh_health(m.nodes, m.tris);
   INFO("max dihedral " << smooth.dihedral_max_deg << " deg, longest edge " << smooth.edge_max);

@@ -61,7 +61,7 @@ TEST_CASE("Table IV's misprinted '10, 64^3' row is beta 100 on 64^3", "[paper_re
   CHECK(find(paper_values_for(oblate_ghost(10, 64)), "strain_fraction_within_0.75pct")->value == Approx(0.6725));
 }
 
-TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3; Fig 5's D(0.7) at G 0.1", "[paper_reference]") {
+TEST_CASE("Fig 6's steady D: 0.3865 on 64^3, 3.1 % lower on 32^3, Fig 5's D(0.7) at G 0.1", "[paper_reference]") {
   Scene s;
   s.capsule().shape.type = ShapeType::spheroid;
   s.capsule().shape.aspect = 0.5;

@@ -495,7 +495,7 @@ TEST_CASE("capsules: several capsules, each with its own shape, mesh, membrane a
   CHECK(one["capsule"]["center"] == json::array({0.0, 0.0, 0.0}));
 }
 
-TEST_CASE("capsules: errors name the item's path; capsule and capsules together are refused", "[spec][capsules]") {
+TEST_CASE("capsules: errors name the item's path, capsule and capsules together are refused", "[spec][capsules]") {
   json job = two_capsule_job();
   job["capsules"][1]["membrane"]["G"] = -1;
   job["capsules"][0]["mesh"]["nn"] = 3;

@@ -36,7 +36,7 @@ TEST_CASE("a 900 KB body of 450,000 nested arrays is refused while parsing, not 
   CHECK_THAT(e.message, Catch::Contains("32 levels"));
 }
 
-TEST_CASE("nesting up to the depth limit parses; one level more is refused", "[spec][json_input]") {
+TEST_CASE("nesting up to the depth limit parses, one level more is refused", "[spec][json_input]") {
   const JsonLimits limits;
   auto ok = parse_json_input(nested(limits.max_depth));
   REQUIRE(std::holds_alternative<json>(ok));

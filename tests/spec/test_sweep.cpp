@@ -117,7 +117,7 @@ TEST_CASE("many small axes cannot overflow the child count past its limit", "[sp
   }
 }
 
-TEST_CASE("a sweep is refused at its first invalid child; later children are never built", "[spec][sweep]") {
+TEST_CASE("a sweep is refused at its first invalid child, later children are never built", "[spec][sweep]") {
   json job = quick();
   job["sweep"] = {{"domain.grid", {16, 17, 19, 21}}};
   try {

@@ -57,7 +57,7 @@ TEST_CASE("a sweep that cannot be stored whole is not stored at all", "[store]")
   CHECK(store.db().scalar("SELECT count(*) FROM events") == 0);
 }
 
-TEST_CASE("claim_next_if claims the queue's head only when admitted; otherwise it stays queued", "[store]") {
+TEST_CASE("claim_next_if claims the queue's head only when admitted, otherwise it stays queued", "[store]") {
   MigratedStore m;
   JobStore store(m.path);
   const long long low = store.submit({"low", 0, "{}", "{}"});

@@ -74,7 +74,7 @@ TEST_CASE("a value at a time is read off the series at that time", "[accuracy]")
   CHECK(a["errors"]["taylor_D_rel"].get<double>() == Approx(0.02 / 0.45));
 }
 
-TEST_CASE("linear theory outranks the paper; the paper's own error stands beside ours", "[accuracy]") {
+TEST_CASE("linear theory outranks the paper, the paper's own error stands beside ours", "[accuracy]") {
   sim::RunSummary s;
   s.final_t = 0.5;
   sim::LinearTheoryReference lt;

@@ -94,7 +94,7 @@ TEST_CASE("every code the spec layer reports is a declared spec code", "[wire]")
   }
 }
 
-TEST_CASE("a refusal's status comes from the table; an undeclared code is a bug", "[wire]") {
+TEST_CASE("a refusal's status comes from the table, an undeclared code is a bug", "[wire]") {
   CHECK(wire::http_status_of("queue_full") == 503);
   CHECK(wire::http_status_of("unknown_field") == 422);
   CHECK_THROWS_AS(wire::http_status_of("no_such_code"), std::logic_error);

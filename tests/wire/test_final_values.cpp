@@ -29,7 +29,7 @@ TEST_CASE("final values are the last sample's, ratios turned into changes", "[fi
   CHECK_FALSE(f.values.count("volume_change"));  // not asked for: not invented
 }
 
-TEST_CASE("a series value between samples is interpolated; outside them there is none", "[final_values]") {
+TEST_CASE("a series value between samples is interpolated, outside them there is none", "[final_values]") {
   sim::MemorySink sink;
   sink.samples = {sample(0.6, 0.40, 1.0), sample(0.8, 0.50, 1.0)};
   CHECK(*wire::series_value_at(sink, "taylor_D", 0.7) == Approx(0.45));

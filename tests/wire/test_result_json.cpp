@@ -200,7 +200,7 @@ TEST_CASE("spec errors become {error: first, errors: all}", "[wire]") {
   }
 }
 
-TEST_CASE("a job of several capsules gets a capsules array; capsule 0 stays at the top level", "[wire]") {
+TEST_CASE("a job of several capsules gets a capsules array, capsule 0 stays at the top level", "[wire]") {
   json spec = spec_with_series();
   spec["capsules"] = json::array({json::object(), json::object()});
   sim::MemorySink sink;
@@ -240,7 +240,7 @@ TEST_CASE("a job of several capsules gets a capsules array; capsule 0 stays at t
   CHECK_FALSE(single.contains("capsules"));
 }
 
-TEST_CASE("warnings reach the result with their codes; a clean run has none", "[wire]") {
+TEST_CASE("warnings reach the result with their codes, a clean run has none", "[wire]") {
   sim::RunSummary r = plain_summary();
   CHECK_FALSE(result_json("1", spec_with_series(), r, sim::MemorySink{}, {}).contains("warnings"));
   r.warnings.push_back({"under_resolved_membrane", "element edges grew to 0.2 a"});

@@ -88,7 +88,7 @@ TEST_CASE("without a refinement axis each row keeps its own reference's errors",
   CHECK(t["rows"][0]["accuracy"]["errors"] == json{{"taylor_D", 0.01}});  // the max over time is not a final value
 }
 
-TEST_CASE("a child's result gains the Richardson comparison; linear theory stays its reference", "[sweep_table]") {
+TEST_CASE("a child's result gains the Richardson comparison, linear theory stays its reference", "[sweep_table]") {
   const json t = wire::sweep_table_json("7", "study", axes(), product());
   json paper = product()[5].result;
   paper["accuracy"]["reference"] = "paper";
