@@ -1,5 +1,6 @@
 // ghostflowd: the ghostflow daemon (`serve`, the HTTP job service) and its one-shot runner (`run`).
 #include "fields_command.hpp"
+#include "job_process_command.hpp"
 #include "run_command.hpp"
 #include "serve_command.hpp"
 
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("ghostflowd"));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   if (argc > 1 && std::string_view(argv[1]) == "serve") return serve_main(argc - 1, argv + 1);
+  // The daemon's own child (one per job); not for people, so not in the help.
+  if (argc == 2 && std::string_view(argv[1]) == "job-process") return ghostflow::server::job_process_command();
 
   CLI::App app{
       "ghostflowd - elastic capsules and red-cell ghosts in shear flow\n"

@@ -29,6 +29,12 @@ class RunSink : public sim::MemorySink {
   // (time, path) of every snapshot written.
   const std::vector<std::pair<double, std::string>>& snapshot_files() const { return files_; }
 
+ protected:
+  // A resumed run's files from before its checkpoint.
+  void restore_snapshot_files(std::vector<std::pair<double, std::string>> files) { files_ = std::move(files); }
+  // A file some other process wrote for this run (the job process, for the daemon's sink).
+  void add_snapshot_file(double t, std::string path) { files_.emplace_back(t, std::move(path)); }
+
  private:
   using Clock = std::chrono::steady_clock;
   std::filesystem::path output_dir_;

@@ -36,6 +36,10 @@ constexpr int api_handler_threads = 2;
 // slower than that is cut off, so that a shutdown is never held up for good.
 constexpr auto shutdown_grace = std::chrono::seconds(10);
 
+// The binary each job process runs: this one, as the kernel knows it (a relative argv[0] or a
+// later rename of the file would not be).
+std::filesystem::path this_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
+
 void configure_logging(const std::string& level) {
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%fZ %l %v", spdlog::pattern_time_type::utc);
   spdlog::set_level(spdlog::level::from_str(level));
@@ -72,7 +76,9 @@ int serve_command(const ServeOptions& o) {
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());
 
-    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget});
+    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget,
+                     o.checkpoint_every, o.in_process_jobs ? std::filesystem::path() : this_executable(),
+                     o.job_memory_limit, o.max_attempts});
     ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots()};
     RetentionSweeper retention(data.database(), data.snapshots(), o.retain_days);
 
@@ -107,9 +113,9 @@ int serve_command(const ServeOptions& o) {
     const std::string address = to_text(http.local_endpoint());
     data.write_listen_address(address);
     spdlog::info("serve.listening address={} data={} workers={} threads_per_job={} max_connections={} "
-                 "max_connections_per_client={} retain_days={}",
+                 "max_connections_per_client={} retain_days={} checkpoint_every={}",
                  address, data.root().string(), o.workers, o.threads_per_job, o.max_connections,
-                 o.max_connections_per_client, o.retain_days);
+                 o.max_connections_per_client, o.retain_days, o.checkpoint_every);
     io.run();
     // http.stop() posted the closing of the listener and of the idle connections; this runs those
     // and the answers in flight to their end (or to the grace's).

@@ -73,6 +73,19 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
                    "with worker_crashed instead of being queued again")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  serve.add_option("--checkpoint-every", o.checkpoint_every,
+                   "seconds between the checkpoints of a running job, from which it resumes after a crash or a "
+                   "restart (it always checkpoints when the daemon stops it); 0: only then")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 86400.0));
+  serve.add_option("--job-memory-limit", o.job_memory_limit,
+                   "address-space limit of each job's process (RLIMIT_AS); a job that needs more fails with "
+                   "out_of_memory. Default: from the job's memory estimate, with a margin")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(0LL, 1LL << 50));
+  serve.add_flag("--in-process-jobs", o.in_process_jobs,
+                 "run jobs in the daemon's worker threads instead of a child process each (a crashing job then "
+                 "takes the daemon down with it)");
   serve.add_option("--retain-days", o.retain_days,
                    "delete finished jobs (rows, outputs, snapshots) this many days after they ended, at start "
                    "and every hour; 0: keep them for ever")

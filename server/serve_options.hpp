@@ -19,6 +19,9 @@ struct ServeOptions {
   int max_connections_per_client = 32;  // open at once from one client address; more: 503
   int retain_days = 0;                  // finished jobs older than this are deleted; 0: kept for ever
   int max_attempts = 2;                 // a job lost this many times to unclean stops fails (worker_crashed)
+  double checkpoint_every = 60;         // seconds between a running job's checkpoints; 0: only at shutdown
+  long long job_memory_limit = 0;       // a job process's address space; 0: from its estimate
+  bool in_process_jobs = false;         // run jobs in the worker threads instead of child processes
   std::string log_level = "info";
   bool print_config = false;  // print the effective options as a config file and exit
 };

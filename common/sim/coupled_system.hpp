@@ -41,6 +41,10 @@ class CoupledSystem final : public VelocityField {
   // out = S(x) dF(x)[v]: the membrane's force derivative along v through the mobility.
   void linear_response(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) override;
 
+  // The fluid's state between steps (Navier-Stokes; nothing for Stokes), for a checkpoint.
+  void save_state(StateWriter& w) const { fluid_->save_state(w); }
+  void load_state(StateReader& r) { fluid_->load_state(r); }
+
   bool navier_stokes() const { return sc_.flow.reynolds > 0; }
   MembraneForces& membrane() { return membrane_; }
   const MembraneForces& membrane() const { return membrane_; }

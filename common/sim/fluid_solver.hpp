@@ -12,6 +12,7 @@
 #include "fourier_symbols.hpp"
 #include "periodic_grid.hpp"
 #include "scene.hpp"
+#include "state_archive.hpp"
 
 #include <array>
 #include <functional>
@@ -41,6 +42,10 @@ class FluidSolver {
   virtual long bytes() const = 0;
   // Initial velocity for solvers that carry state (Navier-Stokes); Stokes has none and ignores it.
   virtual void set_initial_velocity(const std::function<double(int c, int ix, int iy, int iz)>&) {}
+  // The state between steps, for a checkpoint (after advance(), never mid-step): nothing for
+  // Stokes.
+  virtual void save_state(StateWriter&) const {}
+  virtual void load_state(StateReader&) {}
 
  protected:
   explicit FluidSolver(const PeriodicGrid& g) : grid_(g) {}

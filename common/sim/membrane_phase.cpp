@@ -79,4 +79,14 @@ MembranePhaseSummary MembranePhase::summary() const {
   return s;
 }
 
+void MembranePhase::save(StateWriter& w) const {
+  w.reals(t_);
+  w.reals(phase_);
+}
+
+void MembranePhase::load(StateReader& r) {
+  t_ = r.reals();
+  phase_ = r.reals();
+}
+
 }  // namespace ghostflow::sim

@@ -9,6 +9,7 @@
 //
 // The chord is a line between two points of a centrally symmetric shape, so the period is read
 // from its half turns: the times at which the phase has moved by a multiple of 180 degrees.
+#include "state_archive.hpp"
 #include "types.hpp"
 
 #include <optional>
@@ -36,6 +37,9 @@ class MembranePhase {
 
   int marker_a() const { return a_; }
   int marker_b() const { return b_; }
+  // The recorded phase, for a checkpoint (the markers come from x0, as at the start).
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
  private:
   double chord_deg(const Positions& x) const;

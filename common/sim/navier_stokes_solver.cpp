@@ -8,9 +8,11 @@
 #include "fft_pair.hpp"
 #include "navier_stokes_solver.hpp"
 
+#include <algorithm>
 #include <complex>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace ghostflow::sim {
 namespace {
@@ -53,6 +55,25 @@ class NavierStokesSolver final : public FluidSolver {
       std::memcpy(uhat_[c].data(), vel_[c].data(), prod_.size() * sizeof(double));
       fft_.forward(uhat_[c].data());
     }
+  }
+
+  // The state is u^n in both spaces; both are saved bit for bit, so that a resumed run does not
+  // pick up the round-off of a fresh transform.
+  void save_state(StateWriter& w) const override {
+    for (int c = 0; c < 3; ++c) {
+      w.reals(std::vector<double>(vel_[c].data(), vel_[c].data() + vel_[c].size()));
+      w.reals(std::vector<double>(uhat_[c].data(), uhat_[c].data() + uhat_[c].size()));
+    }
+  }
+
+  void load_state(StateReader& r) override {
+    for (int c = 0; c < 3; ++c)
+      for (FftwBuffer* b : {&vel_[c], &uhat_[c]}) {
+        const std::vector<double> v = r.reals();
+        if (v.size() != b->size()) throw std::runtime_error("checkpoint state: the fluid grid differs");
+        std::copy(v.begin(), v.end(), b->data());
+      }
+    solved_ = false;
   }
 
   void solve() override {

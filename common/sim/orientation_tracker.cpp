@@ -79,4 +79,16 @@ std::optional<MotionSummary> OrientationTracker::summary() const {
   return m;
 }
 
+void OrientationTracker::save(StateWriter& w) const {
+  w.reals(t_);
+  w.reals(unwrapped_);
+  w.reals(flip_times_);
+}
+
+void OrientationTracker::load(StateReader& r) {
+  t_ = r.reals();
+  unwrapped_ = r.reals();
+  flip_times_ = r.reals();
+}
+
 }  // namespace ghostflow::sim

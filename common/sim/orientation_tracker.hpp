@@ -15,6 +15,8 @@
 // last half), "settling" (still turning towards its angle, its membrane having turned at least a
 // half turn) and "undetermined" (neither flipped nor settled, its membrane not yet a half turn
 // round: too short to say; classify_motion adds the membrane's part).
+#include "state_archive.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +59,9 @@ class OrientationTracker {
   static constexpr double steady_range_deg = 2.0;
   // A change of direction counts when the angle comes back by more than this.
   static constexpr double reversal_deg = 0.5;
+  // What the tracker has seen, for a checkpoint (state_archive.hpp).
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
  private:
   std::vector<double> t_, unwrapped_;

@@ -31,6 +31,14 @@ struct Progress {
   double wall_s = 0;
 };
 
+// A run's state at the end of a step, from which run_simulation goes on as if it had never
+// stopped (run_checkpoint.hpp says what is in it). Opaque bytes to everyone but the engine.
+struct Checkpoint {
+  long step = 0;
+  double t = 0;
+  std::string state;
+};
+
 class ResultSink {
  public:
   virtual ~ResultSink() = default;
@@ -41,6 +49,11 @@ class ResultSink {
   virtual void on_progress(const Progress& p) = 0;
   // Polled once per step: true stops the run (cancellation within one step).
   virtual bool cancel_requested() { return false; }
+  // Asked at the end of every step (after its samples and progress) and once more when the run
+  // stops on a cancel request (`stopping`): true makes the engine hand its state to
+  // on_checkpoint(). Everything the sink received before is part of that state.
+  virtual bool checkpoint_due(bool /*stopping*/) { return false; }
+  virtual void on_checkpoint(const Checkpoint& /*c*/) {}
 };
 
 // A sink that keeps everything in memory (tests, `ghostflowd run`).

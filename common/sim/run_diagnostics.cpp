@@ -54,6 +54,26 @@ std::optional<MotionSummary> RunDiagnostics::motion() const {
   return m;
 }
 
+void RunDiagnostics::save(StateWriter& w) const {
+  w.integer(x_tank_ ? 1 : 0);
+  if (x_tank_) w.positions(*x_tank_);
+  w.reals(sample_times_);
+  w.reals(sample_D_);
+  orientation_.save(w);
+  if (phase_) phase_->save(w);
+  w.optional_real(last_volume_ratio_);
+}
+
+void RunDiagnostics::load(StateReader& r) {
+  x_tank_.reset();
+  if (r.integer() != 0) x_tank_ = r.positions();
+  sample_times_ = r.reals();
+  sample_D_ = r.reals();
+  orientation_.load(r);
+  if (phase_) phase_->load(r);
+  last_volume_ratio_ = r.optional_real();
+}
+
 // A tank-treading period needs a steady shape, so a job asking for one also follows the
 // inclination (one section per sample) to know whether the capsule tumbles; so does a job compared
 // with linear theory.

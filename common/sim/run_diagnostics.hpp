@@ -32,6 +32,11 @@ class RunDiagnostics {
   // How the capsule moved (from the inclination and the membrane phase at every sample), when
   // sections were cut.
   std::optional<MotionSummary> motion() const;
+  // What the diagnostics have accumulated (samples for the references, the inclination and
+  // membrane phase histories, the tank-treading configuration), for a checkpoint; the rest comes
+  // from the scene and x0, as at the start.
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
  private:
   bool wants_section() const;

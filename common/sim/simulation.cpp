@@ -6,6 +6,7 @@
 #include "inertia_limits.hpp"
 #include "linear_theory.hpp"
 #include "mesh_health.hpp"
+#include "run_checkpoint.hpp"
 #include "run_diagnostics.hpp"
 #include "stability_watch.hpp"
 #include "stable_dt_estimate.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <new>
 #include <stdexcept>
 
 namespace ghostflow::sim {
@@ -148,16 +150,26 @@ void attach_linear_theory(RunSummary& r, const Scene& sc, const RunDiagnostics& 
 
 }  // namespace
 
-RunSummary run_simulation(const Scene& job, ResultSink& sink) {
+RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* resume) {
   check_scene(job);
   const auto t_start = Clock::now();
   RunSummary r;
+  // A resumed run reads its header first: its time step is the one the run started with.
+  std::optional<StateReader> state;
+  std::optional<RunCheckpointHeader> resumed;
+  if (resume) {
+    state.emplace(resume->state);
+    resumed = read_header(*state);
+  }
   // "dt": "auto" is resolved before anything uses the time step. A Stokes system does not, so the
   // estimate runs on the run's own system (its plans, no second solver); a Navier-Stokes solver is
   // built with dt, so with inertia the estimate gets a Stokes system of its own first.
   Scene sc = job;
-  const bool resolve_before_system = job.time.dt_auto && job.flow.reynolds > 0;
-  if (resolve_before_system) {
+  const bool resolve_before_system = job.time.dt_auto && job.flow.reynolds > 0 && !resumed;
+  if (resumed) {
+    r.time_step = resumed->time_step;
+    sc.time.dt = r.time_step.dt;
+  } else if (resolve_before_system) {
     r.time_step = resolve_time_step(job);
     sc.time.dt = r.time_step.dt;
   }
@@ -170,8 +182,12 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink) {
   r.Ca = sc.capsule().membrane.G / shear_modulus_in_law_units(sc.capsule().membrane);
   r.paper = paper_values_for(sc);
 
+  if (resumed && (resumed->nodes != r.nodes || resumed->capsules != std::int64_t(meshes.size()) ||
+                  resumed->grid != sc.domain.grid))
+    throw std::runtime_error("the checkpoint belongs to another run (" + std::to_string(resumed->nodes) + " nodes, grid " +
+                             std::to_string(resumed->grid) + ")");
   CoupledSystem sys(sc, meshes, r.work);
-  if (!resolve_before_system) {
+  if (!resolve_before_system && !resumed) {
     r.time_step = resolve_time_step(sc, sys, mesh.nodes);
     sc.time.dt = r.time_step.dt;
   }
@@ -221,11 +237,52 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink) {
     return std::nullopt;
   };
 
-  diagnose(0, 0.0);
-  const auto t_loop = Clock::now();
+  // The run's whole state at the end of step `done`, handed to the sink.
+  const double wall_before = resumed ? resumed->wall_s : 0.0, loop_before = resumed ? resumed->loop_s : 0.0;
+  auto t_loop = Clock::now();
+  const auto checkpoint = [&](long done) {
+    StateWriter w;
+    write_header(w, {.nodes = r.nodes, .capsules = std::int64_t(capsules), .grid = sc.domain.grid, .step = done,
+                     .time_step = r.time_step, .wall_s = wall_before + seconds_since(t_start),
+                     .loop_s = loop_before + seconds_since(t_loop), .work = r.work, .implicit = r.implicit});
+    w.positions(x);
+    for (std::size_t c = 0; c < capsules; ++c) {
+      diags[c].save(w);
+      watches[c].save(w);
+    }
+    sys.save_state(w);
+    sink.on_checkpoint(Checkpoint{done, double(done) * dt, w.bytes()});
+  };
+
+  long first_step = 1;
+  if (resumed) {
+    Positions saved = state->positions();
+    if (saved.size() != x.size()) throw std::runtime_error("checkpoint state: node count differs");
+    x = std::move(saved);
+    x_good = x;
+    for (std::size_t c = 0; c < capsules; ++c) {
+      diags[c].load(*state);
+      watches[c].load(*state);
+    }
+    sys.load_state(*state);
+    state->expect_end();
+    const long fluid_bytes = r.work.fluid_bytes, plane_force_bytes = r.work.plane_force_bytes;
+    r.work = resumed->work;
+    r.work.fluid_bytes = fluid_bytes;
+    r.work.plane_force_bytes = plane_force_bytes;
+    if (r.implicit && resumed->implicit) r.implicit = resumed->implicit;
+    r.resumed_from = Checkpoint{resumed->step, double(resumed->step) * dt, {}};
+    first_step = resumed->step + 1;
+    r.steps = resumed->step;
+    r.final_t = double(resumed->step) * dt;
+  } else {
+    diagnose(0, 0.0);  // a resumed run sent its t = 0 diagnostics before it stopped
+  }
+  t_loop = Clock::now();
   long step = 0;
-  for (step = 1; step <= steps; ++step) {
+  for (step = first_step; step <= steps; ++step) {
     if (sink.cancel_requested()) {
+      if (sink.checkpoint_due(true)) checkpoint(step - 1);
       r.status = RunSummary::Status::cancelled;
       r.error_code = "cancelled";
       r.error_message = "cancelled at step " + std::to_string(step - 1);
@@ -264,10 +321,11 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink) {
     }
     r.steps = step;
     r.final_t = t;
-    sink.on_progress(Progress{step, steps, t, seconds_since(t_start)});
+    sink.on_progress(Progress{step, steps, t, wall_before + seconds_since(t_start)});
+    if (step < steps && sink.checkpoint_due(false)) checkpoint(step);
   }
 
-  const double loop_s = seconds_since(t_loop);
+  const double loop_s = loop_before + seconds_since(t_loop);
   r.step_ms = r.steps > 0 ? 1e3 * loop_s / double(r.steps) : 0.0;
   if (r.status == RunSummary::Status::succeeded) {
     for (std::size_t c = 0; c < capsules; ++c) {
@@ -285,13 +343,21 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink) {
     attach_linear_theory(r, sc, diags[0]);
     assess_membranes(r, sc, membranes, meshes, x);
   }
-  r.wall_s = seconds_since(t_start);
+  r.wall_s = wall_before + seconds_since(t_start);
   return r;
 }
 
-RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept {
+RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink, const Checkpoint* resume) noexcept {
   try {
-    return run_simulation(scene, sink);
+    return run_simulation(scene, sink, resume);
+  } catch (const std::bad_alloc&) {
+    // Under the job process's address-space limit this is the run outgrowing its estimate.
+    RunSummary r;
+    r.status = RunSummary::Status::failed;
+    r.error_code = "out_of_memory";
+    r.error_message = "the run could not allocate the memory it needed (the job process's address-space limit, or "
+                      "the machine's memory): make the job smaller (grid, mesh, outputs) or raise --job-memory-limit";
+    return r;
   } catch (const std::exception& e) {
     RunSummary r;
     r.status = RunSummary::Status::failed;

@@ -84,6 +84,7 @@ struct RunSummary {
   std::vector<RunWarning> warnings;
   std::optional<ImplicitSolveStats> implicit;  // semi-implicit runs only
   TimeStepChoice time_step;                    // the dt the run took, and why
+  std::optional<Checkpoint> resumed_from;      // the step and time it went on from (no state)
   std::optional<LinearTheoryReference> linear_theory;
   std::vector<PaperValue> paper;  // the paper's published numbers for this scene, if any
   MeshQuality mesh_quality;
@@ -101,12 +102,16 @@ struct RunSummary {
   bool tumbled() const { return motion && motion->tumbling(); }
 };
 
-RunSummary run_simulation(const Scene& scene, ResultSink& sink);
+// `resume`: a checkpoint this scene's run handed to its sink (ResultSink::on_checkpoint); the run
+// goes on from its step with everything it had measured, and its summary counts the whole run's
+// steps, work and wall time. A checkpoint of another run throws.
+RunSummary run_simulation(const Scene& scene, ResultSink& sink, const Checkpoint* resume = nullptr);
 
 // The same, for callers that must always end a job with a result: numerical failures are already
 // in the summary; anything thrown (memory, FFTW, a sink's storage, a bug) becomes a failed run
 // with code "internal_error" and the exception's message.
-RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept;
+RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink,
+                                          const Checkpoint* resume = nullptr) noexcept;
 
 // The mesh of each capsule in its initial place in the box (at its center relative to the box
 // centre moved onto the zero-velocity plane of the driver), each in its own node numbering.

@@ -3,6 +3,7 @@
 #include "geometry.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace ghostflow::sim {
 namespace {
@@ -79,6 +80,20 @@ std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
       return Alarm{"runaway area (A/A0 = " + std::to_string(A / A0_) + ")", worst};
   }
   return std::nullopt;
+}
+
+void StabilityWatch::save(StateWriter& w) const {
+  w.positions(normals_);
+  w.positions(u_prev_);
+  w.integer(sawtooth_run_);
+}
+
+void StabilityWatch::load(StateReader& r) {
+  Positions normals = r.positions();
+  if (normals.size() != normals_.size()) throw std::runtime_error("checkpoint state: element count differs");
+  normals_ = std::move(normals);
+  u_prev_ = r.positions();
+  sawtooth_run_ = int(r.integer());
 }
 
 }  // namespace ghostflow::sim

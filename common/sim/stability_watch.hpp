@@ -4,6 +4,7 @@
 // bounded every-other-step oscillation a soft membrane settles into past the explicit limit
 // (detected as u_n . u_{n+1} < 0 at most nodes, i.e. |u_n + u_{n+1}| < |u_n - u_{n+1}|, for
 // several consecutive steps, on the velocity the membrane forces induce).
+#include "state_archive.hpp"
 #include "types.hpp"
 
 #include <optional>
@@ -39,6 +40,11 @@ class StabilityWatch {
   static constexpr double kSawtoothFraction = 0.5;
   static constexpr int kSawtoothSteps = 5;
   static constexpr double kMaxCoordinate = 1e6;  // in units of a
+
+  // The watch's memory of the last step (normals, velocities, the sawtooth count), for a
+  // checkpoint; V0 and A0 come from x0, as at the start.
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
  private:
   const std::vector<Triangle>* tris_;

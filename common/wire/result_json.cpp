@@ -233,6 +233,10 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
   if (summary.time_step.dt > 0) runtime["time_step"] = time_step_json(summary.time_step);
   put_finite(runtime, "wall_s", summary.wall_s);
   put_finite(runtime, "step_ms", summary.step_ms);
+  // A run that went on from a checkpoint (after a crash or a restart): its wall_s and steps are
+  // the whole run's, this says where it picked up.
+  if (summary.resumed_from)
+    runtime["resumed_from"] = {{"step", summary.resumed_from->step}, {"t", summary.resumed_from->t}};
   if (const auto& st = summary.implicit) {
     json implicit = {{"solves", st->solves}, {"iterations_total", st->iterations}, {"iterations_max", st->iterations_max}};
     put_finite(implicit, "iterations_mean", st->iterations_mean());

@@ -104,7 +104,11 @@ ApiResponse list_jobs(ApiContext& ctx, const ApiCall& call) {
 ApiResponse get_job(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
-  return json_response(200, job_json(*job, unix_now()));
+  json body = job_json(*job, unix_now());
+  // Where a crash or a restart would resume it from (its state stays in the store).
+  if (const auto c = ctx.store.checkpoint(call.id, false))
+    body["checkpoint"] = {{"step", c->step}, {"t", c->t}, {"written_at", iso8601(c->written_at)}};
+  return json_response(200, body);
 }
 
 namespace {

@@ -1,12 +1,14 @@
 #pragma once
-// Jobs that the store says are running when the daemon starts were running when it stopped
-// without a clean shutdown (a crash, SIGKILL, the kernel's OOM killer, a power cut). Each runs
-// again from the start, unless this is its `max_attempts`-th such stop: a job that takes the
-// daemon down every time it runs would otherwise be requeued at every restart for ever (and,
-// with a restart policy, crash-loop the daemon and every job beside it). It then fails for good
-// with `worker_crashed`.
+// A job can be lost to a crash in two ways: the daemon stopped without a clean shutdown while it
+// ran (a crash, SIGKILL, the kernel's OOM killer, a power cut: the store says `running` at the
+// next start), or its own job process died (a signal, the address-space limit hit outside an
+// allocation the engine could report). Each time it is queued again and resumes from its last
+// checkpoint (or t = 0), unless this is its `max_attempts`-th such loss: a job that crashes
+// every time it runs would otherwise be requeued for ever (and, with a restart policy, crash-loop
+// the daemon and every job beside it). It then fails for good with `worker_crashed`.
 #include "store/job_store.hpp"
 
+#include <string>
 #include <vector>
 
 namespace ghostflow::server {
@@ -16,8 +18,13 @@ struct RecoveryReport {
   std::vector<long long> failed;  // worker_crashed
 };
 
-// The event a requeue after such a stop records: its count is how many times the job was lost.
+// The events of such requeues: their count is how many times the job was lost.
 inline constexpr const char* requeued_after_restart = "requeued after restart";
+inline constexpr const char* requeued_after_crash = "requeued after its process crashed";
+
+// One more loss of a running job (`event` one of the two above, `what` how it was lost):
+// requeued, or failed with worker_crashed at the cap. True if requeued.
+bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, const char* event, const std::string& what);
 
 RecoveryReport recover_running_jobs(JobStore& store, int max_attempts);
 

@@ -1,11 +1,19 @@
 #include "jobs/job_runner.hpp"
 
+#include "api/cost_model.hpp"
+#include "jobs/crash_recovery.hpp"
+#include "jobs/job_process.hpp"
+#include "jobs/job_process_protocol.hpp"
 #include "jobs/store_sink.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "sim/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/result_json.hpp"
 
+#include "log_text.hpp"
+
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 
@@ -14,15 +22,6 @@ namespace ghostflow::server {
 namespace {
 
 using json = nlohmann::json;
-
-JobStatus job_status_of(sim::RunSummary::Status s) {
-  switch (s) {
-    case sim::RunSummary::Status::succeeded: return JobStatus::succeeded;
-    case sim::RunSummary::Status::failed: return JobStatus::failed;
-    case sim::RunSummary::Status::cancelled: return JobStatus::cancelled;
-  }
-  return JobStatus::failed;
-}
 
 RunOutcome outcome_of(JobStatus s) {
   switch (s) {
@@ -50,6 +49,22 @@ RunOutcome fail_before_start(const JobRecord& job, JobStore& store, const json& 
   return RunOutcome::failed;
 }
 
+// The job's checkpoint, if it has one the engine can read; one it cannot (written by another
+// format version) is discarded with its outputs, and the job starts over.
+std::optional<CheckpointRecord> usable_checkpoint(const JobRecord& job, JobStore& store) {
+  auto c = store.checkpoint(job.id);
+  if (!c) return c;
+  try {
+    sim::StateReader reader(c->state);
+    sim::read_header(reader);
+    return c;
+  } catch (const std::exception& e) {
+    spdlog::warn("job.checkpoint_discarded id={} error={}", job.id, log_quoted(e.what()));
+    store.discard_checkpoint(job.id, e.what());
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 const char* to_string(RunOutcome o) {
@@ -62,8 +77,76 @@ const char* to_string(RunOutcome o) {
   return "failed";
 }
 
-RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop,
-                   const std::filesystem::path& snapshots_root) {
+namespace {
+
+// The job's result, stored with its last outputs and the terminal status the result names.
+RunOutcome finish_with(const JobRecord& job, JobStore& store, StoreSink& sink, const json& result) {
+  const JobStatus status = job_status_from(result.value("status", "failed")).value_or(JobStatus::failed);
+  std::optional<std::string> error;
+  if (result.contains("error")) error = result["error"].dump();
+  const OutputBatch last = sink.take_pending();
+  store.finish(job.id, status, last, sink.progress_json(), error, result.dump());
+  return outcome_of(status);
+}
+
+RunOutcome requeue_after_shutdown(const JobRecord& job, JobStore& store) {
+  store.requeue(job.id, "interrupted by shutdown");
+  return RunOutcome::requeued;
+}
+
+RunOutcome run_in_this_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
+                               const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume) {
+  const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink, resume ? &*resume : nullptr);
+  if (summary.status == sim::RunSummary::Status::cancelled && stop.reason() == StopFlag::Reason::shutdown)
+    return requeue_after_shutdown(job, store);
+  return finish_with(job, store, sink, wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files()));
+}
+
+// What a resumed job had produced before its checkpoint, for the job process's result.
+json prior_outputs(const StoreSink& sink) {
+  json prior = {{"samples", json::array()}, {"histograms", json::array()}, {"profiles", json::array()},
+                {"snapshots", sink.snapshot_files()}};
+  for (const auto& s : sink.samples) prior["samples"].push_back(job_process::to_json(s));
+  for (const auto& [t, h] : sink.histograms) prior["histograms"].push_back(job_process::to_json(t, h));
+  for (const auto& p : sink.profiles) prior["profiles"].push_back(job_process::to_json(p));
+  return prior;
+}
+
+RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
+                              const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume,
+                              const std::filesystem::path& snapshot_dir, const JobRunSettings& settings) {
+  const long long limit = settings.job_memory_limit > 0
+                              ? settings.job_memory_limit
+                              : address_space_limit(estimate_memory(scene), scene.numerics.threads);
+  JobProcessRequest request{settings.job_executable,
+                            {{"job_id", std::to_string(job.id)},
+                             {"spec", json::parse(job.spec)},
+                             {"normalised", normalised},
+                             {"threads", scene.numerics.threads},
+                             {"snapshot_dir", snapshot_dir.string()},
+                             {"file_stem", file_stem_of(scene.name)},
+                             {"checkpoint_every_s", settings.checkpoint_every_s},
+                             {"address_space_limit", limit}},
+                            {},
+                            [&](int pid) { store.add_event(job.id, "process started", "pid " + std::to_string(pid)); }};
+  if (resume) {
+    request.request["resume"] = {{"step", resume->step}, {"t", resume->t}};
+    request.request["prior"] = prior_outputs(sink);
+    request.resume_state = resume->state;
+  }
+  const JobProcessOutcome out = run_job_process(request, sink, stop);
+  spdlog::debug("job.process_ended id={} pid={}", job.id, out.pid);
+  if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))
+    return requeue_after_shutdown(job, store);
+  if (out.result) return finish_with(job, store, sink, *out.result);
+  spdlog::error("job.process_crashed id={} pid={} what={}", job.id, out.pid, log_quoted(out.what));
+  return handle_lost_job(store, job, settings.max_attempts, requeued_after_crash, out.what) ? RunOutcome::requeued
+                                                                                            : RunOutcome::failed;
+}
+
+}  // namespace
+
+RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings) {
   const json normalised = json::parse(job.normalised_spec);
   sim::Scene scene;
   try {
@@ -72,9 +155,10 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop,
     return fail_before_start(job, store, normalised, "invalid_spec", e.what());
   }
 
-  const auto snapshot_dir = snapshots_root / std::to_string(job.id);
+  const std::optional<CheckpointRecord> checkpoint = usable_checkpoint(job, store);
+  const auto snapshot_dir = settings.snapshots_root / std::to_string(job.id);
   std::error_code ec;
-  std::filesystem::remove_all(snapshot_dir, ec);
+  if (!checkpoint) std::filesystem::remove_all(snapshot_dir, ec);  // a resumed job keeps its earlier ones
   if (!scene.outputs.snapshot_times.empty()) {
     std::filesystem::create_directories(snapshot_dir, ec);
     if (ec)
@@ -83,21 +167,15 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop,
   }
 
   StoreSink sink(store, job.id, scene.time.end, std::lround(scene.time.end / scene.time.dt), snapshot_dir,
-                 file_stem_of(scene.name), stop);
-  const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink);
-
-  if (summary.status == sim::RunSummary::Status::cancelled && stop.reason() == StopFlag::Reason::shutdown) {
-    store.requeue(job.id, "interrupted by shutdown");
-    return RunOutcome::requeued;
+                 file_stem_of(scene.name), stop, FlushPolicy{.checkpoint_every_s = settings.checkpoint_every_s});
+  std::optional<sim::Checkpoint> resume;
+  if (checkpoint) {
+    sink.resume_from(*checkpoint);
+    resume = sim::Checkpoint{long(checkpoint->step), checkpoint->t, checkpoint->state};
+    spdlog::info("job.resumed id={} step={} t={}", job.id, checkpoint->step, checkpoint->t);
   }
-
-  const json result = wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files());
-  const JobStatus status = job_status_of(summary.status);
-  std::optional<std::string> error;
-  if (result.contains("error")) error = result["error"].dump();
-  const OutputBatch last = sink.take_pending();
-  store.finish(job.id, status, last, sink.progress_json(), error, result.dump());
-  return outcome_of(status);
+  if (settings.job_executable.empty()) return run_in_this_process(job, store, stop, scene, normalised, sink, resume);
+  return run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir, settings);
 }
 
 }  // namespace ghostflow::server

@@ -1,6 +1,7 @@
 #pragma once
-// One claimed job, start to end: the stored spec -> a scene, the engine run through a StoreSink,
-// and the outcome recorded (finished with its result, or requeued when the daemon is stopping).
+// One claimed job, start (or its checkpoint) to end: the stored spec -> a scene, the engine run
+// through a StoreSink, and the outcome recorded (finished with its result, or requeued when the
+// daemon is stopping, with a checkpoint to resume from).
 #include "jobs/stop_flag.hpp"
 #include "store/job_store.hpp"
 
@@ -11,8 +12,18 @@ namespace ghostflow::server {
 enum class RunOutcome { succeeded, failed, cancelled, requeued };
 const char* to_string(RunOutcome o);
 
-// VTK snapshots go to snapshots_root/<id>/ (emptied first: a requeued job starts over).
-RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop,
-                   const std::filesystem::path& snapshots_root);
+struct JobRunSettings {
+  std::filesystem::path snapshots_root;  // VTK snapshots go to <root>/<id>/ (emptied when the job starts over)
+  // A running job checkpoints at least this often (seconds; 0: only when the daemon stops it); a
+  // job with a checkpoint (store/checkpoint_table.hpp) resumes from it.
+  double checkpoint_every_s = 0;
+  // The ghostflowd binary: each job runs in a child process of its own (jobs/job_process.hpp).
+  // Empty: in this thread (tests and tools that have no binary to start).
+  std::filesystem::path job_executable;
+  long long job_memory_limit = 0;  // the child's RLIMIT_AS; 0: from the job's estimate
+  int max_attempts = 2;            // crashes of its process (and unclean daemon stops) before it fails
+};
+
+RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings);
 
 }  // namespace ghostflow::server

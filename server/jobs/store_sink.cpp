@@ -1,5 +1,9 @@
 #include "jobs/store_sink.hpp"
 
+#include "jobs/job_process_protocol.hpp"
+#include "store/output_tables.hpp"
+#include "store/unix_time.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -41,13 +45,7 @@ void StoreSink::on_histogram(double t, const sim::StrainHistogram& h) {
 
 void StoreSink::on_profile(const sim::Profile& p) {
   MemorySink::on_profile(p);
-  json loops = json::array();
-  for (const auto& loop : p.loops) {
-    json points = json::array();
-    for (const auto& q : loop) points.push_back({q.x(), q.y()});
-    loops.push_back(std::move(points));
-  }
-  pending_.profiles.push_back({profile_seq_++, p.t, loops.dump(), p.capsule});
+  pending_.profiles.push_back({profile_seq_++, p.t, job_process::loops_json(p.loops).dump(), p.capsule});
   maybe_flush();
 }
 
@@ -88,6 +86,57 @@ void StoreSink::flush() {
   pending_.clear();
   dirty_ = false;
   last_flush_ = now;
+}
+
+bool StoreSink::checkpoint_due(bool stopping) {
+  if (stopping) return stop_.reason() == StopFlag::Reason::shutdown;
+  return policy_.checkpoint_every_s > 0 && seconds(Clock::now() - last_checkpoint_) >= policy_.checkpoint_every_s;
+}
+
+void StoreSink::on_checkpoint(const sim::Checkpoint& c) {
+  const auto now = Clock::now();
+  if (stepping_) update_rate(now);
+  CheckpointRecord record{.step = c.step,
+                          .t = c.t,
+                          .sample_seq = sample_seq_,
+                          .histogram_seq = histogram_seq_,
+                          .profile_seq = profile_seq_,
+                          .snapshots = json(snapshot_files()).dump(),
+                          .state = c.state,
+                          .written_at = unix_now()};
+  store_.write_checkpoint(job_id_, pending_, progress_json(), record);
+  pending_.clear();
+  dirty_ = false;
+  last_flush_ = last_checkpoint_ = now;
+}
+
+void StoreSink::resume_from(const CheckpointRecord& c) {
+  Database& db = store_.db();
+  for (const SampleRow& row : read_samples(db, job_id_, -1, c.sample_seq)) {
+    sim::Sample s;
+    s.t = row.t;
+    s.values = json::parse(row.values_json).get<std::map<std::string, double>>();
+    MemorySink::on_sample(s);
+  }
+  for (const HistogramRow& row : read_histograms(db, job_id_, -1, c.histogram_seq)) {
+    sim::StrainHistogram h;
+    h.bin_width = row.bin_width;
+    h.centres = json::parse(row.centres).get<std::vector<double>>();
+    h.weights = json::parse(row.weights).get<std::vector<double>>();
+    h.capsule = row.capsule;
+    MemorySink::on_histogram(row.t, h);
+  }
+  for (const ProfileRow& row : read_profiles(db, job_id_, -1, c.profile_seq)) {
+    sim::Profile p;
+    p.t = row.t;
+    p.capsule = row.capsule;
+    p.loops = job_process::loops_of(json::parse(row.loops));
+    MemorySink::on_profile(p);
+  }
+  sample_seq_ = c.sample_seq;
+  histogram_seq_ = c.histogram_seq;
+  profile_seq_ = c.profile_seq;
+  restore_snapshot_files(json::parse(c.snapshots).get<std::vector<std::pair<double, std::string>>>());
 }
 
 OutputBatch StoreSink::take_pending() {

@@ -18,6 +18,9 @@ namespace ghostflow::server {
 struct FlushPolicy {
   std::size_t batch_samples = 50;
   double batch_interval_s = 1.0;
+  // A checkpoint at least this often (seconds of the run; 0: none), and always when the daemon
+  // stops it (shutdown), so that it resumes where it stopped.
+  double checkpoint_every_s = 0;
 };
 
 class StoreSink : public RunSink {
@@ -32,6 +35,15 @@ class StoreSink : public RunSink {
   void on_profile(const sim::Profile& p) override;
   void on_progress(const sim::Progress& p) override;
   bool cancel_requested() override { return stop_.requested(); }
+  bool checkpoint_due(bool stopping) override;
+  // Writes the outputs so far, the progress and the engine's state in one transaction.
+  void on_checkpoint(const sim::Checkpoint& c) override;
+
+  // A job resuming from `c`: what it had stored before (read back for the final result) and the
+  // seq it goes on from, as if this sink had received all of it.
+  void resume_from(const CheckpointRecord& c);
+  // A VTK file the job process wrote.
+  void note_snapshot_file(double t, std::string path) { add_snapshot_file(t, std::move(path)); }
 
   // What has not been written yet, and the progress as of now: for JobStore::finish, which
   // writes them in the same transaction as the terminal status.
@@ -54,6 +66,7 @@ class StoreSink : public RunSink {
   bool stepping_ = false;
   bool dirty_ = false;  // progress has moved since the last flush
   Clock::time_point last_flush_ = Clock::now();
+  Clock::time_point last_checkpoint_ = Clock::now();
   Clock::time_point rate_mark_;
   long rate_mark_step_ = 0;
   double steps_per_s_ = 0;

@@ -136,7 +136,9 @@ void WorkerPool::work(int index) {
     if (!job) return;
     spdlog::info("job.started id={} name={} worker={} attempt={}", job->id, log_quoted(job->name), index, job->attempts);
     try {
-      const RunOutcome outcome = run_job(*job, store, flag, settings_.snapshots_root);
+      const RunOutcome outcome = run_job(*job, store, flag,
+                                       {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
+                                        settings_.job_memory_limit, settings_.max_attempts});
       spdlog::info("job.{} id={} worker={}", to_string(outcome), job->id, index);
     } catch (const std::exception& e) {
       record_store_failure(store, *job, index, e.what());

@@ -24,6 +24,10 @@ struct WorkerPoolSettings {
   // Memory all running jobs together may need (their estimates, api/cost_model); 0: no budget. A
   // worker claims the queue's head only when it fits beside the running jobs (or runs alone).
   long long memory_budget = 0;
+  double checkpoint_every_s = 0;          // see JobRunSettings
+  std::filesystem::path job_executable;    // see JobRunSettings (empty: jobs run in the worker thread)
+  long long job_memory_limit = 0;
+  int max_attempts = 2;
 };
 
 class WorkerPool {

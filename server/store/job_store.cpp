@@ -53,13 +53,20 @@ void bind_statuses(Statement& st, const std::vector<JobStatus>& statuses, int fi
 }
 
 void requeue_in(Database& db, long long id, double now, const std::string& event) {
-  delete_outputs(db, id);
+  std::string detail = "partial outputs discarded; the job runs again from t = 0";
+  if (const auto c = read_checkpoint(db, id, false)) {
+    delete_outputs_after(db, id, *c);
+    detail = "it resumes from its checkpoint at step " + std::to_string(c->step) + " (gamma_dot t = " +
+             std::to_string(c->t) + "); outputs after it discarded";
+  } else {
+    delete_outputs(db, id);
+  }
   db.prepare(
         "UPDATE jobs SET status = 'queued', started_at = NULL, finished_at = NULL, progress = NULL, "
         "error = NULL, result = NULL WHERE id = ?1")
       .bind_all(id)
       .run();
-  insert_event(db, id, now, event, "partial outputs discarded; the job runs again from t = 0");
+  insert_event(db, id, now, event, detail);
 }
 
 }  // namespace
@@ -240,6 +247,29 @@ void JobStore::finish(long long id, JobStatus status, const OutputBatch& last, c
       .bind_all(id, to_string(status), now, progress, error, result)
       .run();
   insert_event(db_, id, now, to_string(status), error.value_or(""));
+  delete_checkpoint(db_, id);
+  tx.commit();
+}
+
+void JobStore::write_checkpoint(long long id, const OutputBatch& batch, const std::string& progress,
+                                const CheckpointRecord& c) {
+  Transaction tx(db_);
+  insert_outputs(db_, id, batch);
+  db_.prepare("UPDATE jobs SET progress = ?2 WHERE id = ?1").bind_all(id, progress).run();
+  upsert_checkpoint(db_, id, c);
+  tx.commit();
+}
+
+std::optional<CheckpointRecord> JobStore::checkpoint(long long id, bool with_state) {
+  return read_checkpoint(db_, id, with_state);
+}
+
+void JobStore::discard_checkpoint(long long id, const std::string& why) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  delete_checkpoint(db_, id);
+  delete_outputs(db_, id);
+  insert_event(db_, id, now, "checkpoint discarded", why + "; the job runs from t = 0");
   tx.commit();
 }
 

@@ -6,6 +6,7 @@
 //   submit -> queued -> claim_next -> running -> finish -> succeeded | failed | cancelled
 //                 ^                     |
 //                 +------ requeue ------+   (restart after a crash, shutdown)
+#include "store/checkpoint_table.hpp"
 #include "store/job_record.hpp"
 #include "store/sqlite_db.hpp"
 
@@ -84,7 +85,16 @@ class JobStore {
   // The last outputs, the terminal status, error and result, in one transaction.
   void finish(long long id, JobStatus status, const OutputBatch& last, const std::string& progress,
               const std::optional<std::string>& error, const std::string& result);
-  // running -> queued, its partial outputs deleted (the engine restarts a job from t = 0).
+  // The outputs produced up to a checkpoint, the progress and the checkpoint itself, in one
+  // transaction: what is stored is always exactly what the checkpoint's state had sent.
+  void write_checkpoint(long long id, const OutputBatch& batch, const std::string& progress, const CheckpointRecord& c);
+  // The job's latest checkpoint (none once it finished: finish() deletes it).
+  std::optional<CheckpointRecord> checkpoint(long long id, bool with_state = true);
+  // A checkpoint that cannot be resumed (another format, after an upgrade): it and every output
+  // go, and the job runs from t = 0.
+  void discard_checkpoint(long long id, const std::string& why);
+  // running -> queued. With a checkpoint, the outputs stored after it are deleted and the job
+  // resumes from it; without one, all its partial outputs go and it runs again from t = 0.
   void requeue(long long id, const std::string& event);
   // queued -> cancelled; false if the job was not queued.
   bool cancel_queued(long long id, const std::string& error, const std::string& result);

@@ -43,6 +43,12 @@ Statement& Statement::bind(int i, std::string_view v) {
   return *this;
 }
 
+Statement& Statement::bind(int i, Blob v) {
+  if (sqlite3_bind_blob64(stmt_, i, v.bytes.data(), sqlite3_uint64(v.bytes.size()), SQLITE_TRANSIENT) != SQLITE_OK)
+    fail(db_, "bind");
+  return *this;
+}
+
 Statement& Statement::bind(int i, std::nullopt_t) {
   if (sqlite3_bind_null(stmt_, i) != SQLITE_OK) fail(db_, "bind");
   return *this;
@@ -71,6 +77,11 @@ double Statement::real(int col) const { return sqlite3_column_double(stmt_, col)
 
 std::string Statement::text(int col) const {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
+  return p ? std::string(p, std::size_t(sqlite3_column_bytes(stmt_, col))) : std::string();
+}
+
+std::string Statement::blob(int col) const {
+  const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, col));
   return p ? std::string(p, std::size_t(sqlite3_column_bytes(stmt_, col))) : std::string();
 }
 

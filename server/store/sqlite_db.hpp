@@ -19,6 +19,11 @@ class SqliteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bytes bound as a BLOB rather than TEXT (binary, NULs included).
+struct Blob {
+  std::string_view bytes;
+};
+
 class Statement {
  public:
   Statement(sqlite3* db, std::string_view sql);
@@ -36,6 +41,7 @@ class Statement {
   Statement& bind(int i, const std::string& v) { return bind(i, std::string_view(v)); }
   Statement& bind(int i, const char* v) { return bind(i, std::string_view(v)); }
   Statement& bind(int i, std::nullopt_t);
+  Statement& bind(int i, Blob v);
   template <class T>
   Statement& bind(int i, const std::optional<T>& v) {
     return v ? bind(i, *v) : bind(i, std::nullopt);
@@ -59,6 +65,7 @@ class Statement {
   long long integer(int col) const;
   double real(int col) const;
   std::string text(int col) const;
+  std::string blob(int col) const;
   std::optional<double> optional_real(int col) const;
   std::optional<std::string> optional_text(int col) const;
 

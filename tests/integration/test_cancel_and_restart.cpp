@@ -1,6 +1,8 @@
 // Jobs are never lost: a cancel stops a running job within a second and keeps what it produced; a
-// crash (SIGKILL) mid-job requeues it on the next start, which runs it again from t = 0 with no
-// sample lost or duplicated; a clean shutdown (SIGTERM) queues it again for the next start.
+// crash (SIGKILL) mid-job requeues it on the next start, which (before its first checkpoint, due
+// after 60 s by default) runs it again from t = 0 with no sample lost or duplicated; a clean
+// shutdown (SIGTERM) queues it again for the next start. Resuming from checkpoints:
+// test_checkpoint_resume.cpp.
 #include "job_helpers.hpp"
 
 #include <catch2/catch.hpp>

@@ -98,10 +98,12 @@ TEST_CASE("a submitted job is followed to success and its series reads the same 
   CHECK(bad_field.json().at("error").at("code") == "invalid_parameter");
 
   const auto events = d.get("/v1/jobs/" + id + "/events").json().at("events");
-  REQUIRE(events.size() == 3);
+  REQUIRE(events.size() == 4);
   CHECK(events[0].at("event") == "submitted");
   CHECK(events[1].at("event") == "started");
-  CHECK(events[2].at("event") == "succeeded");
+  CHECK(events[2].at("event") == "process started");  // its job process, with the pid
+  CHECK_THAT(events[2].at("detail").get<std::string>(), Catch::StartsWith("pid "));
+  CHECK(events[3].at("event") == "succeeded");
 }
 
 TEST_CASE("histograms and profiles a job asks for are stored and served", "[integration]") {

@@ -1,0 +1,126 @@
+#include "jobs/job_process.hpp"
+
+#include "jobs/job_process_protocol.hpp"
+#include "log_text.hpp"
+
+#define BOOST_PROCESS_USE_STD_FS
+#include <boost/process/args.hpp>
+#include <boost/process/child.hpp>
+#include <boost/process/exe.hpp>
+#include <boost/process/io.hpp>
+#include <boost/process/pipe.hpp>
+#include <poll.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+
+namespace ghostflow::server {
+
+namespace {
+
+namespace bp = boost::process;
+namespace jp = job_process;
+using json = nlohmann::json;
+
+// How long the relay waits for the child's output before it looks at the stop flag again.
+constexpr int poll_ms = 100;
+
+void dispatch(const jp::Frame& f, StoreSink& sink, JobProcessOutcome& out) {
+  switch (f.kind) {
+    case jp::Kind::sample: sink.on_sample(jp::sample_of(json::parse(f.payload))); break;
+    case jp::Kind::histogram: {
+      const auto [t, h] = jp::histogram_of(json::parse(f.payload));
+      sink.on_histogram(t, h);
+      break;
+    }
+    case jp::Kind::profile: sink.on_profile(jp::profile_of(json::parse(f.payload))); break;
+    case jp::Kind::progress: sink.on_progress(jp::progress_of(json::parse(f.payload))); break;
+    case jp::Kind::snapshot: {
+      const json s = json::parse(f.payload);
+      sink.note_snapshot_file(s.at("t").get<double>(), s.at("file").get<std::string>());
+      break;
+    }
+    case jp::Kind::checkpoint: sink.on_checkpoint(jp::checkpoint_of(f.payload)); break;
+    case jp::Kind::result: out.result = json::parse(f.payload); break;
+  }
+}
+
+std::string ending_of(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "its job process was killed by signal " + std::to_string(sig) + " (" + sigabbrev_np(sig) + ")";
+  }
+  if (WIFEXITED(status)) return "its job process exited with status " + std::to_string(WEXITSTATUS(status)) + " before it sent a result";
+  return "its job process ended before it sent a result";
+}
+
+}  // namespace
+
+long long address_space_limit(long long estimate, int threads) {
+  constexpr long long GiB = 1LL << 30, MiB = 1LL << 20;
+  return 2 * estimate + GiB + (256 * MiB) * std::max(1, threads);
+}
+
+JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& sink, const StopFlag& stop) {
+  JobProcessOutcome out;
+  bp::pipe to_child, from_child;
+  // The child closes every descriptor but its standard streams first thing (job_process_command),
+  // so that it holds none of the daemon's sockets or database files. (Boost's limit_handles
+  // would do it before exec, but in Boost 1.81 it also closes the redirected stdout.)
+  bp::child child(bp::exe = request.executable.string(), bp::args = {"job-process"}, bp::std_in < to_child,
+                  bp::std_out > from_child);
+  out.pid = child.id();
+  if (request.started) request.started(out.pid);
+
+  {
+    const std::string line = request.request.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+    // A child that died at once closes its stdin: the writes fail, and the relay below sees it end.
+    std::signal(SIGPIPE, SIG_IGN);
+    const int fd = to_child.native_sink();
+    if (jp::write_all(fd, line)) jp::write_all(fd, request.resume_state);
+    to_child.close();
+  }
+
+  jp::FrameReader reader;
+  bool signalled = false;
+  std::string protocol_error;
+  std::vector<char> chunk(1 << 16);
+  const int fd = from_child.native_source();
+  for (;;) {
+    if (stop.requested() && !signalled) {
+      ::kill(child.id(), stop.reason() == StopFlag::Reason::shutdown ? SIGUSR1 : SIGTERM);
+      signalled = true;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, poll_ms);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) continue;
+    const ssize_t n = ::read(fd, chunk.data(), chunk.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // the child closed its stdout: it has ended
+    reader.feed(chunk.data(), std::size_t(n));
+    try {
+      while (const auto frame = reader.next()) dispatch(*frame, sink, out);
+    } catch (const std::exception& e) {
+      // A child that sends garbage is broken: it is treated as crashed.
+      protocol_error = e.what();
+      ::kill(child.id(), SIGKILL);
+      break;
+    }
+  }
+  from_child.close();
+  child.wait();
+  if (!protocol_error.empty()) {
+    out.result.reset();
+    out.what = "its job process sent what the daemon could not read (" + protocol_error + ") and was killed";
+  } else if (!out.result) {
+    out.what = ending_of(child.native_exit_code());
+  }
+  return out;
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,122 @@
+#include "jobs/job_process_protocol.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace ghostflow::server::job_process {
+
+using json = nlohmann::json;
+
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes.remove_prefix(std::size_t(n));
+  }
+  return true;
+}
+
+bool write_frame(int fd, Kind kind, std::string_view payload) {
+  char header[1 + sizeof(std::uint64_t)];
+  header[0] = char(kind);
+  const std::uint64_t length = payload.size();
+  std::memcpy(header + 1, &length, sizeof length);
+  return write_all(fd, std::string_view(header, sizeof header)) && write_all(fd, payload);
+}
+
+std::optional<Frame> FrameReader::next() {
+  constexpr std::size_t header = 1 + sizeof(std::uint64_t);
+  if (buffer_.size() - at_ < header) return std::nullopt;
+  const char kind = buffer_[at_];
+  if (std::string_view("SHPGNCR").find(kind) == std::string_view::npos)
+    throw std::runtime_error("job process sent a frame of unknown kind " + std::to_string(int(kind)));
+  std::uint64_t length = 0;
+  std::memcpy(&length, buffer_.data() + at_ + 1, sizeof length);
+  if (length > max_frame_bytes) throw std::runtime_error("job process sent a frame of " + std::to_string(length) + " bytes");
+  if (buffer_.size() - at_ - header < length) return std::nullopt;
+  Frame f{Kind(kind), buffer_.substr(at_ + header, length)};
+  at_ += header + length;
+  // Drop what has been read once it is most of the buffer, so that it does not grow for ever.
+  if (at_ > (1u << 20) && at_ * 2 > buffer_.size()) {
+    buffer_.erase(0, at_);
+    at_ = 0;
+  }
+  return f;
+}
+
+json to_json(const sim::Sample& s) { return {{"t", s.t}, {"values", s.values}}; }
+
+json to_json(double t, const sim::StrainHistogram& h) {
+  return {{"t", t}, {"bin_width", h.bin_width}, {"centres", h.centres}, {"weights", h.weights}, {"capsule", h.capsule}};
+}
+
+json loops_json(const std::vector<std::vector<Eigen::Vector2d>>& loops) {
+  json out = json::array();
+  for (const auto& loop : loops) {
+    json points = json::array();
+    for (const auto& q : loop) points.push_back({q.x(), q.y()});
+    out.push_back(std::move(points));
+  }
+  return out;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> loops_of(const json& j) {
+  std::vector<std::vector<Eigen::Vector2d>> loops;
+  for (const auto& loop : j) {
+    auto& points = loops.emplace_back();
+    for (const auto& q : loop) points.emplace_back(q.at(0).get<double>(), q.at(1).get<double>());
+  }
+  return loops;
+}
+
+json to_json(const sim::Profile& p) { return {{"t", p.t}, {"capsule", p.capsule}, {"loops", loops_json(p.loops)}}; }
+
+json to_json(const sim::Progress& p) {
+  return {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"wall_s", p.wall_s}};
+}
+
+sim::Sample sample_of(const json& j) {
+  sim::Sample s;
+  s.t = j.at("t").get<double>();
+  s.values = j.at("values").get<std::map<std::string, double>>();
+  return s;
+}
+
+std::pair<double, sim::StrainHistogram> histogram_of(const json& j) {
+  sim::StrainHistogram h;
+  h.bin_width = j.at("bin_width").get<double>();
+  h.centres = j.at("centres").get<std::vector<double>>();
+  h.weights = j.at("weights").get<std::vector<double>>();
+  h.capsule = j.at("capsule").get<int>();
+  return {j.at("t").get<double>(), std::move(h)};
+}
+
+sim::Profile profile_of(const json& j) {
+  sim::Profile p;
+  p.t = j.at("t").get<double>();
+  p.capsule = j.at("capsule").get<int>();
+  p.loops = loops_of(j.at("loops"));
+  return p;
+}
+
+sim::Progress progress_of(const json& j) {
+  return {j.at("step").get<long>(), j.at("steps_total").get<long>(), j.at("t").get<double>(),
+          j.at("wall_s").get<double>()};
+}
+
+std::string checkpoint_payload(const sim::Checkpoint& c) {
+  return json{{"step", c.step}, {"t", c.t}}.dump() + "\n" + c.state;
+}
+
+sim::Checkpoint checkpoint_of(const std::string& payload) {
+  const auto eol = payload.find('\n');
+  if (eol == std::string::npos) throw std::runtime_error("job process sent a checkpoint without its header");
+  const json head = json::parse(payload.substr(0, eol));
+  return {head.at("step").get<long>(), head.at("t").get<double>(), payload.substr(eol + 1)};
+}
+
+}  // namespace ghostflow::server::job_process

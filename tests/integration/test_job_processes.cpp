@@ -1,0 +1,96 @@
+// Each job runs in a process of its own: killing it (SIGKILL, as the OOM killer would) costs that
+// job only; the daemon answers and the other jobs run on. A job lost that way resumes from its
+// checkpoint, until --max-attempts losses make it fail with worker_crashed; a job that outgrows
+// its address-space limit fails with out_of_memory.
+#include "job_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <csignal>
+#include <thread>
+
+using namespace ghostflow::test;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+
+namespace {
+
+// The pids of the job's processes so far, from its "process started" events, oldest first.
+std::vector<int> process_ids(const Daemon& d, const std::string& id) {
+  std::vector<int> pids;
+  const json body = d.get("/v1/jobs/" + id + "/events").json();
+  for (const auto& e : body.at("events"))
+    if (e.at("event") == "process started") pids.push_back(std::stoi(e.at("detail").get<std::string>().substr(4)));
+  return pids;
+}
+
+// Until the job runs in its `n`-th process and has stored `samples` samples since it started.
+int wait_for_process(const Daemon& d, const std::string& id, std::size_t n, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto pids = process_ids(d, id);
+    if (pids.size() >= n && job_status(d, id).at("status") == "running" && stored_samples(d, id) > 20) return pids[n - 1];
+    std::this_thread::sleep_for(20ms);
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("a job process killed with SIGKILL costs its job one attempt, while the daemon and the other jobs run on",
+          "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "2", "--checkpoint-every", "0.2"});
+  const double end = 30.0;
+  const std::string victim = submit(d, tiny_job(end, "victim"));
+  const int pid = wait_for_process(d, victim, 1, 60s);
+  REQUIRE(pid > 0);
+  REQUIRE(wait_until_running(d, victim, 200, 60s));
+  REQUIRE(::kill(pid, SIGKILL) == 0);
+
+  // The daemon is unharmed: it answers, and runs a job beside the one it lost.
+  CHECK(d.get("/v1/health").status == 200);
+  const std::string bystander = submit_and_finish(d, tiny_job(0.1, "bystander"), 60s);
+  CHECK(job_status(d, bystander).at("status") == "succeeded");
+
+  // The victim ran again in a second process, from its checkpoint, and finished whole.
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, victim, "succeeded", 120s));
+  CHECK(process_ids(d, victim).size() == 2);
+  const json s = d.get("/v1/jobs/" + victim + "/series?fields=taylor_D").json();
+  REQUIRE(s.at("count") == expected_samples(end));
+  for (long i = 0; i < s.at("count").get<long>(); ++i) REQUIRE(s["series"]["seq"][i] == i);
+  const json result = d.get("/v1/jobs/" + victim + "/result").json();
+  CHECK(result.at("runtime").contains("resumed_from"));
+}
+
+TEST_CASE("a job whose process is killed --max-attempts times fails with worker_crashed", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1", "--max-attempts", "2"});
+  const std::string id = submit(d, tiny_job(100.0, "crashes"));
+  for (std::size_t attempt = 1; attempt <= 2; ++attempt) {
+    const int pid = wait_for_process(d, id, attempt, 60s);
+    REQUIRE(pid > 0);
+    REQUIRE(::kill(pid, SIGKILL) == 0);
+  }
+  REQUIRE(wait_for_status(d, id, "failed", 30s));
+  const json s = job_status(d, id);
+  CHECK(s.at("error").at("code") == "worker_crashed");
+  CHECK_THAT(s.at("error").at("message").get<std::string>(), Catch::Contains("signal 9"));
+  CHECK(d.get("/v1/health").status == 200);
+}
+
+TEST_CASE("a job that needs more than its process's address-space limit fails with out_of_memory, alone",
+          "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1", "--job-memory-limit", "600M"});
+  json big = tiny_job(0.01, "too-big");
+  big["domain"]["grid"] = 256;  // ~0.8 GB of fluid arrays alone
+  const std::string id = submit(d, big);
+  REQUIRE(wait_for_status(d, id, "failed", 120s));
+  const json s = job_status(d, id);
+  CHECK(s.at("error").at("code") == "out_of_memory");
+  // Only that job: the next one runs.
+  const std::string small = submit_and_finish(d, tiny_job(0.05, "small"), 60s);
+  CHECK(job_status(d, small).at("status") == "succeeded");
+}
