@@ -91,6 +91,11 @@ json ApiClient::submit(const std::string& job_text, bool dry_run, std::optional<
   return call_json(Method::post, server().target("/v1/jobs", query), job_text);
 }
 
+json ApiClient::plan(const json& job, double tolerance, const std::string& quantity) const {
+  const json body = {{"job", job}, {"tolerance", tolerance}, {"quantity", quantity}};
+  return call_json(Method::post, server().target("/v1/plan", {}), body.dump());
+}
+
 json ApiClient::list(const ListQuery& q) const {
   std::vector<std::pair<std::string, std::string>> query;
   if (q.status) query.emplace_back("status", *q.status);

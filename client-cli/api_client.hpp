@@ -49,6 +49,8 @@ class ApiClient {
   nlohmann::json cancel(const std::string& id) const;
   nlohmann::json result(const std::string& id) const;
   nlohmann::json health() const;
+  // POST /v1/plan: the cheapest resolution predicted to meet `tolerance` on `quantity`.
+  nlohmann::json plan(const nlohmann::json& job, double tolerance, const std::string& quantity) const;
 
   // Sweeps: families of jobs from one submission. `q.status` is not sent (sweeps have no such
   // filter); limit and offset page as for jobs.

@@ -47,6 +47,8 @@ void define(CLI::App& app, CliOptions& o) {
                          "  ghostflow submit refine.json --wait     # a job with \"sweep\": {\"domain.grid\": [32, 64, 128]}\n"
                          "  ghostflow sweep SWEEP_ID\n"
                          "  ghostflow report SWEEP_ID --tolerance 0.01 -o errors.svg\n"
+                         "  ghostflow plan job.json --tolerance 0.01     # which resolution, how long\n"
+                         "  ghostflow submit job.json --tolerance 0.01 --wait\n"
                          "  ghostflow report SWEEP_ID --regimes --svg regimes.svg  # a sweep over capsule.membrane.G\n\n") +
              exit_code::help_text);
 
@@ -56,7 +58,21 @@ void define(CLI::App& app, CliOptions& o) {
                    "then follow it as `wait` does; a sweep: follow every child, exit 0 only if all succeeded");
   submit->add_flag("--dry-run", o.dry_run, "validate only: print the normalised spec and the estimates");
   submit->add_option("--priority", o.priority, "higher runs sooner; -1000 to 1000, default 0")->check(CLI::Range(-1000, 1000));
+  submit->add_option("--tolerance", o.plan_tolerance,
+                     "plan first (as `plan` does), then submit the cheapest resolution predicted to meet this relative "
+                     "error, with a companion estimate whose result says whether it was met")
+      ->check(CLI::Range(0.0, 1.0));
+  submit->add_option("--quantity", o.plan_quantity, "with --tolerance: the final value it applies to")->capture_default_str();
   add_wait_options(submit, o.wait);
+  submit->callback([&o] {
+    if (o.plan_tolerance && o.dry_run) throw CLI::ValidationError("--tolerance", "plans and submits: not with --dry-run (use `plan`)");
+  });
+
+  auto* plan = app.add_subcommand("plan", "The cheapest grid, mesh, dt and integrator predicted to meet a tolerance, and its cost");
+  plan->add_option("job", o.job_file, "job spec; its own resolution is replaced")->required();
+  plan->add_option("--tolerance", o.plan_tolerance, "relative error to meet (0.01 = 1 %)")->required()->check(CLI::Range(0.0, 1.0));
+  plan->add_option("--quantity", o.plan_quantity, "the final value: taylor_D, inclination_deg, ...")->capture_default_str();
+  plan->add_flag("--json", o.as_json, "print the daemon's JSON");
 
   auto* list = app.add_subcommand("list", "List jobs, newest first");
   list->add_option("--status", o.list.status, "only jobs in this state")

@@ -22,7 +22,10 @@ struct CliOptions {
   double timeout_s = 30;               // per HTTP exchange stage
 
   std::string id;                      // status, wait, fetch, cancel, plot; sweep, report: a sweep id
-  std::string job_file;                // submit: a path, or "-" for stdin
+  std::string job_file;                // submit, plan: a path, or "-" for stdin
+  std::string job_text;                // submit: the job itself, when a command made it (submit --tolerance)
+  std::optional<double> plan_tolerance;  // plan, submit --tolerance: relative error to meet
+  std::string plan_quantity = "taylor_D";  // plan, submit --tolerance: the final value it applies to
   bool submit_wait = false;
   bool dry_run = false;
   std::optional<int> priority;         // submit: higher runs sooner (the daemon's default: 0)

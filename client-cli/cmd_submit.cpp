@@ -25,8 +25,9 @@ int submitted_sweep(const ApiClient& api, const nlohmann::json& answer, const Cl
 }  // namespace
 
 int cmd_submit(const ApiClient& api, const CliOptions& o) {
+  if (o.plan_tolerance) return submit_planned(api, o);
   // The daemon validates: sending the text as written keeps its line/column in a parse error.
-  const std::string text = read_input(o.job_file);
+  const std::string text = o.job_text.empty() ? read_input(o.job_file) : o.job_text;
   const nlohmann::json answer = api.submit(text, o.dry_run, o.priority);
   if (o.dry_run) {
     std::cout << answer.dump(2) << '\n';

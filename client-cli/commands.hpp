@@ -25,6 +25,9 @@ int cmd_plot(const ApiClient& api, const CliOptions& o);
 int cmd_sweeps(const ApiClient& api, const CliOptions& o);
 int cmd_sweep(const ApiClient& api, const CliOptions& o);
 int cmd_report(const ApiClient& api, const CliOptions& o);
+int cmd_plan(const ApiClient& api, const CliOptions& o);
+// submit --tolerance: the plan's choice, with a companion estimate and the tolerance.
+int submit_planned(const ApiClient& api, const CliOptions& o);
 
 // Follows job `id` until it is final (or max_wait runs out), then prints its summary.
 int wait_for_job(const ApiClient& api, const std::string& id, const WaitOptions& w);

@@ -29,10 +29,10 @@ catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 # quoting), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp)
 add_executable(ghostflow_server_tests main.cpp ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
-               ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp)
+               ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(ghostflow_server_tests PRIVATE Catch2::Catch2 Threads::Threads)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")

@@ -20,6 +20,8 @@ enum class Integrator { euler, rk2, semi_implicit, ros2 };
 inline bool linearly_implicit(Integrator i) { return i == Integrator::semi_implicit || i == Integrator::ros2; }
 enum class FftPlanning { estimate, measure, patient };
 enum class Reference { none, linear_theory };
+// The refinement axis of a companion run (companion_run.hpp): none, or the one coarsened.
+enum class CompanionAxis { none, grid, dt, mesh };
 // Time series a job may record; their names, columns and computation are declared once in
 // observables.hpp.
 enum class Observable { taylor, inclination, area, volume, element_area, energy, centroid, membrane_phase };
@@ -104,6 +106,11 @@ struct OutputSpec {
   std::vector<double> snapshot_times;   // VTK snapshots
   bool tank_treading = false;           // period at the end of the run
   Reference reference = Reference::none;
+  // outputs.error_estimate: a coarser companion run along `companion`, and the relative tolerance
+  // (0: none) that `quantity` (a final value) is checked against.
+  CompanionAxis companion = CompanionAxis::none;
+  double tolerance = 0;
+  std::string tolerance_quantity = "taylor_D";
 };
 
 // One capsule: its undeformed shape, mesh and membrane, and where it starts: `center` in units of a

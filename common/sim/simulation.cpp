@@ -2,6 +2,7 @@
 // step (forces -> spread -> fluid -> interpolate -> move), watch for blow-up, emit diagnostics.
 #include "simulation.hpp"
 
+#include "companion_run.hpp"
 #include "coupled_system.hpp"
 #include "inertia_limits.hpp"
 #include "linear_theory.hpp"
@@ -291,7 +292,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink) {
 
 RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept {
   try {
-    return run_simulation(scene, sink);
+    return run_with_companion(scene, sink);
   } catch (const std::exception& e) {
     RunSummary r;
     r.status = RunSummary::Status::failed;

@@ -9,6 +9,7 @@
 #include "tank_treading.hpp"
 #include "time_step_choice.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -71,6 +72,8 @@ struct ImplicitSolveStats {
   double iterations_mean() const { return solves > 0 ? double(iterations) / double(solves) : 0.0; }
 };
 
+struct CompanionRun;  // companion_run.hpp
+
 struct RunSummary {
   enum class Status { succeeded, failed, cancelled };
   Status status = Status::succeeded;
@@ -97,15 +100,20 @@ struct RunSummary {
   double step_ms = 0;
   double final_t = 0;
   WorkCounters work;
+  // The coarser sibling run of outputs.error_estimate (companion_run.hpp), when the job asked for
+  // one and ran to its end.
+  std::shared_ptr<const CompanionRun> companion;
   // A tumbling capsule has no steady shape: no tank-treading period, no "steady" values.
   bool tumbled() const { return motion && motion->tumbling(); }
 };
 
 RunSummary run_simulation(const Scene& scene, ResultSink& sink);
 
-// The same, for callers that must always end a job with a result: numerical failures are already
-// in the summary; anything thrown (memory, FFTW, a sink's storage, a bug) becomes a failed run
-// with code "internal_error" and the exception's message.
+// The same, for callers that must always end a job with a result (`ghostflowd run`, the daemon's
+// workers), followed by the job's companion run when outputs.error_estimate asks for one
+// (companion_run.hpp): numerical failures are already in the summary; anything thrown (memory,
+// FFTW, a sink's storage, a bug) becomes a failed run with code "internal_error" and the
+// exception's message.
 RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink) noexcept;
 
 // The mesh of each capsule in its initial place in the box (at its center relative to the box

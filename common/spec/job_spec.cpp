@@ -1,5 +1,6 @@
 #include "job_spec.hpp"
 
+#include "sim/companion_run.hpp"
 #include "sim/geometry.hpp"
 #include "sim/inertia_limits.hpp"
 #include "sim/mesh.hpp"
@@ -133,6 +134,14 @@ const FieldDoc snapshots = declare(field("/outputs/snapshots", F::object, "VTK s
 const FieldDoc snapshot_times = declare(field("/outputs/snapshots/times", F::array, "times in [0, end]; times x mesh nodes at most 2e6")
                                            .of(F::number).ge(0).at_most_items(max_output_times).mandatory());
 const FieldDoc tank_treading = declare(field("/outputs/tank_treading", F::boolean, "tank-treading period at the end of the run (eqs 35-37); none if the capsule tumbled (see the result's motion block)").by_default(false));
+const FieldDoc error_estimate = declare(field("/outputs/error_estimate", F::object, "\"companion\" or {companion, tolerance, quantity}: after the job, one coarser companion run estimates the error of every final value (the result's accuracy.companion), at the companion's cost")
+                                        .or_word("companion"));
+const FieldDoc companion = declare(field("/outputs/error_estimate/companion", F::string, "the axis the companion is coarser along: grid (N/2), dt (x2, or /2 past the explicit limit) or mesh (n x 2/3)")
+                                       .one_of({"grid", "dt", "mesh"}).by_default("grid"));
+const FieldDoc tolerance = declare(field("/outputs/error_estimate/tolerance", F::number, "relative error of quantity the result checks itself against (accuracy.tolerance_met), by its reference or its companion")
+                                       .gt(0).lt(1));
+const FieldDoc tolerance_quantity = declare(field("/outputs/error_estimate/quantity", F::string, "the final value the tolerance applies to")
+                                                .one_of(sim::final_value_keys()).by_default("taylor_D"));
 
 }  // namespace doc
 
@@ -160,6 +169,8 @@ GHOSTFLOW_NAMES(sim::Integrator, {sim::Integrator::euler, "euler"}, {sim::Integr
 GHOSTFLOW_NAMES(sim::FftPlanning, {sim::FftPlanning::estimate, "estimate"}, {sim::FftPlanning::measure, "measure"},
                 {sim::FftPlanning::patient, "patient"});
 GHOSTFLOW_NAMES(sim::Reference, {sim::Reference::none, "none"}, {sim::Reference::linear_theory, "linear_theory"});
+GHOSTFLOW_NAMES(sim::CompanionAxis, {sim::CompanionAxis::grid, "grid"}, {sim::CompanionAxis::dt, "dt"},
+                {sim::CompanionAxis::mesh, "mesh"});
 #undef GHOSTFLOW_NAMES
 
 template <class E>
@@ -450,6 +461,43 @@ void read_series(FieldReader& r, sim::OutputSpec& o) {
     if (std::find(names->begin(), names->end(), info.name) != names->end()) o.add(info.id);
 }
 
+// Whether a job's outputs give the final value `key` (sim/observables.hpp, wire/final_values.hpp).
+bool produces_final(const sim::OutputSpec& o, const std::string& key) {
+  if (key == "tank_treading_period") return o.tank_treading;
+  if (key == "strain_fraction_within_0.75pct") return !o.histogram_times.empty();
+  for (const auto& info : sim::observables())
+    for (const auto& f : info.finals)
+      if (f.key == key) return o.wants(info.id);
+  return false;
+}
+
+// outputs.error_estimate: "companion" (the grid axis) or the object.
+void read_error_estimate(FieldReader& r, sim::OutputSpec& o) {
+  if (!r.has(doc::error_estimate)) return;
+  if (r.word(doc::error_estimate)) {
+    o.companion = sim::CompanionAxis::grid;
+    return;
+  }
+  FieldReader e = r.object(doc::error_estimate);
+  o.companion = sim::CompanionAxis::grid;
+  read_enum(e, doc::companion, o.companion);
+  o.tolerance = e.number(doc::tolerance).value_or(0.0);
+  if (const auto q = e.string(doc::tolerance_quantity)) {
+    o.tolerance_quantity = *q;
+    if (!produces_final(o, *q))
+      e.error(e.path_of(doc::tolerance_quantity), "incompatible_fields",
+              "this job's outputs give no final " + *q + " (add its series, tank_treading or histograms)");
+  }
+  e.finish();
+}
+
+// The companion of outputs.error_estimate needs a coarser level of its axis.
+void check_companion(FieldReader& r, const sim::Scene& s) {
+  std::string why_not;
+  if (!sim::companion_sibling(s, &why_not))
+    r.error(child_path(doc::error_estimate.path, "companion"), "incompatible_fields", why_not);
+}
+
 // `time_ok`: dt and end are valid, so the checks against them mean something.
 void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
   sim::OutputSpec& o = s.outputs;
@@ -505,6 +553,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
     p.finish();
   }
   o.tank_treading = r.boolean(doc::tank_treading).value_or(o.tank_treading);
+  read_error_estimate(r, o);
   r.finish();
 }
 
@@ -693,6 +742,7 @@ sim::Scene parse_job(const json& job) {
   if (domain_ok && time_ok && s.time.dt_auto && membranes_ok) check_auto_time_step(r, s);
   if (domain_ok && time_ok && !s.time.dt_auto && reynolds && *reynolds > 0) check_inertia(r, s);
   check_snapshot_volume(r, s);
+  if (s.outputs.companion != sim::CompanionAxis::none && errors.empty()) check_companion(r, s);
   r.finish();
 
   if (!errors.empty()) throw SpecException(std::move(errors));
@@ -762,6 +812,11 @@ json normalised_spec(const sim::Scene& s, const json& original) {
     outputs["histograms"] = {{"times", o.histogram_times}, {"bin_width", o.histogram_bin_width}};
   if (!o.profile_times.empty()) outputs["profiles"] = {{"times", o.profile_times}};
   if (!o.snapshot_times.empty()) outputs["snapshots"] = {{"times", o.snapshot_times}};
+  if (o.companion != sim::CompanionAxis::none) {
+    json e = {{"companion", name_of(o.companion)}, {"quantity", o.tolerance_quantity}};
+    if (o.tolerance > 0) e["tolerance"] = o.tolerance;
+    outputs["error_estimate"] = e;
+  }
 
   json numerics = {{"symbols", name_of(s.numerics.symbols)},
                    {"kernel", name_of(s.numerics.kernel)},

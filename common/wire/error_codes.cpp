@@ -25,6 +25,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"limit_exceeded", S::server, 422, "the job exceeds one of this daemon's limits (--max-grid, --max-mesh-n, --max-steps)"},
       {"queue_full", S::server, 503, "--max-queue jobs are already queued (Retry-After says when to try again)"},
       {"too_many_connections", S::server, 503, "--max-connections are open, or --max-connections-per-client from this address (Retry-After says when to try again)"},
+      {"tolerance_unreachable", S::server, 422, "POST /v1/plan: no resolution within this daemon's limits is predicted to meet the tolerance (the answer gives the best achievable error and its cost)"},
       {"internal_error", S::server, 500, "the daemon failed to answer (its log has the details), or a job failed on a bug"},
 
       {"wrong_type", S::spec, 422, "a value of the wrong JSON type"},

@@ -1,6 +1,7 @@
 #include "result_json.hpp"
 
 #include "accuracy_json.hpp"
+#include "companion_json.hpp"
 #include "final_values.hpp"
 #include "sim/observables.hpp"
 #include "time_step_json.hpp"
@@ -244,6 +245,9 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
   const FinalValues final = final_values(summary, sink, 0);
   if (!final.values.empty()) r["final"] = final_json(final);
   r["accuracy"] = accuracy_json(summary, sink, final);
+  add_companion(r["accuracy"], summary, final);
+  const json::json_pointer error_estimate("/outputs/error_estimate");
+  if (normalised_spec.contains(error_estimate)) add_tolerance_verdict(r["accuracy"], normalised_spec.at(error_estimate));
 
   json mesh = {{"nodes", summary.nodes}, {"elements", summary.elements}};
   put_finite(mesh, "element_area_min_max_ratio", summary.mesh_quality.area_ratio);

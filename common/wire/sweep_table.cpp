@@ -1,6 +1,7 @@
 #include "sweep_table.hpp"
 
 #include "accuracy_json.hpp"
+#include "companion_json.hpp"
 #include "sim/observables.hpp"
 #include "sim/richardson.hpp"
 
@@ -222,6 +223,9 @@ void add_richardson(json& result, const json& table, const std::string& child_id
       a["errors"] = errors;
       a["note"] = table["note"];
     }
+    // A tolerance is judged again by the better reference the sweep has now given it.
+    const json::json_pointer error_estimate("/spec/outputs/error_estimate");
+    if (result.contains(error_estimate)) add_tolerance_verdict(a, result.at(error_estimate));
     return;
   }
 }

@@ -6,6 +6,7 @@
 #include "api/output_endpoints.hpp"
 #include "api/service_endpoints.hpp"
 #include "api/sweep_endpoints.hpp"
+#include "plan/plan_endpoint.hpp"
 
 #include <charconv>
 #include <string_view>
@@ -45,6 +46,7 @@ const std::vector<Route>& routes() {
       {"GET", {"sweeps", "{id}"}, get_sweep, heavy},
       {"GET", {"sweeps", "{id}", "table"}, sweep_table, heavy},
       {"POST", {"sweeps", "{id}", "cancel"}, cancel_sweep},
+      {"POST", {"plan"}, plan_job, heavy},
   };
   return table;
 }

@@ -1,5 +1,6 @@
 #include "api/cost_model.hpp"
 
+#include "sim/companion_run.hpp"
 #include "sim/fluid_solver.hpp"
 #include "sim/observables.hpp"
 
@@ -97,11 +98,17 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
   c.setup_s = planning_solves(sc.numerics.planning) * fluid_s + 10 * node_s * c.nodes;
   c.run_time_s = c.setup_s + double(c.steps) * c.step_s;
+  // The companion runs after the job, so it adds time but not memory (its grid or mesh is coarser,
+  // or it is the same job at half the step: no more than the job itself holds).
+  if (const auto sibling = sim::companion_sibling(sc)) {
+    c.companion_s = estimate_cost(sibling->scene, k).run_time_s;
+    c.run_time_s += c.companion_s;
+  }
   return c;
 }
 
 nlohmann::json to_json(const CostEstimate& c) {
-  return {{"steps", c.steps},
+  nlohmann::json j = {{"steps", c.steps},
           {"nodes", c.nodes},
           {"elements", c.elements},
           {"memory_bytes", c.memory_bytes},
@@ -117,6 +124,8 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
                          {"node_s", c.constants.node_s},
                          {"source", c.constants.source}}}};
+  if (c.companion_s > 0) j["companion_s"] = c.companion_s;  // the companion's part of run_time_s
+  return j;
 }
 
 }  // namespace ghostflow::server

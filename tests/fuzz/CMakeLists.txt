@@ -30,7 +30,7 @@ foreach(lib ghostflow_sim ghostflow_spec ghostflow_wire ghostflow_store)
 endforeach()
 
 file(GLOB GHOSTFLOW_FUZZ_SERVER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/server/api/*.cpp
-     ${PROJECT_SOURCE_DIR}/server/jobs/*.cpp)
+     ${PROJECT_SOURCE_DIR}/server/jobs/*.cpp ${PROJECT_SOURCE_DIR}/server/plan/*.cpp)
 add_library(ghostflow_fuzz_server STATIC ${GHOSTFLOW_FUZZ_SERVER_SOURCES} ${PROJECT_SOURCE_DIR}/server/run_sink.cpp
             ${PROJECT_SOURCE_DIR}/server/log_text.cpp
             ${PROJECT_SOURCE_DIR}/server/http/boost_url_impl.cpp)

@@ -1,6 +1,7 @@
 #pragma once
 // Scenes shared by the engine's validation tests: a capsule in the paper's 4a box, Stokes,
 // force planes, two threads, the series the checks read.
+#include "sim/result_sink.hpp"
 #include "sim/scene.hpp"
 
 namespace ghostflow::test {
@@ -20,5 +21,12 @@ inline sim::Scene sphere_scene(sim::LawType law, double G, int grid, double dt, 
   sc.outputs.series = {sim::Observable::taylor, sim::Observable::volume};
   return sc;
 }
+
+// A sink that asks the run to stop once its progress reaches step `n`.
+struct CancelAfter : sim::MemorySink {
+  long n;
+  explicit CancelAfter(long k) : n(k) {}
+  bool cancel_requested() override { return last_progress.step >= n; }
+};
 
 }  // namespace ghostflow::test

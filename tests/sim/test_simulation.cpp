@@ -214,13 +214,7 @@ TEST_CASE("Navier-Stokes at a ghost-cell Reynolds number matches the Stokes run"
   CHECK(rb.work.fluid_bytes > ra.work.fluid_bytes);
 }
 
-namespace {
-struct CancelAfter : MemorySink {
-  long n;
-  explicit CancelAfter(long k) : n(k) {}
-  bool cancel_requested() override { return last_progress.step >= n; }
-};
-}  // namespace
+using ghostflow::test::CancelAfter;
 
 TEST_CASE("a cancelled job stops at the next step", "[simulation]") {
   Scene sc = sphere(LawType::neo_hookean, 0.05, 16, 0.002, 10.0);

@@ -631,3 +631,33 @@ TEST_CASE("dt auto: admitted on the engine's prediction, echoed as auto, bounded
   REQUIRE(errors_of(inertial).empty());
   CHECK(parse_job(inertial).time.dt <= 0.8 * 5e-4 * (1 + 1e-12));
 }
+
+TEST_CASE("outputs.error_estimate: the companion word, the object, and what it refuses", "[spec]") {
+  json job = minimal_job();
+  job["outputs"] = {{"series", {"taylor"}}, {"error_estimate", "companion"}};
+  const sim::Scene word = parse_job(job);
+  CHECK(word.outputs.companion == sim::CompanionAxis::grid);
+  CHECK(word.outputs.tolerance == 0);
+  const json normalised = ghostflow::spec::normalised_spec(word, job);
+  CHECK(normalised.at("/outputs/error_estimate"_json_pointer) == json({{"companion", "grid"}, {"quantity", "taylor_D"}}));
+  CHECK(ghostflow::spec::parse_normalised(normalised).outputs.companion == sim::CompanionAxis::grid);
+
+  job["outputs"]["error_estimate"] = {{"companion", "dt"}, {"tolerance", 0.01}};
+  const sim::Scene object = parse_job(job);
+  CHECK(object.outputs.companion == sim::CompanionAxis::dt);
+  CHECK(object.outputs.tolerance == 0.01);
+
+  // Without it nothing changes: the normalised spec of a job that asks for none has no such key.
+  CHECK_FALSE(ghostflow::spec::normalised_spec(parse_job(minimal_job()), minimal_job())["outputs"].contains("error_estimate"));
+
+  job["outputs"]["error_estimate"] = {{"quantity", "tank_treading_period"}};
+  CHECK(has_error(job, "/outputs/error_estimate/quantity", "incompatible_fields"));
+  job["outputs"]["error_estimate"] = {{"tolerance", 1.5}};
+  CHECK(has_error(job, "/outputs/error_estimate/tolerance", "out_of_range"));
+  job["outputs"]["error_estimate"] = "coarser";
+  CHECK(has_error(job, "/outputs/error_estimate", "wrong_type"));
+  job["outputs"]["error_estimate"] = "companion";
+  job["domain"] = {{"grid", 8}};
+  job["domain"]["box"] = 8.0;
+  CHECK(has_error(job, "/outputs/error_estimate/companion", "incompatible_fields"));
+}
