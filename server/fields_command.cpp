@@ -14,7 +14,7 @@ std::string bounds_of(const spec::FieldDoc& f) {
   if (f.min && f.max) s << ", ";
   if (f.max) s << (f.max->exclusive ? "< " : "<= ") << f.max->value;
   for (std::size_t i = 0; i < f.choices.size(); ++i) s << (i ? " \\| " : "") << '`' << f.choices[i] << '`';
-  for (const auto& w : f.words) s << " or `" << w << '`';
+  for (const auto& w : f.words) s << (s.tellp() > 0 ? " or `" : "`") << w << '`';
   const bool more = f.min || f.max || !f.choices.empty();
   if (f.max_items) s << (more ? "; " : "") << "at most " << f.max_items << " items";
   if (f.max_length) s << (more ? "; " : "") << "at most " << f.max_length << " bytes";
