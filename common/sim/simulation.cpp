@@ -2,6 +2,7 @@
 // step (forces -> spread -> fluid -> interpolate -> move), watch for blow-up, emit diagnostics.
 #include "simulation.hpp"
 
+#include "companion_run.hpp"
 #include "coupled_system.hpp"
 #include "inertia_limits.hpp"
 #include "linear_theory.hpp"
@@ -349,7 +350,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
 
 RunSummary run_simulation_reporting_errors(const Scene& scene, ResultSink& sink, const Checkpoint* resume) noexcept {
   try {
-    return run_simulation(scene, sink, resume);
+    return run_with_companion(scene, sink, resume);
   } catch (const std::bad_alloc&) {
     // Under the job process's address-space limit this is the run outgrowing its estimate.
     RunSummary r;

@@ -139,6 +139,13 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
   if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))
     return requeue_after_shutdown(job, store);
   if (out.result) return finish_with(job, store, sink, *out.result);
+  if (stop.reason() == StopFlag::Reason::cancel) {
+    // A cancel that reached the child before it had set up its signals ends it at once, with no
+    // result: still a cancel, not a crash.
+    const json error = {{"code", "cancelled"}, {"message", "cancelled; its job process stopped before it sent a result"}};
+    return finish_with(job, store, sink,
+                       {{"id", std::to_string(job.id)}, {"status", "cancelled"}, {"spec", normalised}, {"error", error}});
+  }
   spdlog::error("job.process_crashed id={} pid={} what={}", job.id, out.pid, log_quoted(out.what));
   return handle_lost_job(store, job, settings.max_attempts, requeued_after_crash, out.what) ? RunOutcome::requeued
                                                                                             : RunOutcome::failed;
