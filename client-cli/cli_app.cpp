@@ -47,7 +47,9 @@ void define(CLI::App& app, CliOptions& o) {
                          "  ghostflow submit refine.json --wait     # a job with \"sweep\": {\"domain.grid\": [32, 64, 128]}\n"
                          "  ghostflow sweep SWEEP_ID\n"
                          "  ghostflow report SWEEP_ID --tolerance 0.01 -o errors.svg\n"
-                         "  ghostflow report SWEEP_ID --regimes --svg regimes.svg  # a sweep over capsule.membrane.G\n\n") +
+                         "  ghostflow report SWEEP_ID --regimes --svg regimes.svg  # a sweep over capsule.membrane.G\n\n"
+                         "A daemon with tokens needs one: the client sends GHOSTFLOW_TOKEN (from the environment only)\n"
+                         "as Authorization: Bearer with every request.\n\n") +
              exit_code::help_text);
 
   auto* submit = app.add_subcommand("submit", "Submit a job (JSON file, or - for stdin); prints its id (a sweep's, then its jobs')");

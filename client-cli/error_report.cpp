@@ -1,5 +1,6 @@
 #include "error_report.hpp"
 
+#include "access_token.hpp"
 #include "api_client.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -13,10 +14,12 @@ namespace {
 const char* meaning_of(int status) {
   switch (status) {
     case 400: return "malformed request";
+    case 401: return "not authorised";
     case 404: return "not found";
     case 409: return "not possible in the job's current state";
     case 413: return "request too large";
     case 422: return "invalid job";
+    case 429: return "over your quota";
     case 503: return "the daemon is busy";
     default: return status >= 500 ? "the daemon failed" : "refused";
   }
@@ -36,12 +39,18 @@ int report_error(std::exception_ptr e, std::ostream& err) {
       if (!d.code.empty()) err << " [" << d.code << "]";
       err << '\n';
     }
+    if (a.status == 401)
+      err << "  set " << token_variable << " to your token for this daemon (its operator makes one with "
+          << "`ghostflowd token create --data DIR --user NAME`)\n";
     return a.status >= 500 ? exit_code::unreachable : exit_code::refused;
   } catch (const ConnectionError& c) {
     err << "ghostflow: cannot reach the daemon at " << c.url << " (" << c.reason << ")\n";
     if (c.refused)
       err << "  is it running? start one with `ghostflowd serve`, or point --server or GHOSTFLOW_URL at it\n";
     return exit_code::unreachable;
+  } catch (const TokenError& t) {
+    err << "ghostflow: " << t.what() << '\n';
+    return exit_code::usage;
   } catch (const UrlError& u) {
     err << "ghostflow: bad server URL: " << u.what() << '\n';
     return exit_code::usage;

@@ -60,8 +60,8 @@ std::string describe(const boost::system::system_error& e, std::chrono::millisec
 
 }  // namespace
 
-HttpClient::HttpClient(ServerUrl server, std::chrono::milliseconds timeout)
-    : server_(std::move(server)), timeout_(timeout) {}
+HttpClient::HttpClient(ServerUrl server, std::chrono::milliseconds timeout, std::optional<std::string> bearer_token)
+    : server_(std::move(server)), timeout_(timeout), bearer_token_(std::move(bearer_token)) {}
 
 HttpResponse HttpClient::request(Method method, const std::string& target, const std::string& body,
                                  const std::string& content_type) const {
@@ -71,6 +71,7 @@ HttpResponse HttpClient::request(Method method, const std::string& target, const
   req.set(http::field::host, server_.port == "80" ? host : host + ":" + server_.port);
   req.set(http::field::user_agent, "ghostflow-cli");
   req.set(http::field::accept, "application/json, text/csv");
+  if (bearer_token_) req.set(http::field::authorization, "Bearer " + *bearer_token_);
   if (method == Method::post) {
     req.set(http::field::content_type, content_type);
     req.body() = body;

@@ -4,6 +4,7 @@
 #include "server_url.hpp"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -28,8 +29,9 @@ struct ConnectionError : std::runtime_error {
 
 class HttpClient {
  public:
-  // `timeout` bounds each stage (resolve+connect, write, read) of every exchange.
-  HttpClient(ServerUrl server, std::chrono::milliseconds timeout);
+  // `timeout` bounds each stage (resolve+connect, write, read) of every exchange. `bearer_token`,
+  // when given, goes with every request as "Authorization: Bearer ..." (see access_token.hpp).
+  HttpClient(ServerUrl server, std::chrono::milliseconds timeout, std::optional<std::string> bearer_token = {});
 
   HttpResponse request(Method method, const std::string& target, const std::string& body = {},
                        const std::string& content_type = "application/json") const;
@@ -39,6 +41,7 @@ class HttpClient {
  private:
   ServerUrl server_;
   std::chrono::milliseconds timeout_;
+  std::optional<std::string> bearer_token_;
 };
 
 }  // namespace ghostflow::cli

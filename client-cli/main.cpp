@@ -1,10 +1,12 @@
 // ghostflow: the command-line client of ghostflowd. Parse, pick the command, report what failed.
+#include "access_token.hpp"
 #include "api_client.hpp"
 #include "cli_app.hpp"
 #include "commands.hpp"
 #include "error_report.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -22,7 +24,7 @@ int main(int argc, char** argv) {
   };
   try {
     const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));
-    const ApiClient api(HttpClient(parse_server_url(o.server), timeout));
+    const ApiClient api(HttpClient(parse_server_url(o.server), timeout, access_token_from(std::getenv(token_variable))));
     return commands.at(o.command)(api, o);
   } catch (...) {
     return report_error(std::current_exception(), std::cerr);

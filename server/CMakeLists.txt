@@ -1,6 +1,7 @@
 find_package(Boost 1.81 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libcrypto: the tokens' random bytes and SHA-256
 
 # Embedded resources: the SQL migrations (schema/sql/NNN_*.sql, applied in order of NNN) and the
 # job JSON Schema (schema/job.schema.json, if present) are compiled into the daemon, so that it
@@ -40,13 +41,20 @@ add_library(ghostflow_store STATIC ${STORE_SOURCES})
 target_include_directories(ghostflow_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ghostflow_store PUBLIC SQLite::SQLite3 PRIVATE spdlog::spdlog)
 
+# Tokens and who may do what (server/auth), on top of the store: a library too, for tests/auth.
+file(GLOB AUTH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/auth/*.cpp)
+add_library(ghostflow_auth STATIC ${AUTH_SOURCES})
+target_include_directories(ghostflow_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ghostflow_auth PUBLIC ghostflow_store PRIVATE OpenSSL::Crypto Boost::headers)
+
 file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/store/")
+list(FILTER SERVER_SOURCES EXCLUDE REGEX "/auth/")
 add_executable(ghostflowd ${SERVER_SOURCES})
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ghostflowd PRIVATE ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
+target_link_libraries(ghostflowd PRIVATE ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
                       spdlog::spdlog Boost::headers SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 

@@ -21,7 +21,10 @@ class DataDirectory {
   DataDirectory& operator=(const DataDirectory&) = delete;
 
   const std::filesystem::path& root() const { return root_; }
-  std::filesystem::path database() const { return root_ / "ghostflow.db"; }
+  std::filesystem::path database() const { return database_in(root_); }
+  // The store's file in a data directory, for a tool that must not take the lock
+  // (`ghostflowd token`, which works beside a running daemon).
+  static std::filesystem::path database_in(const std::filesystem::path& root) { return root / "ghostflow.db"; }
   std::filesystem::path wisdom() const { return root_ / "fftw.wisdom"; }
   std::filesystem::path snapshots() const { return root_ / "snapshots"; }
   std::filesystem::path listen_address() const { return root_ / "listen.addr"; }

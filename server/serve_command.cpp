@@ -7,6 +7,7 @@
 
 #include "api/api_router.hpp"
 #include "api/thread_context.hpp"
+#include "auth/access_policy.hpp"
 #include "data_directory.hpp"
 #include "http/http_server.hpp"
 #include "jobs/crash_recovery.hpp"
@@ -52,6 +53,17 @@ void recover(JobStore& store, int max_attempts) {
   spdlog::info("store.ready queued={} requeued={} failed={}", store.count(JobStatus::queued), r.requeued.size(), r.failed.size());
 }
 
+// A daemon reachable from other machines serves only token holders; say so at start, when there is
+// no token yet and every API request would be refused.
+void report_access(JobStore& store, bool loopback_only) {
+  TokenStore tokens(store.db());
+  if (tokens.any_active())
+    spdlog::info("auth.tokens every API request needs a bearer token (GET /v1/health excepted)");
+  else if (!loopback_only)
+    spdlog::warn("auth.no_tokens the daemon listens beyond loopback and has no token: every API request gets 401 "
+                 "until one is made with ghostflowd token create --data DIR --user NAME");
+}
+
 }  // namespace
 
 int serve_command(const ServeOptions& o) {
@@ -73,13 +85,16 @@ int serve_command(const ServeOptions& o) {
     const CostConstants cost = load_or_calibrate(data.root());
 
     WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget});
-    ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots()};
+    const bool loopback_only = endpoint.address().is_loopback();
+    report_access(store, loopback_only);
+    ApiContext ctx{store,    pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(),
+                   loopback_only};
     RetentionSweeper retention(data.database(), data.snapshots(), o.retain_days);
 
     boost::asio::io_context io(1);
     HttpServerSettings http_settings;
     http_settings.session.body_limit = o.limits.max_body_bytes;
-    http_settings.session.loopback_only = endpoint.address().is_loopback();
+    http_settings.session.loopback_only = loopback_only;
     http_settings.max_connections = std::size_t(o.max_connections);
     http_settings.max_connections_per_client = std::size_t(o.max_connections_per_client);
     http_settings.handler_threads = api_handler_threads;

@@ -60,6 +60,15 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
                    "Default: 3/4 of this machine's memory")
       ->transform(CLI::AsSizeValue(false))
       ->check(CLI::Range(0LL, 1LL << 50));
+  serve.add_option("--max-jobs-per-user", o.limits.max_jobs_per_user,
+                   "most jobs one token user (not an admin) may have queued and running, a sweep's children each "
+                   "counted; more: 429 quota_exceeded")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 10000000LL));
+  serve.add_option("--max-priority-per-user", o.limits.max_priority_per_user,
+                   "highest priority a token user (not an admin) may ask for; higher: 422 limit_exceeded")
+      ->capture_default_str()
+      ->check(CLI::Range(-1000, 1000));
   serve.add_option("--max-connections", o.max_connections,
                    "most connections open at once, all clients together; more: 503 too_many_connections")
       ->capture_default_str()
@@ -88,6 +97,8 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       "restart, and a job that was running when the daemon died runs again from the start. SIGTERM or\n"
       "Ctrl-C stops it cleanly: answers being sent are finished, running jobs are queued again for the\n"
       "next start. DELETE /v1/jobs/ID removes a job that is not running, with its outputs and files.\n"
+      "Once a token exists ('ghostflowd token create'), or when listening beyond loopback, every API\n"
+      "request but GET /v1/health needs 'Authorization: Bearer TOKEN' (401 without).\n"
       "\n"
       "Examples:\n"
       "  ghostflowd serve                                  # 127.0.0.1:8787, ./ghostflow-data\n"
@@ -95,6 +106,7 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       "  ghostflowd serve --print-config > ghostflowd.toml; ghostflowd serve --config ghostflowd.toml\n"
       "  curl -s localhost:8787/v1/health\n"
       "  curl -s -X POST --data-binary @schema/examples/quick.json localhost:8787/v1/jobs\n"
+      "  curl -s -H \"Authorization: Bearer $GHOSTFLOW_TOKEN\" localhost:8787/v1/jobs   # once tokens exist\n"
       "The API is described in the README (section API).");
 }
 

@@ -25,6 +25,12 @@ target_link_libraries(ghostflow_store_tests PRIVATE ghostflow_store Catch2::Catc
 target_compile_definitions(ghostflow_store_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 
+# Tokens and the access policy (server/auth) against real SQLite files, without a daemon.
+file(GLOB AUTH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/auth/*.cpp)
+add_executable(ghostflow_auth_tests main.cpp ${AUTH_TEST_SOURCES})
+target_link_libraries(ghostflow_auth_tests PRIVATE ghostflow_auth Catch2::Catch2)
+catch_discover_tests(ghostflow_auth_tests TEST_PREFIX "auth: ")
+
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
 # quoting), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)

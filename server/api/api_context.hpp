@@ -4,6 +4,7 @@
 #include "api/cost_calibration.hpp"
 #include "api/request_target.hpp"
 #include "api/server_limits.hpp"
+#include "auth/caller.hpp"
 #include "jobs/worker_pool.hpp"
 #include "store/job_store.hpp"
 
@@ -22,13 +23,16 @@ struct ApiContext {
   double started_at = 0;  // Unix seconds
   CostConstants cost;     // this machine's step-cost constants (dry-run estimates)
   std::filesystem::path snapshots_root;  // <data>/snapshots: a deleted job's files go with it
+  bool loopback_only = true;  // listening on loopback: without tokens, the API needs none (auth/access_policy.hpp)
 };
 
-// One routed request: its target, the job id when the path names one, and the body.
+// One routed request: its target, the job id when the path names one, the body, and who sent it
+// (the router has already checked that they may see the job or sweep `id` names).
 struct ApiCall {
   const RequestTarget& target;
   long long id = 0;
   const std::string& body;
+  Caller caller = Caller::anonymous();
 };
 
 }  // namespace ghostflow::server

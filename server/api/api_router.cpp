@@ -1,5 +1,6 @@
 #include "api/api_router.hpp"
 
+#include "api/access_control.hpp"
 #include "api/api_error.hpp"
 #include "api/job_deletion.hpp"
 #include "api/job_endpoints.hpp"
@@ -70,6 +71,10 @@ std::optional<long long> parse_id(const std::string& s) {
   return v;
 }
 
+// The one /v1 path that answers without a token: a probe (a load balancer, `until curl`) needs no
+// credentials, and it tells nothing about anyone's jobs.
+bool is_open(const std::vector<std::string>& segments) { return segments.size() == 2 && segments[1] == "health"; }
+
 ApiResponse no_such_endpoint(const std::string& method, const std::string& target) {
   return api_error("not_found",
                    "no endpoint " + method + " " + target + "; the API is under /v1 (GET /v1/health, /v1/jobs, ...)");
@@ -90,6 +95,14 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
   if (!target) return api_error("bad_target", "cannot parse the request target '" + request.target + "'");
   const auto& segments = target->segments;
   if (segments.empty() || segments[0] != "v1") return no_such_endpoint(request.method, request.target);
+  // Before routing: without a valid token (where one is needed) nothing under /v1 is told, not
+  // even which paths exist.
+  Caller caller = Caller::anonymous();
+  if (!is_open(segments)) {
+    auto who = identify_caller(ctx, request);
+    if (auto* refusal = std::get_if<ApiResponse>(&who)) return std::move(*refusal);
+    caller = std::get<Caller>(who);
+  }
 
   std::string allowed;
   for (const auto& route : routes()) {
@@ -98,7 +111,7 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
       allowed += (allowed.empty() ? "" : ", ") + std::string(route.method);
       continue;
     }
-    ApiCall call{*target, 0, request.body};
+    ApiCall call{*target, 0, request.body, caller};
     if (const auto segment = id_segment(route, segments)) {
       const auto id = parse_id(*segment);
       if (!id) {
@@ -108,6 +121,7 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
                              "' (ids are positive integers)");
       }
       call.id = *id;
+      if (auto refusal = refuse_unless_visible(ctx, caller, route.pattern[0], call.id)) return std::move(*refusal);
     }
     return route.handler(ctx, call);
   }

@@ -4,23 +4,13 @@
 #include "api/job_endpoints.hpp"
 #include "jobs/job_removal.hpp"
 
-#include <optional>
-
 namespace ghostflow::server {
 
-namespace {
-
-// Who may delete this job. The daemon has no owners or tokens yet and listens on loopback by
-// default, so every caller may; once requests carry an identity, the check that it is the job's
-// owner or an admin goes here (a 403 refusal), before anything is deleted.
-std::optional<ApiResponse> refuse_if_not_allowed(const ApiCall&, const JobRecord&) { return std::nullopt; }
-
-}  // namespace
-
+// Only the job's owner or an admin gets here: the router answers anyone else 404, as for a job
+// that does not exist (api/access_control.hpp).
 ApiResponse delete_job(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
-  if (auto refusal = refuse_if_not_allowed(call, *job)) return *refusal;
   const std::string id = std::to_string(call.id);
   switch (remove_job(ctx.store, ctx.snapshots_root, call.id)) {
     case JobStore::RemoveOutcome::removed: return json_response(200, {{"id", id}, {"deleted", true}});

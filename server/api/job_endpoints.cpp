@@ -1,10 +1,12 @@
 #include "api/job_endpoints.hpp"
 
+#include "api/access_control.hpp"
 #include "api/api_error.hpp"
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "api/job_json.hpp"
 #include "api/sweep_endpoints.hpp"
+#include "api/user_quota.hpp"
 #include "log_text.hpp"
 #include "store/unix_time.hpp"
 #include "wire/time_step_json.hpp"
@@ -61,19 +63,24 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   if (auto* refusal = std::get_if<ApiResponse>(&body)) return *refusal;
   json& spec = std::get<json>(body);
   if (spec.is_object() && spec.contains("sweep"))
-    return submit_sweep(ctx, std::move(spec), std::get<0>(priority), std::get<0>(is_dry_run).value_or(false));
+    return submit_sweep(ctx, std::move(spec), std::get<0>(priority), std::get<0>(is_dry_run).value_or(false),
+                        call.caller);
 
   auto admitted = admit_job_value(std::move(spec), std::get<0>(priority), ctx.limits, ctx.threads_per_job);
   if (const auto* refusal = std::get_if<ApiResponse>(&admitted)) return *refusal;
   const auto& job = std::get<AdmittedJob>(admitted);
+  if (auto refusal = refuse_if_priority_too_high(ctx, call.caller, job.priority)) return *refusal;
   if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost);
 
   if (auto refusal = refuse_if_queue_full(ctx, 1)) return *refusal;
+  if (auto refusal = refuse_if_over_quota(ctx, call.caller, 1)) return *refusal;
 
   // Committed before the 201 goes out: an accepted job survives any crash after this line.
-  const long long id = ctx.store.submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()});
+  const long long id =
+      ctx.store.submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()}, call.caller.user);
   ctx.pool.notify();
-  spdlog::info("job.submitted id={} name={} priority={}", id, log_quoted(job.scene.name), job.priority);
+  spdlog::info("job.submitted id={} name={} priority={} owner={}", id, log_quoted(job.scene.name), job.priority,
+               log_quoted(call.caller.user.value_or("")));
   auto r = json_response(201, {{"id", std::to_string(id)}, {"status", "queued"}});
   r.headers.emplace_back("Location", "/v1/jobs/" + std::to_string(id));
   return r;
@@ -94,7 +101,9 @@ ApiResponse list_jobs(ApiContext& ctx, const ApiCall& call) {
   if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
 
   const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
-  const auto page = ctx.store.list(statuses, lim, off);
+  const auto owner = list_owner_filter(call);
+  if (const auto* refusal = std::get_if<ApiResponse>(&owner)) return *refusal;
+  const auto page = ctx.store.list(statuses, lim, off, std::get<OwnerFilter>(owner));
   const double now = unix_now();
   json jobs = json::array();
   for (const auto& j : page.jobs) jobs.push_back(job_json(j, now));

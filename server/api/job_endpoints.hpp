@@ -20,7 +20,7 @@ CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job);
 // 503 queue_full (with Retry-After) when `adding` more jobs would pass this server's queue limit.
 std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long adding);
 
-// 404 for a job id that does not exist.
+// 404 for a job id that does not exist (or that the caller may not see).
 ApiResponse unknown_job(long long id);
 
 }  // namespace ghostflow::server

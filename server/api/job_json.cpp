@@ -29,6 +29,7 @@ json job_json(const JobRecord& job, double now) {
             {"priority", job.priority},
             {"created_at", iso8601(job.created_at)},
             {"attempts", job.attempts}};
+  if (job.owner) j["owner"] = *job.owner;  // absent for the anonymous user's jobs
   if (job.started_at) j["started_at"] = iso8601(*job.started_at);
   if (job.finished_at) j["finished_at"] = iso8601(*job.finished_at);
   if (job.started_at) j["wall_s"] = job.finished_at.value_or(now) - *job.started_at;

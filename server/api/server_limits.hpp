@@ -22,6 +22,11 @@ struct ServerLimits {
   // workers start a queued job only when its estimate fits in what the running ones leave.
   long long max_job_memory = 0;          // 0: the budget
   long long memory_budget = 0;           // across all running jobs
+  // Per user, for token users that are not admins (the anonymous user of a daemon without tokens
+  // and admins have only the limits above): queued + running jobs, a sweep's children each
+  // counted (more: 429 quota_exceeded); and the highest priority they may ask for (more: 422).
+  long long max_jobs_per_user = 256;     // one sweep of the largest size
+  int max_priority_per_user = 0;         // they may order their own jobs down, not jump the queue
 };
 
 // Fills in the memory limits left at 0 from the machine's physical memory.

@@ -2,6 +2,7 @@
 
 #include "api/api_error.hpp"
 #include "api/job_admission.hpp"
+#include "auth/access_policy.hpp"
 #include "embedded_resources.hpp"
 #include "spec/field_reader.hpp"
 #include "store/migrations.hpp"
@@ -16,13 +17,17 @@ using json = nlohmann::json;
 json limits_json(const ServerLimits& l) {
   return {{"max_body_bytes", l.max_body_bytes}, {"max_grid", l.max_grid}, {"max_mesh_n", l.max_mesh_n},
           {"max_steps", l.max_steps}, {"max_queue", l.max_queue},
-          {"max_job_memory_bytes", l.max_job_memory}, {"memory_budget_bytes", l.memory_budget}};
+          {"max_job_memory_bytes", l.max_job_memory}, {"memory_budget_bytes", l.memory_budget},
+          {"max_jobs_per_user", l.max_jobs_per_user}, {"max_priority_per_user", l.max_priority_per_user}};
 }
 
 }  // namespace
 
 ApiResponse health(ApiContext& ctx, const ApiCall&) {
+  TokenStore tokens(ctx.store.db());
   return json_response(200, {{"status", "ok"},
+                             // Health answers without a token; this says whether the rest does.
+                             {"token_required", token_required(tokens, ctx.loopback_only)},
                              {"version", GHOSTFLOW_VERSION},
                              {"schema_version", latest_schema_version()},
                              {"workers", ctx.workers},

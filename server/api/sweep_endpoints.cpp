@@ -1,10 +1,12 @@
 #include "api/sweep_endpoints.hpp"
 
+#include "api/access_control.hpp"
 #include "api/api_error.hpp"
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "api/job_endpoints.hpp"
 #include "api/job_json.hpp"
+#include "api/user_quota.hpp"
 #include "log_text.hpp"
 #include "spec/sweep.hpp"
 #include "store/unix_time.hpp"
@@ -21,11 +23,6 @@ namespace {
 using json = nlohmann::json;
 
 constexpr long long default_page = 50, max_page = 1000;
-
-ApiResponse unknown_sweep(long long id) {
-  return api_error("unknown_sweep",
-                   "there is no sweep " + std::to_string(id) + " (GET /v1/sweeps lists them)");
-}
 
 // In the order expand_sweep varies them (the keys of the "sweep" object, first slowest).
 json axes_of(const json& sweep) {
@@ -51,13 +48,15 @@ json summary_json(const SweepRecord& sweep, const std::vector<std::pair<JobStatu
   }
   const char* status = finished == total ? "finished" : queued == total ? "queued" : "running";
   json axes = json::parse(sweep.axes, nullptr, false);
-  return {{"id", std::to_string(sweep.id)},
-          {"name", sweep.name},
-          {"created_at", iso8601(sweep.created_at)},
-          {"axes", axes.is_array() ? axes : json::array()},
-          {"jobs_total", total},
-          {"counts", counts},
-          {"status", status}};
+  json summary = {{"id", std::to_string(sweep.id)},
+                  {"name", sweep.name},
+                  {"created_at", iso8601(sweep.created_at)},
+                  {"axes", axes.is_array() ? axes : json::array()},
+                  {"jobs_total", total},
+                  {"counts", counts},
+                  {"status", status}};
+  if (sweep.owner) summary["owner"] = *sweep.owner;
+  return summary;
 }
 
 json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRecord>& jobs) {
@@ -79,7 +78,13 @@ json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRe
 
 }  // namespace
 
-ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> query_priority, bool dry_run) {
+ApiResponse unknown_sweep(long long id) {
+  return api_error("unknown_sweep",
+                   "there is no sweep " + std::to_string(id) + " (GET /v1/sweeps lists them)");
+}
+
+ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> query_priority, bool dry_run,
+                         const Caller& caller) {
   // The priority is the queue's, not the spec's: out of the body before the children are
   // parsed, then given to every child (the query's wins, as for a single job).
   std::vector<spec::SpecError> priority_errors;
@@ -107,6 +112,9 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
     if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
     admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings_json(c)});
   }
+  // Every child has the same priority.
+  if (!admitted.empty())
+    if (auto refusal = refuse_if_priority_too_high(ctx, caller, admitted.front().job.priority)) return *refusal;
   const json axes = axes_of(body.at("sweep"));
   const std::string name =
       body.contains("name") && body["name"].is_string() ? body["name"].get<std::string>() : "sweep";
@@ -126,13 +134,15 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   }
 
   if (auto refusal = refuse_if_queue_full(ctx, (long long)admitted.size())) return *refusal;
+  if (auto refusal = refuse_if_over_quota(ctx, caller, (long long)admitted.size())) return *refusal;
   std::vector<NewChild> rows;
   for (const auto& a : admitted)
     rows.push_back({{a.job.scene.name, a.job.priority, a.job.spec.dump(), a.job.normalised.dump()}, a.settings.dump()});
   // Committed before the 201: the sweep and every child, or (on failure) none of them.
-  const SubmittedSweep s = ctx.store.submit_sweep({name, body.dump(), axes.dump()}, rows);
+  const SubmittedSweep s = ctx.store.submit_sweep({name, body.dump(), axes.dump()}, rows, caller.user);
   ctx.pool.notify();
-  spdlog::info("sweep.submitted id={} name={} children={}", s.id, log_quoted(name), s.job_ids.size());
+  spdlog::info("sweep.submitted id={} name={} children={} owner={}", s.id, log_quoted(name), s.job_ids.size(),
+               log_quoted(caller.user.value_or("")));
   json ids = json::array();
   for (const long long id : s.job_ids) ids.push_back(std::to_string(id));
   auto r = json_response(201, {{"sweep_id", std::to_string(s.id)}, {"jobs", ids}, {"status", "queued"}});
@@ -146,7 +156,9 @@ ApiResponse list_sweeps(ApiContext& ctx, const ApiCall& call) {
   const auto offset = integer_param(call.target, "offset", 0, std::numeric_limits<long long>::max());
   if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
   const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
-  const auto page = ctx.store.list_sweeps(lim, off);
+  const auto owner = list_owner_filter(call);
+  if (const auto* refusal = std::get_if<ApiResponse>(&owner)) return *refusal;
+  const auto page = ctx.store.list_sweeps(lim, off, std::get<OwnerFilter>(owner));
   json sweeps = json::array();
   for (const auto& s : page.sweeps) sweeps.push_back(summary_json(s, ctx.store.sweep_counts(s.id)));
   return json_response(200, {{"sweeps", sweeps}, {"total", page.total}, {"limit", lim}, {"offset", off}});

@@ -13,11 +13,14 @@ namespace ghostflow::server {
 // POST /v1/jobs with a "sweep" key: every child validated (422 names the child's settings), all
 // of them committed in one transaction before the 201, or none.
 ApiResponse submit_sweep(ApiContext& ctx, nlohmann::json body, std::optional<long long> query_priority,
-                         bool dry_run);
+                         bool dry_run, const Caller& caller);
 ApiResponse list_sweeps(ApiContext& ctx, const ApiCall& call);   // GET  /v1/sweeps
 ApiResponse get_sweep(ApiContext& ctx, const ApiCall& call);     // GET  /v1/sweeps/{id}
 ApiResponse sweep_table(ApiContext& ctx, const ApiCall& call);   // GET  /v1/sweeps/{id}/table
 ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call);  // POST /v1/sweeps/{id}/cancel
+
+// 404 for a sweep id that does not exist (or that the caller may not see).
+ApiResponse unknown_sweep(long long id);
 
 // The table of a sweep whose children have all finished (the Richardson reference of each child's
 // result); nothing while any child is queued or running.

@@ -13,6 +13,7 @@ struct ApiRequest {
   std::string method;  // "GET", "POST", ...
   std::string target;  // origin form: "/v1/jobs?status=queued"
   std::string body;
+  std::string authorization = {};  // the Authorization header, "" when absent; never logged
 };
 
 struct ApiResponse {

@@ -145,7 +145,8 @@ class Session : public std::enable_shared_from_this<Session> {
     keep_alive_ = req.keep_alive();
     answering_ = true;
     auto request = std::make_shared<ApiRequest>(
-        ApiRequest{std::string(req.method_string()), std::string(req.target()), std::move(req.body())});
+        ApiRequest{std::string(req.method_string()), std::string(req.target()), std::move(req.body()),
+                   std::string(req[http::field::authorization])});
     if (!handlers_->is_heavy(*request)) return answer(*request, call_handler(handlers_->on_io_thread, *request));
     // Off the I/O thread; the answer comes back to this connection's strand. The work guard keeps
     // the io_context running meanwhile: at shutdown it runs only until the answers in flight are

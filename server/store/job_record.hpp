@@ -29,6 +29,7 @@ struct JobRecord {
   int attempts = 0;
   std::optional<long long> sweep_id;          // the sweep this job is a child of
   std::optional<std::string> sweep_settings;  // JSON {"domain.grid": 64, ...} of this child
+  std::optional<std::string> owner;           // the token user who submitted it; nullopt: anonymous
 };
 
 // A sweep: one submission expanded into child jobs (see spec/sweep.hpp).
@@ -38,6 +39,7 @@ struct SweepRecord {
   std::string spec;  // JSON as submitted, with "sweep"
   std::string axes;  // JSON [{"path", "values"}, ...]
   double created_at = 0;
+  std::optional<std::string> owner;  // as for a job; its children have the same
 };
 
 struct JobEvent {

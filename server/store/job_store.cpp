@@ -9,7 +9,8 @@ namespace {
 
 constexpr const char* job_columns =
     "id, name, status, priority, spec, normalised_spec, created_at, started_at, finished_at, error, "
-    "progress, attempts, sweep_id, sweep_settings";
+    "progress, attempts, sweep_id, sweep_settings, owner";
+constexpr const char* sweep_columns = "id, name, spec, axes, created_at, owner";
 
 JobRecord read_job(const Statement& st) {
   JobRecord j;
@@ -27,7 +28,24 @@ JobRecord read_job(const Statement& st) {
   j.attempts = int(st.integer(11));
   if (!st.is_null(12)) j.sweep_id = st.integer(12);
   j.sweep_settings = st.optional_text(13);
+  j.owner = st.optional_text(14);
   return j;
+}
+
+SweepRecord read_sweep(const Statement& st) {
+  return {st.integer(0), st.text(1), st.text(2), st.text(3), st.real(4), st.optional_text(5)};
+}
+
+// "owner = ?N" for one user's rows, or "1" for everyone's.
+std::string owner_filter(const OwnerFilter& owner, int param) {
+  return owner ? "owner = ?" + std::to_string(param) : "1";
+}
+
+std::optional<Owner> owner_in(Database& db, const char* sql, long long id) {
+  auto st = db.prepare(sql);
+  st.bind_all(id);
+  if (!st.step()) return std::nullopt;
+  return Owner(st.optional_text(0));
 }
 
 // A job deleted meanwhile (DELETE racing a cancel or a worker's last event) gets no event, instead
@@ -66,13 +84,13 @@ void requeue_in(Database& db, long long id, double now, const std::string& event
 
 JobStore::JobStore(const std::filesystem::path& db_file, Durability durability) : db_(db_file, durability) {}
 
-long long JobStore::submit(const NewJob& job) {
+long long JobStore::submit(const NewJob& job, const Owner& owner) {
   const double now = unix_now();
   Transaction tx(db_);
   db_.prepare(
-         "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at) "
-         "VALUES (?1, 'queued', ?2, ?3, ?4, ?5)")
-      .bind_all(job.name, job.priority, job.spec, job.normalised_spec, now)
+         "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at, owner) "
+         "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?6)")
+      .bind_all(job.name, job.priority, job.spec, job.normalised_spec, now, owner)
       .run();
   const long long id = db_.last_insert_rowid();
   insert_event(db_, id, now, "submitted", "priority " + std::to_string(job.priority));
@@ -80,19 +98,21 @@ long long JobStore::submit(const NewJob& job) {
   return id;
 }
 
-SubmittedSweep JobStore::submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children) {
+SubmittedSweep JobStore::submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children,
+                                      const Owner& owner) {
   const double now = unix_now();
   SubmittedSweep out;
   Transaction tx(db_);
-  db_.prepare("INSERT INTO sweeps (name, spec, axes, created_at) VALUES (?1, ?2, ?3, ?4)")
-      .bind_all(sweep.name, sweep.spec, sweep.axes, now)
+  db_.prepare("INSERT INTO sweeps (name, spec, axes, created_at, owner) VALUES (?1, ?2, ?3, ?4, ?5)")
+      .bind_all(sweep.name, sweep.spec, sweep.axes, now, owner)
       .run();
   out.id = db_.last_insert_rowid();
   auto insert = db_.prepare(
-      "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at, sweep_id, sweep_settings) "
-      "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?6, ?7)");
+      "INSERT INTO jobs (name, status, priority, spec, normalised_spec, created_at, sweep_id, sweep_settings, owner) "
+      "VALUES (?1, 'queued', ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
   for (const auto& c : children) {
-    insert.bind_all(c.job.name, c.job.priority, c.job.spec, c.job.normalised_spec, now, out.id, c.settings).run();
+    insert.bind_all(c.job.name, c.job.priority, c.job.spec, c.job.normalised_spec, now, out.id, c.settings, owner)
+        .run();
     insert.reset();
     const long long id = db_.last_insert_rowid();
     out.job_ids.push_back(id);
@@ -104,10 +124,10 @@ SubmittedSweep JobStore::submit_sweep(const NewSweep& sweep, const std::vector<N
 }
 
 std::optional<SweepRecord> JobStore::find_sweep(long long id) {
-  auto st = db_.prepare("SELECT id, name, spec, axes, created_at FROM sweeps WHERE id = ?1");
+  auto st = db_.prepare(std::string("SELECT ") + sweep_columns + " FROM sweeps WHERE id = ?1");
   st.bind_all(id);
   if (!st.step()) return std::nullopt;
-  return SweepRecord{st.integer(0), st.text(1), st.text(2), st.text(3), st.real(4)};
+  return read_sweep(st);
 }
 
 std::vector<JobRecord> JobStore::sweep_jobs(long long sweep_id) {
@@ -127,14 +147,18 @@ std::vector<std::pair<JobStatus, long long>> JobStore::sweep_counts(long long sw
   return out;
 }
 
-SweepPage JobStore::list_sweeps(long long limit, long long offset) {
+SweepPage JobStore::list_sweeps(long long limit, long long offset, const OwnerFilter& owner) {
   SweepPage page;
   db_.exec("BEGIN");
   try {
-    page.total = db_.scalar("SELECT count(*) FROM sweeps");
-    auto st = db_.prepare("SELECT id, name, spec, axes, created_at FROM sweeps ORDER BY id DESC LIMIT ?1 OFFSET ?2");
+    auto count = db_.prepare("SELECT count(*) FROM sweeps WHERE " + owner_filter(owner, 3));
+    if (owner) count.bind(3, *owner);
+    if (count.step()) page.total = count.integer(0);
+    auto st = db_.prepare(std::string("SELECT ") + sweep_columns + " FROM sweeps WHERE " + owner_filter(owner, 3) +
+                          " ORDER BY id DESC LIMIT ?1 OFFSET ?2");
     st.bind_all(limit, offset);
-    while (st.step()) page.sweeps.push_back({st.integer(0), st.text(1), st.text(2), st.text(3), st.real(4)});
+    if (owner) st.bind(3, *owner);
+    while (st.step()) page.sweeps.push_back(read_sweep(st));
   } catch (...) {
     db_.exec("ROLLBACK");
     throw;
@@ -157,20 +181,25 @@ std::optional<std::string> JobStore::result(long long id) {
   return st.optional_text(0);
 }
 
-JobPage JobStore::list(const std::vector<JobStatus>& statuses, long long limit, long long offset) {
+JobPage JobStore::list(const std::vector<JobStatus>& statuses, long long limit, long long offset,
+                       const OwnerFilter& owner) {
   JobPage page;
+  const int n = int(statuses.size());
+  // ?1..?n the statuses, then limit, offset and the owner.
+  const std::string where = " WHERE " + status_filter(statuses, 1) + " AND " + owner_filter(owner, n + 3);
   // Count and page in one read transaction, so that `total` and the page agree.
   db_.exec("BEGIN");
   try {
-    auto count = db_.prepare("SELECT count(*) FROM jobs WHERE " + status_filter(statuses, 1));
+    auto count = db_.prepare("SELECT count(*) FROM jobs" + where);
     bind_statuses(count, statuses, 1);
+    if (owner) count.bind(n + 3, *owner);
     if (count.step()) page.total = count.integer(0);
 
-    const int n = int(statuses.size());
-    auto st = db_.prepare(std::string("SELECT ") + job_columns + " FROM jobs WHERE " + status_filter(statuses, 1) +
-                          " ORDER BY id DESC LIMIT ?" + std::to_string(n + 1) + " OFFSET ?" + std::to_string(n + 2));
+    auto st = db_.prepare(std::string("SELECT ") + job_columns + " FROM jobs" + where + " ORDER BY id DESC LIMIT ?" +
+                          std::to_string(n + 1) + " OFFSET ?" + std::to_string(n + 2));
     bind_statuses(st, statuses, 1);
     st.bind(n + 1, limit).bind(n + 2, offset);
+    if (owner) st.bind(n + 3, *owner);
     while (st.step()) page.jobs.push_back(read_job(st));
   } catch (...) {
     db_.exec("ROLLBACK");
@@ -184,6 +213,18 @@ long long JobStore::count(JobStatus s) {
   auto st = db_.prepare("SELECT count(*) FROM jobs WHERE status = ?1");
   st.bind_all(to_string(s));
   return st.step() ? st.integer(0) : 0;
+}
+
+long long JobStore::count_unfinished(const std::string& owner) {
+  auto st = db_.prepare("SELECT count(*) FROM jobs WHERE owner = ?1 AND status IN ('queued', 'running')");
+  st.bind_all(owner);
+  return st.step() ? st.integer(0) : 0;
+}
+
+std::optional<Owner> JobStore::job_owner(long long id) { return owner_in(db_, "SELECT owner FROM jobs WHERE id = ?1", id); }
+
+std::optional<Owner> JobStore::sweep_owner(long long id) {
+  return owner_in(db_, "SELECT owner FROM sweeps WHERE id = ?1", id);
 }
 
 std::vector<JobEvent> JobStore::events(long long id) {

@@ -18,6 +18,12 @@
 
 namespace ghostflow::server {
 
+// Who owns a job or sweep: the name of the token's user that submitted it, or nullopt for the
+// anonymous user of a daemon without tokens.
+using Owner = std::optional<std::string>;
+// Whose rows a list shows: nullopt, everyone's; a name, that user's only.
+using OwnerFilter = std::optional<std::string>;
+
 struct NewJob {
   std::string name;
   int priority = 0;
@@ -56,19 +62,28 @@ class JobStore {
   explicit JobStore(const std::filesystem::path& db_file, Durability durability = Durability::full);
 
   // Committed when it returns. Returns the new id.
-  long long submit(const NewJob& job);
-  // The sweep row and all its children in one transaction: all or nothing.
-  SubmittedSweep submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children);
+  long long submit(const NewJob& job, const Owner& owner = std::nullopt);
+  // The sweep row and all its children in one transaction: all or nothing. The children belong to
+  // the sweep's owner.
+  SubmittedSweep submit_sweep(const NewSweep& sweep, const std::vector<NewChild>& children,
+                              const Owner& owner = std::nullopt);
   std::optional<JobRecord> find(long long id);
   std::optional<SweepRecord> find_sweep(long long id);
   std::vector<JobRecord> sweep_jobs(long long sweep_id);  // in submission order
   // How many of a sweep's children are in each status (statuses with none are absent).
   std::vector<std::pair<JobStatus, long long>> sweep_counts(long long sweep_id);
-  SweepPage list_sweeps(long long limit, long long offset);  // newest first
+  SweepPage list_sweeps(long long limit, long long offset, const OwnerFilter& owner = std::nullopt);  // newest first
   std::optional<std::string> result(long long id);  // result JSON of a finished job
   // Newest first; an empty `statuses` matches every job.
-  JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset);
+  JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset,
+               const OwnerFilter& owner = std::nullopt);
   long long count(JobStatus s);
+  // A user's queued and running jobs together (what the per-user quota counts).
+  long long count_unfinished(const std::string& owner);
+  // The owner of a job or a sweep, without reading the row's documents; nullopt when there is no
+  // such job or sweep.
+  std::optional<Owner> job_owner(long long id);
+  std::optional<Owner> sweep_owner(long long id);
   std::vector<JobEvent> events(long long id);
   void add_event(long long id, const std::string& event, const std::string& detail = "");
 

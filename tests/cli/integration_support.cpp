@@ -85,14 +85,32 @@ CliRun Daemon::cli(const std::vector<std::string>& args, std::chrono::seconds de
   return run_cli(url_, args, deadline, dir_.path(), stdin_text);
 }
 
+CliRun Daemon::cli_with_token(const std::string& token, const std::vector<std::string>& args) const {
+  return run_cli(url_, args, std::chrono::seconds(60), dir_.path(), "", token);
+}
+
+std::string Daemon::create_token(const std::string& user) const {
+  const fs::path out = dir_.path() / ("token-" + user + ".out");
+  bp::child child(GHOSTFLOWD_PATH, bp::args({"token", "create", "--data", dir_.path().string(), "--user", user}),
+                  bp::std_out > out.string(), bp::std_err > bp::null, bp::std_in < bp::null);
+  if (wait_bounded(child, std::chrono::seconds(30)) != 0) throw std::runtime_error("ghostflowd token create failed");
+  std::string token = slurp(out);
+  while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) token.pop_back();
+  return token;
+}
+
 CliRun run_cli(const std::string& url, const std::vector<std::string>& args, std::chrono::seconds deadline,
-               const fs::path& scratch, const std::string& stdin_text) {
+               const fs::path& scratch, const std::string& stdin_text, const std::string& token) {
   const std::string stem = "cli-" + std::to_string(++counter);
   const fs::path in = scratch / (stem + ".in"), out = scratch / (stem + ".out"), err = scratch / (stem + ".err");
   std::ofstream(in, std::ios::binary) << stdin_text;
 
   auto env = boost::this_process::environment();
   env["GHOSTFLOW_URL"] = url;
+  if (token.empty())
+    env.erase("GHOSTFLOW_TOKEN");
+  else
+    env["GHOSTFLOW_TOKEN"] = token;
   bp::child child(GHOSTFLOW_CLI_PATH, bp::args(args), env, bp::std_in < in.string(), bp::std_out > out.string(),
                   bp::std_err > err.string());
   CliRun r;

@@ -39,6 +39,10 @@ class Daemon {
   // Runs `ghostflow ARGS` with GHOSTFLOW_URL pointing here; `stdin_text` is fed to its stdin.
   CliRun cli(const std::vector<std::string>& args, std::chrono::seconds deadline = std::chrono::seconds(60),
              const std::string& stdin_text = "") const;
+  // The same with GHOSTFLOW_TOKEN = `token`.
+  CliRun cli_with_token(const std::string& token, const std::vector<std::string>& args) const;
+  // `ghostflowd token create --data DIR --user USER` beside the running daemon: its stdout.
+  std::string create_token(const std::string& user) const;
 
  private:
   struct Process;
@@ -47,9 +51,11 @@ class Daemon {
   std::string url_;
 };
 
-// `ghostflow ARGS` with GHOSTFLOW_URL = `url` (for a daemon that is not there).
+// `ghostflow ARGS` with GHOSTFLOW_URL = `url` (for a daemon that is not there), and GHOSTFLOW_TOKEN
+// = `token` (unset when empty, whatever the test's own environment holds).
 CliRun run_cli(const std::string& url, const std::vector<std::string>& args, std::chrono::seconds deadline,
-               const std::filesystem::path& scratch, const std::string& stdin_text = "");
+               const std::filesystem::path& scratch, const std::string& stdin_text = "",
+               const std::string& token = "");
 
 // Validates `document` (a file) against a schema of schema/ with Debian's python3-fastjsonschema;
 // returns "" when valid, else the validator's message.

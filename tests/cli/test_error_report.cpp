@@ -1,5 +1,6 @@
 // client-cli/api_client and error_report: the daemon's errors reach the user as message and JSON
 // path with a non-zero exit status, and a missing daemon as a hint that names the URL.
+#include "access_token.hpp"
 #include "api_client.hpp"
 #include "error_report.hpp"
 #include "exit_codes.hpp"
@@ -53,6 +54,23 @@ TEST_CASE("an answer that is not the documented error JSON is still shown", "[cl
   CHECK_THAT(text, Catch::Contains("HTTP 502"));
   CHECK_THAT(text, Catch::Contains("<html> Bad Gateway</html>"));
   CHECK(api_error_from(404, "").details.front().message == "empty answer");
+}
+
+TEST_CASE("a 401 says to set GHOSTFLOW_TOKEN and how a token is made", "[cli][errors]") {
+  const auto e = api_error_from(401, R"j({"error": {"code": "unauthorized", "message": "this daemon needs a token", "path": ""}})j");
+  int code = 0;
+  const std::string text = report_of(std::make_exception_ptr(e), code);
+  CHECK(code == exit_code::refused);
+  CHECK_THAT(text, Catch::Contains("not authorised (HTTP 401)"));
+  CHECK_THAT(text, Catch::Contains("set GHOSTFLOW_TOKEN"));
+  CHECK_THAT(text, Catch::Contains("ghostflowd token create"));
+}
+
+TEST_CASE("a token that cannot go into a header is a usage error", "[cli][errors]") {
+  int code = 0;
+  const std::string text = report_of(std::make_exception_ptr(TokenError("GHOSTFLOW_TOKEN holds a space")), code);
+  CHECK(code == exit_code::usage);
+  CHECK_THAT(text, Catch::Contains("GHOSTFLOW_TOKEN"));
 }
 
 TEST_CASE("connection refused names the URL and suggests ghostflowd serve", "[cli][errors]") {

@@ -56,7 +56,7 @@ nlohmann::json HttpResponse::json() const {
 }
 
 HttpResponse http_request(unsigned short port, const std::string& method, const std::string& target,
-                          const std::string& body, double timeout_s) {
+                          const std::string& body, double timeout_s, const RequestHeaders& headers) {
   net::io_context io;
   tcp::socket socket(io);
   socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
@@ -65,6 +65,7 @@ HttpResponse http_request(unsigned short port, const std::string& method, const 
   http::request<http::string_body> req{http::string_to_verb(method), target, 11};
   req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
   req.set(http::field::content_type, "application/json");
+  for (const auto& [name, value] : headers) req.set(name, value);
   req.body() = body;
   req.prepare_payload();
   http::write(socket, req);

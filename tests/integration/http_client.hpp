@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ghostflow::test {
 
@@ -19,9 +21,12 @@ struct HttpResponse {
   std::string headers_text;     // every header, "Name: value\r\n" each
 };
 
+// Extra request headers: {"Authorization", "Bearer ..."}, ...
+using RequestHeaders = std::vector<std::pair<std::string, std::string>>;
+
 // `method`: "GET", "POST", ...; `target`: "/v1/jobs?status=queued".
 HttpResponse http_request(unsigned short port, const std::string& method, const std::string& target,
-                          const std::string& body = "", double timeout_s = 10.0);
+                          const std::string& body = "", double timeout_s = 10.0, const RequestHeaders& headers = {});
 // Reads one whole response from a connected socket (bytes already read wait in `buffer`).
 HttpResponse read_http_response(boost::asio::ip::tcp::socket& socket, boost::beast::flat_buffer& buffer);
 

@@ -1,0 +1,202 @@
+// Owners and tokens against a real daemon: without tokens everything works as before; once
+// `ghostflowd token create` has made some, every /v1 request but health needs one (401), a job or
+// sweep of another user is 404 to everyone but an admin, lists show the caller's own, and the
+// per-user quota answers 429 with Retry-After.
+#include "job_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <stdexcept>
+
+using namespace ghostflow::test;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+
+namespace {
+
+// `ghostflowd token create`, as an operator runs it beside the daemon: its stdout is the token.
+std::string create_token(const std::filesystem::path& data, const std::string& user, bool admin = false) {
+  const std::string command = std::string(GHOSTFLOWD_PATH) + " token create --data '" + data.string() + "' --user " +
+                              user + (admin ? " --admin" : "") + " 2>/dev/null";
+  FILE* out = ::popen(command.c_str(), "r");
+  if (!out) throw std::runtime_error("popen failed");
+  std::string text;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, out)) text += buffer;
+  const int status = ::pclose(out);
+  if (status != 0) throw std::runtime_error("token create failed: " + command);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
+// One user's view of the daemon: every request with their token.
+struct Client {
+  const Daemon& d;
+  std::string token;
+  RequestHeaders headers() const { return {{"Authorization", "Bearer " + token}}; }
+  HttpResponse get(const std::string& t) const { return http_request(d.port(), "GET", t, "", 10.0, headers()); }
+  HttpResponse post(const std::string& t, const std::string& body = "") const {
+    return http_request(d.port(), "POST", t, body, 10.0, headers());
+  }
+  HttpResponse del(const std::string& t) const { return http_request(d.port(), "DELETE", t, "", 10.0, headers()); }
+  std::string submit(const json& job, const std::string& query = "") const {
+    const auto r = post("/v1/jobs" + query, job.dump());
+    INFO(r.body);
+    REQUIRE(r.status == 201);
+    return r.json().at("id").get<std::string>();
+  }
+};
+
+json sweep_of(double end) {
+  json job = tiny_job(end, "study");
+  job["sweep"] = {{"capsule.membrane.G", {0.02, 0.04}}};
+  return job;
+}
+
+void check_unknown(const HttpResponse& r, const std::string& code) {
+  INFO(r.body);
+  CHECK(r.status == 404);
+  CHECK(r.json().at("error").at("code") == code);
+}
+
+}  // namespace
+
+TEST_CASE("a loopback daemon without tokens serves requests without a header, as before", "[integration][auth]") {
+  TempDir dir;
+  Daemon d(dir.path());
+  const auto health = d.get("/v1/health").json();
+  CHECK(health.at("token_required") == false);
+  const std::string id = submit(d, tiny_job(0.02));
+  CHECK(d.get("/v1/jobs/" + id).status == 200);
+  CHECK(d.get("/v1/jobs").json().at("total") == 1);
+  CHECK_FALSE(job_status(d, id).contains("owner"));
+  // A stale token changes nothing there.
+  CHECK(Client{d, "gf_stale"}.get("/v1/jobs").status == 200);
+}
+
+TEST_CASE("with tokens, requests need one, and users see only their own jobs and sweeps", "[integration][auth]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  const std::string before = submit(d, tiny_job(0.02, "before"));  // anonymous, before any token
+
+  // Made while the daemon runs: the need for a token starts with the next request.
+  const Client alice{d, create_token(dir.path(), "alice")};
+  const Client bob{d, create_token(dir.path(), "bob")};
+  const Client admin{d, create_token(dir.path(), "root", true)};
+
+  SECTION("no token, or a bad one: 401 with WWW-Authenticate; health stays open") {
+    for (const auto& r : {d.get("/v1/jobs"), d.post("/v1/jobs", tiny_job(0.02).dump()), d.get("/v1/jobs/" + before),
+                          d.get("/v1/nothing-here")}) {
+      INFO(r.body);
+      CHECK(r.status == 401);
+      CHECK(r.json().at("error").at("code") == "unauthorized");
+      CHECK(r.header("WWW-Authenticate").rfind("Bearer", 0) == 0);
+    }
+    const auto wrong = Client{d, alice.token.substr(0, alice.token.size() - 1) + "x"}.get("/v1/jobs");
+    CHECK(wrong.status == 401);
+    CHECK(wrong.header("WWW-Authenticate").find("invalid_token") != std::string::npos);
+    const auto health = d.get("/v1/health");
+    CHECK(health.status == 200);
+    CHECK(health.json().at("token_required") == true);
+    // The token never reaches the log.
+    CHECK(d.log().find(alice.token) == std::string::npos);
+  }
+
+  SECTION("another user's job is 404 for every endpoint, as a job that does not exist") {
+    const std::string id = alice.submit(tiny_job(20, "alices"));  // long enough to be cancellable below
+    CHECK(alice.get("/v1/jobs/" + id).json().at("owner") == "alice");
+    for (const std::string sub : {"", "/series", "/histograms", "/profiles", "/events", "/result"}) {
+      INFO(sub);
+      check_unknown(bob.get("/v1/jobs/" + id + sub), "unknown_job");
+    }
+    check_unknown(bob.post("/v1/jobs/" + id + "/cancel"), "unknown_job");
+    check_unknown(bob.del("/v1/jobs/" + id), "unknown_job");
+    // The same answer as for an id that was never used: nothing tells that the job exists.
+    std::string never_used = bob.get("/v1/jobs/999999").body;
+    never_used.replace(never_used.find("999999"), 6, id);
+    CHECK(bob.get("/v1/jobs/" + id).body == never_used);
+    // Bob's attempts changed nothing; alice and the admin still see it.
+    CHECK(alice.get("/v1/jobs/" + id).json().at("status") != "cancelled");
+    const auto seen = admin.get("/v1/jobs/" + id);
+    CHECK(seen.status == 200);
+    CHECK(seen.json().at("owner") == "alice");
+    // Only the owner or an admin cancels it.
+    CHECK(admin.post("/v1/jobs/" + id + "/cancel").status / 100 == 2);
+  }
+
+  SECTION("lists hold the caller's own; an admin's everyone's, or one user's with ?owner") {
+    alice.submit(tiny_job(0.02, "a1"));
+    alice.submit(tiny_job(0.02, "a2"));
+    bob.submit(tiny_job(0.02, "b1"));
+    const auto mine = alice.get("/v1/jobs").json();
+    CHECK(mine.at("total") == 2);
+    for (const auto& j : mine.at("jobs")) CHECK(j.at("owner") == "alice");
+    CHECK(bob.get("/v1/jobs").json().at("total") == 1);
+    CHECK(admin.get("/v1/jobs").json().at("total") == 4);  // the anonymous job too
+    CHECK(admin.get("/v1/jobs?owner=alice").json().at("total") == 2);
+    const auto other = bob.get("/v1/jobs?owner=alice");
+    CHECK(other.status == 400);
+    CHECK(other.json().at("error").at("path") == "");
+    CHECK(bob.get("/v1/jobs?owner=bob").json().at("total") == 1);
+  }
+
+  SECTION("a sweep and its children belong to its submitter") {
+    const auto r = alice.post("/v1/jobs", sweep_of(0.02).dump());
+    INFO(r.body);
+    REQUIRE(r.status == 201);
+    const std::string sweep = r.json().at("sweep_id");
+    const std::string child = r.json().at("jobs").at(0);
+    check_unknown(bob.get("/v1/sweeps/" + sweep), "unknown_sweep");
+    check_unknown(bob.get("/v1/sweeps/" + sweep + "/table"), "unknown_sweep");
+    check_unknown(bob.post("/v1/sweeps/" + sweep + "/cancel"), "unknown_sweep");
+    check_unknown(bob.get("/v1/jobs/" + child), "unknown_job");
+    CHECK(bob.get("/v1/sweeps").json().at("total") == 0);
+    CHECK(alice.get("/v1/sweeps").json().at("total") == 1);
+    CHECK(alice.get("/v1/sweeps/" + sweep).json().at("owner") == "alice");
+    CHECK(alice.get("/v1/jobs/" + child).json().at("owner") == "alice");
+    CHECK(admin.get("/v1/sweeps/" + sweep).status == 200);
+  }
+}
+
+TEST_CASE("per-user quotas: 429 with Retry-After past the job count, 422 past the priority ceiling",
+          "[integration][auth]") {
+  TempDir dir;
+  // One worker and jobs of a few seconds: the first runs, the rest wait, none ends meanwhile.
+  Daemon d(dir.path(), {"--workers", "1", "--max-jobs-per-user", "2", "--max-priority-per-user", "1"});
+  const Client alice{d, create_token(dir.path(), "alice")};
+  const Client bob{d, create_token(dir.path(), "bob")};
+  const Client admin{d, create_token(dir.path(), "root", true)};
+  const json longish = tiny_job(20);
+
+  std::vector<std::string> started = {alice.submit(longish), alice.submit(longish)};
+  const auto over = alice.post("/v1/jobs", longish.dump());
+  INFO(over.body);
+  CHECK(over.status == 429);
+  CHECK(over.json().at("error").at("code") == "quota_exceeded");
+  CHECK(over.header("Retry-After") == "30");
+  // A sweep counts its children: two would pass bob's quota of two once he has one job.
+  started.push_back(bob.submit(longish));
+  const auto sweep = bob.post("/v1/jobs", sweep_of(20).dump());
+  CHECK(sweep.status == 429);
+  CHECK(bob.get("/v1/jobs").json().at("total") == 1);  // nothing of the sweep was stored
+  // An admin has no per-user quota.
+  started.push_back(admin.submit(longish));
+  started.push_back(admin.submit(longish));
+  started.push_back(admin.submit(longish));
+
+  // The priority ceiling: refused as a limit (the job must ask for less), also in a dry run.
+  const auto high = alice.post("/v1/jobs?dry_run=true&priority=5", longish.dump());
+  INFO(high.body);
+  CHECK(high.status == 422);
+  CHECK(high.json().at("error").at("code") == "limit_exceeded");
+  CHECK(high.json().at("error").at("path") == "/priority");
+  CHECK(alice.post("/v1/jobs?dry_run=true&priority=1", longish.dump()).status == 200);
+  CHECK(admin.post("/v1/jobs?dry_run=true&priority=5", longish.dump()).status == 200);
+
+  // Cancelling one of hers frees a slot.
+  REQUIRE(alice.post("/v1/jobs/" + started[1] + "/cancel").status / 100 == 2);
+  CHECK(wait_until([&] { return alice.get("/v1/jobs/" + started[1]).json().at("status") == "cancelled"; }, 30s));
+  started.push_back(alice.submit(longish));
+  for (const auto& id : started) admin.post("/v1/jobs/" + id + "/cancel");
+}
