@@ -1,7 +1,9 @@
 # ghostflowd image: build stage compiles and tests against the same package list CI uses
 # (docker/debian-packages.txt); the runtime stage holds only the binaries and their shared libs.
 #   docker build -f docker/Dockerfile -t ghostflow .
-#   docker run -p 8787:8787 -v ghostflow-data:/data ghostflow
+#   docker run -p 127.0.0.1:8787:8787 -v ghostflow-data:/data ghostflow
+#   docker exec CONTAINER ghostflowd token create --data /data --user NAME   # the daemon listens on
+#   0.0.0.0 inside the container, so every API request needs a token (README: Access control)
 FROM debian:12 AS build
 WORKDIR /src
 COPY docker/ docker/
@@ -17,6 +19,12 @@ RUN bash /tmp/docker/install-deps.sh debian-runtime-packages.txt && rm -rf /var/
 COPY --from=build /src/build/server/ghostflowd /usr/local/bin/ghostflowd
 COPY --from=build /src/build/client-cli/ghostflow /usr/local/bin/ghostflow
 COPY --from=build /src/schema/examples /usr/share/ghostflow/examples
+# The daemon runs as an unprivileged user of its own; the data directory is its, and a fresh named
+# volume mounted on /data takes this ownership from the image.
+RUN groupadd --system --gid 10001 ghostflow \
+ && useradd --system --uid 10001 --gid 10001 --no-create-home --home-dir /nonexistent --shell /usr/sbin/nologin ghostflow \
+ && mkdir -p /data && chown ghostflow:ghostflow /data
+USER ghostflow
 VOLUME /data
 EXPOSE 8787
 ENTRYPOINT ["ghostflowd", "serve", "--data", "/data", "--listen", "0.0.0.0:8787"]

@@ -1,9 +1,14 @@
-# docker compose -f docker/compose.yaml up -d   then   GHOSTFLOW_URL=http://127.0.0.1:8787 ghostflow list
+# docker compose -f docker/compose.yaml up -d
+# docker compose -f docker/compose.yaml exec ghostflowd ghostflowd token create --data /data --user NAME
+# GHOSTFLOW_URL=http://127.0.0.1:8787 GHOSTFLOW_TOKEN=<the printed token> ghostflow list
+# Published on the host's loopback only: to serve other machines, put a TLS-terminating proxy in
+# front (README: TLS through a reverse proxy) rather than publishing 8787 on every interface.
 services:
   ghostflowd:
     build:
       context: ..
       dockerfile: docker/Dockerfile
+    user: "10001:10001"  # the image's ghostflow user: never root, even if the image is rebuilt without USER
     ports:
       - "127.0.0.1:8787:8787"
     volumes:
