@@ -49,7 +49,9 @@ void define(CLI::App& app, CliOptions& o) {
                          "  ghostflow report SWEEP_ID --tolerance 0.01 -o errors.svg\n"
                          "  ghostflow plan job.json --tolerance 0.01     # which resolution, how long\n"
                          "  ghostflow submit job.json --tolerance 0.01 --wait\n"
-                         "  ghostflow report SWEEP_ID --regimes --svg regimes.svg  # a sweep over capsule.membrane.G\n\n") +
+                         "  ghostflow report SWEEP_ID --regimes --svg regimes.svg  # a sweep over capsule.membrane.G\n\n"
+                         "A daemon with tokens needs one: the client sends GHOSTFLOW_TOKEN (from the environment only)\n"
+                         "as Authorization: Bearer with every request.\n\n") +
              exit_code::help_text);
 
   auto* submit = app.add_subcommand("submit", "Submit a job (JSON file, or - for stdin); prints its id (a sweep's, then its jobs')");
