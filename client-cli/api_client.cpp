@@ -135,4 +135,10 @@ Download ApiClient::fetch(const std::string& id, const std::string& what, const 
   return {r.content_type, r.body};
 }
 
+json ApiClient::snapshots(const std::string& id) const {
+  return call_json(Method::get, server().target(job_path(id, "/snapshots")));
+}
+
+std::string ApiClient::download(const std::string& path) const { return call(Method::get, server().target(path)).body; }
+
 }  // namespace ghostflow::cli

@@ -60,6 +60,11 @@ class ApiClient {
   Download fetch(const std::string& id, const std::string& what, const std::string& format,
                  const std::vector<std::string>& fields = {}) const;
 
+  // {"snapshots": [{"name", "t", "bytes", "url", "vtp": {"name", "url"}}], "collection": {"name", "url"}}
+  nlohmann::json snapshots(const std::string& id) const;
+  // GET of a path the daemon named (a snapshot's url): the bytes as sent.
+  std::string download(const std::string& path) const;
+
   const ServerUrl& server() const { return http_.server(); }
 
  private:

@@ -43,6 +43,7 @@ void define(CLI::App& app, CliOptions& o) {
                          "  ghostflow submit schema/examples/quick.json --wait\n"
                          "  ghostflow list --status running\n"
                          "  ghostflow fetch ID --what series --format csv -o series.csv\n"
+                         "  ghostflow fetch ID --what snapshots -o snapshots/   # VTK files and a ParaView .pvd\n"
                          "  ghostflow plot ID -o quick.svg\n"
                          "  ghostflow submit refine.json --wait     # a job with \"sweep\": {\"domain.grid\": [32, 64, 128]}\n"
                          "  ghostflow sweep SWEEP_ID\n"
@@ -75,14 +76,17 @@ void define(CLI::App& app, CliOptions& o) {
   auto* fetch = app.add_subcommand("fetch", "Download a job's result or one part of it");
   add_id(fetch, o.id);
   fetch->add_option("--what", o.what, "which part")
-      ->check(CLI::IsMember({"result", "series", "histograms", "profiles"}))
+      ->check(CLI::IsMember({"result", "series", "histograms", "profiles", "snapshots"}))
       ->capture_default_str();
   fetch->add_option("--format", o.format, "json, or csv for series, histograms and profiles")
       ->check(CLI::IsMember({"json", "csv"}))
       ->capture_default_str();
   fetch->add_option("--fields", o.fields, "series columns to keep, e.g. taylor_D,area_ratio")->delimiter(',');
-  fetch->add_option("-o,--output", o.output, "write to this file instead of stdout");
+  fetch->add_option("-o,--output", o.output, "write to this file instead of stdout (snapshots: into this folder)");
   fetch->callback([&o] {
+    if (o.what == "snapshots" && o.output.empty())
+      throw CLI::ValidationError("--output", "--what snapshots writes several files: give the folder with -o DIR");
+    if (o.what == "snapshots" && o.format == "csv") throw CLI::ValidationError("--format", "snapshots are VTK files");
     if (o.what == "result" && o.format == "csv")
       throw CLI::ValidationError("--format", "csv is for --what series, histograms or profiles; a result is JSON");
     if (!o.fields.empty() && o.what != "series") throw CLI::ValidationError("--fields", "applies to --what series only");

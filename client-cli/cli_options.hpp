@@ -29,7 +29,7 @@ struct CliOptions {
   WaitOptions wait;
   ListQuery list;                      // list, sweeps (the latter without status)
   bool as_json = false;                // list, status, sweeps, sweep, report: the daemon's JSON as is
-  std::string what = "result";         // fetch: result | series | histograms | profiles
+  std::string what = "result";         // fetch: result | series | histograms | profiles | snapshots
   std::string format = "json";         // fetch: json | csv
   std::vector<std::string> fields;     // fetch series: columns to keep
   std::string output;                  // fetch, plot, report: file to write; "" is stdout (fetch)

@@ -4,12 +4,18 @@
 #include "csv_export.hpp"
 #include "exit_codes.hpp"
 #include "result_plot.hpp"
+#include "snapshot_download.hpp"
 
 #include <iostream>
 
 namespace ghostflow::cli {
 
 int cmd_fetch(const ApiClient& api, const CliOptions& o) {
+  if (o.what == "snapshots") {
+    const int n = download_snapshots(api, o.id, o.output);
+    std::cerr << "wrote " << n << " files to " << o.output << (n ? "" : " (the job has no snapshots)") << '\n';
+    return exit_code::ok;
+  }
   if (o.what == "result") {
     write_output(o.output, api.result(o.id).dump(2) + "\n");
   } else if (o.what == "series" && o.format == "csv") {

@@ -33,6 +33,19 @@ endif()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_resources.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.hpp @ONLY)
 
+# The web page (server/web/, with its vendored plotting library) and the example jobs
+# (schema/examples/, served by GET /v1/examples) are compiled in the same way.
+include(${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake)
+file(GLOB_RECURSE GHOSTFLOW_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+list(SORT GHOSTFLOW_WEB_FILES)
+ghostflow_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_web_files.cpp FUNCTION web_files
+                      BASE ${CMAKE_CURRENT_SOURCE_DIR}/web FILES ${GHOSTFLOW_WEB_FILES})
+file(GLOB GHOSTFLOW_EXAMPLE_JOBS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/examples/*.json
+     ${PROJECT_SOURCE_DIR}/schema/examples/paper/*.json)
+list(SORT GHOSTFLOW_EXAMPLE_JOBS)
+ghostflow_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_example_jobs.cpp FUNCTION example_jobs
+                      BASE ${PROJECT_SOURCE_DIR}/schema/examples FILES ${GHOSTFLOW_EXAMPLE_JOBS})
+
 # The job store (SQLite, migrations embedded) is a library of its own, so that tests/store can
 # test it without a daemon.
 file(GLOB STORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
@@ -43,7 +56,8 @@ target_link_libraries(ghostflow_store PUBLIC SQLite::SQLite3 PRIVATE spdlog::spd
 file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/store/")
-add_executable(ghostflowd ${SERVER_SOURCES})
+add_executable(ghostflowd ${SERVER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_web_files.cpp
+                          ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_example_jobs.cpp)
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ghostflowd PRIVATE ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11

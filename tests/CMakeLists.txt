@@ -26,13 +26,14 @@ target_compile_definitions(ghostflow_store_tests PRIVATE GHOSTFLOW_SOURCE_DIR="$
 catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
-# quoting), compiled from their sources, without a daemon.
+# quoting; tests/api: the snapshot listing and formats), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
 add_executable(ghostflow_server_tests main.cpp ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
-               ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp)
+               ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp
+               ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(ghostflow_server_tests PRIVATE Catch2::Catch2 Threads::Threads)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
@@ -67,6 +68,18 @@ target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_SOURCE_
 add_dependencies(ghostflow_integration_tests ghostflowd)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
                      PROPERTIES LABELS integration TIMEOUT 120)
+
+# The web page in a real browser (tests/browser): Debian's chromium driven by playwright-core
+# against a real daemon. It needs chromium, node and `npm ci` in tests/browser, which the default
+# suite does not, so it is registered only on request, under the label `browser` (README: Web page).
+option(GHOSTFLOW_BROWSER_TESTS "Register the browser test of the web page (needs chromium and tests/browser/node_modules)" OFF)
+if(GHOSTFLOW_BROWSER_TESTS)
+  find_program(NODE_EXECUTABLE node REQUIRED)
+  add_test(NAME "browser: the web page against a real daemon"
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.mjs $<TARGET_FILE:ghostflowd>
+                   ${CMAKE_CURRENT_BINARY_DIR}/browser/screenshots)
+  set_tests_properties("browser: the web page against a real daemon" PROPERTIES LABELS browser TIMEOUT 900)
+endif()
 
 # Fuzzing (tests/fuzz): libFuzzer targets on the job parser and on the API's request handling, with
 # bounded runs under the ctest label `fuzz`. Needs clang; it instruments the project libraries in

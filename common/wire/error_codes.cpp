@@ -21,6 +21,7 @@ const std::vector<ErrorCode>& error_codes() {
 
       {"unknown_job", S::server, 404, "no such job"},
       {"unknown_sweep", S::server, 404, "no such sweep"},
+      {"unknown_snapshot", S::server, 404, "a job has no snapshot file of that name (GET /v1/jobs/{id}/snapshots lists them)"},
       {"wrong_state", S::server, 409, "a result asked for before the job finished; a finished job cancelled; a running job deleted"},
       {"limit_exceeded", S::server, 422, "the job exceeds one of this daemon's limits (--max-grid, --max-mesh-n, --max-steps)"},
       {"queue_full", S::server, 503, "--max-queue jobs are already queued (Retry-After says when to try again)"},

@@ -1,10 +1,13 @@
 #include "api/api_router.hpp"
 
 #include "api/api_error.hpp"
+#include "api/example_endpoints.hpp"
 #include "api/job_deletion.hpp"
 #include "api/job_endpoints.hpp"
 #include "api/output_endpoints.hpp"
 #include "api/service_endpoints.hpp"
+#include "api/snapshot_endpoints.hpp"
+#include "api/static_files.hpp"
 #include "api/sweep_endpoints.hpp"
 
 #include <charconv>
@@ -20,7 +23,7 @@ constexpr bool heavy = true;
 
 struct Route {
   std::string_view method;
-  std::vector<std::string_view> pattern;  // after "/v1"; "{id}" matches a job id
+  std::vector<std::string_view> pattern;  // after "/v1"; "{id}" matches a job id, "{name}" any segment
   Handler handler;
   bool heavy = false;
 };
@@ -31,6 +34,7 @@ const std::vector<Route>& routes() {
   static const std::vector<Route> table = {
       {"GET", {"health"}, health},
       {"GET", {"schema"}, job_schema},
+      {"GET", {"examples"}, example_jobs},
       {"POST", {"jobs"}, submit_job},
       {"GET", {"jobs"}, list_jobs},
       {"GET", {"jobs", "{id}"}, get_job},
@@ -41,6 +45,8 @@ const std::vector<Route>& routes() {
       {"GET", {"jobs", "{id}", "histograms"}, job_histograms, heavy},
       {"GET", {"jobs", "{id}", "profiles"}, job_profiles, heavy},
       {"GET", {"jobs", "{id}", "events"}, job_events},
+      {"GET", {"jobs", "{id}", "snapshots"}, job_snapshots, heavy},
+      {"GET", {"jobs", "{id}", "snapshots", "{name}"}, job_snapshot_file, heavy},
       {"GET", {"sweeps"}, list_sweeps},
       {"GET", {"sweeps", "{id}"}, get_sweep, heavy},
       {"GET", {"sweeps", "{id}", "table"}, sweep_table, heavy},
@@ -53,7 +59,7 @@ const std::vector<Route>& routes() {
 bool matches(const Route& r, const std::vector<std::string>& segments) {
   if (segments.size() != r.pattern.size() + 1) return false;
   for (std::size_t i = 0; i < r.pattern.size(); ++i)
-    if (r.pattern[i] != "{id}" && r.pattern[i] != segments[i + 1]) return false;
+    if (r.pattern[i] != "{id}" && r.pattern[i] != "{name}" && r.pattern[i] != segments[i + 1]) return false;
   return true;
 }
 
@@ -88,6 +94,7 @@ bool is_heavy_request(const ApiRequest& request) {
 ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
   const auto target = parse_target(request.target);
   if (!target) return api_error("bad_target", "cannot parse the request target '" + request.target + "'");
+  if (auto page = static_file(request, *target)) return std::move(*page);
   const auto& segments = target->segments;
   if (segments.empty() || segments[0] != "v1") return no_such_endpoint(request.method, request.target);
 

@@ -2,6 +2,7 @@
 // The request and response the API handler sees: plain data, no sockets and no Beast, so that the
 // handler can be read (and called) without the transport, as in Beast's examples where
 // handle_request takes a request and returns a response.
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@ struct ApiRequest {
   std::string method;  // "GET", "POST", ...
   std::string target;  // origin form: "/v1/jobs?status=queued"
   std::string body;
+  std::string if_none_match{};  // the page's files answer 304 when it names their ETag
 };
 
 struct ApiResponse {
@@ -20,6 +22,8 @@ struct ApiResponse {
   std::string content_type = "application/json";
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;  // extra: Location, Allow, Retry-After
+  // When set, the body is this file, streamed from disk (a snapshot may be large); `body` is unused.
+  std::filesystem::path file{};
 };
 
 using ApiHandler = std::function<ApiResponse(const ApiRequest&)>;

@@ -145,7 +145,8 @@ class Session : public std::enable_shared_from_this<Session> {
     keep_alive_ = req.keep_alive();
     answering_ = true;
     auto request = std::make_shared<ApiRequest>(
-        ApiRequest{std::string(req.method_string()), std::string(req.target()), std::move(req.body())});
+        ApiRequest{std::string(req.method_string()), std::string(req.target()), std::move(req.body()),
+                   std::string(req[http::field::if_none_match])});
     if (!handlers_->is_heavy(*request)) return answer(*request, call_handler(handlers_->on_io_thread, *request));
     // Off the I/O thread; the answer comes back to this connection's strand. The work guard keeps
     // the io_context running meanwhile: at shutdown it runs only until the answers in flight are
@@ -170,21 +171,39 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void send(ApiResponse r, unsigned version, bool keep_alive) {
     keep_alive = keep_alive && !stopping_;  // a shutdown answers this request, then closes
+    if (!r.file.empty()) {
+      // A file is streamed from disk in pieces as the client takes them, never read whole.
+      beast::error_code ec;
+      http::file_body::value_type file;
+      file.open(r.file.c_str(), beast::file_mode::scan, ec);
+      if (!ec) {
+        file_res_.emplace();
+        file_res_->body() = std::move(file);
+        return write(*file_res_, r, version, keep_alive);
+      }
+      r = transport_error("not_found", "the file is not there any more (deleted or rewritten meanwhile)");
+    }
     res_ = {};
-    res_.version(version);
-    res_.result(static_cast<http::status>(r.status));
-    res_.set(http::field::server, "ghostflowd");
-    res_.set(http::field::content_type, r.content_type);
-    for (const auto& [name, value] : r.headers) res_.set(name, value);
-    res_.keep_alive(keep_alive);
     res_.body() = std::move(r.body);
-    res_.prepare_payload();
+    write(res_, r, version, keep_alive);
+  }
+
+  template <class Message>
+  void write(Message& res, const ApiResponse& r, unsigned version, bool keep_alive) {
+    res.version(version);
+    res.result(static_cast<http::status>(r.status));
+    res.set(http::field::server, "ghostflowd");
+    res.set(http::field::content_type, r.content_type);
+    for (const auto& [name, value] : r.headers) res.set(name, value);
+    res.keep_alive(keep_alive);
+    res.prepare_payload();
     stream_.expires_after(write_timeout);
-    http::async_write(stream_, res_, beast::bind_front_handler(&Session::on_write, shared_from_this(), keep_alive));
+    http::async_write(stream_, res, beast::bind_front_handler(&Session::on_write, shared_from_this(), keep_alive));
   }
 
   void on_write(bool keep_alive, beast::error_code ec, std::size_t) {
     answering_ = false;
+    file_res_.reset();  // closes the file
     if (ec) return;
     if (draining_) return drain();
     // The response said "Connection: close": close it.
@@ -228,6 +247,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<http::request_parser<http::string_body>> parser_;
   std::optional<http::response<http::empty_body>> continue_;
   http::response<http::string_body> res_;
+  std::optional<http::response<http::file_body>> file_res_;  // a response that streams a file
   unsigned version_ = 11;
   bool keep_alive_ = true;
   bool answering_ = false;  // a request was read and its answer is not yet written

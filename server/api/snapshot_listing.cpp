@@ -1,0 +1,64 @@
+#include "api/snapshot_listing.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+namespace ghostflow::server {
+
+namespace {
+
+constexpr std::string_view vtk_ext = ".vtk";
+
+// "<stem>_t<time>.vtk" -> time; nullopt for any other name. The run's names hold letters, digits,
+// '.', '-' and '_' only (file_stem_of); a name with anything else is none of its files, and would
+// not be safe in a header or an XML attribute.
+std::optional<double> time_of(const std::string& name) {
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') return std::nullopt;
+  if (name.size() <= vtk_ext.size() || name.compare(name.size() - vtk_ext.size(), vtk_ext.size(), vtk_ext) != 0)
+    return std::nullopt;
+  const auto mark = name.rfind("_t");
+  if (mark == std::string::npos) return std::nullopt;
+  const char* first = name.data() + mark + 2;
+  const char* last = name.data() + name.size() - vtk_ext.size();
+  double t = 0;
+  const auto [end, ec] = std::from_chars(first, last, t);
+  if (ec != std::errc() || end != last || !std::isfinite(t)) return std::nullopt;
+  return t;
+}
+
+}  // namespace
+
+std::vector<SnapshotFile> list_snapshots(const std::filesystem::path& job_dir) {
+  std::vector<SnapshotFile> files;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(job_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const std::string name = it->path().filename().string();
+    const auto t = time_of(name);
+    if (!t) continue;
+    const auto bytes = it->file_size(ec);
+    if (ec) continue;  // gone meanwhile (the job was deleted or rerun)
+    files.push_back({name, *t, bytes, it->path()});
+  }
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  return files;
+}
+
+std::string xml_name_of(const std::string& vtk_name) {
+  return vtk_name.substr(0, vtk_name.size() - vtk_ext.size()) + ".vtp";
+}
+
+std::optional<SnapshotRequest> find_snapshot(const std::vector<SnapshotFile>& files, const std::string& name,
+                                             const std::string& collection_name) {
+  if (name == collection_name) return SnapshotRequest{SnapshotRequest::Kind::collection};
+  for (const auto& f : files) {
+    if (name == f.name) return SnapshotRequest{SnapshotRequest::Kind::vtk, &f};
+    if (name == xml_name_of(f.name)) return SnapshotRequest{SnapshotRequest::Kind::vtp, &f};
+  }
+  return std::nullopt;
+}
+
+}  // namespace ghostflow::server
