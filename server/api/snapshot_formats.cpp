@@ -29,9 +29,10 @@ class Words {
     if (ec != std::errc() || end != w->data() + w->size() || n < 0) return std::nullopt;
     return n;
   }
-  // Skips the rest of the current line (the title, which may hold anything).
+  // Skips the rest of the current line and its end (before the title, which may hold anything).
   void skip_line() {
     while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    if (pos_ < text_.size()) ++pos_;
   }
 
  private:
@@ -73,7 +74,8 @@ std::optional<std::string> vtp_from_legacy_vtk(std::string_view vtk) {
   if (!words.expect("#") || !words.expect("vtk") || !words.expect("DataFile") || !words.expect("Version") ||
       !words.next())
     return std::nullopt;
-  words.skip_line();
+  words.skip_line();  // the rest of the version line
+  words.skip_line();  // the title
   if (!words.expect("ASCII") || !words.expect("DATASET") || !words.expect("POLYDATA") || !words.expect("POINTS"))
     return std::nullopt;
   const auto points = words.count();

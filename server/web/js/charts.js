@@ -13,7 +13,9 @@ function width(container) { return Math.max(320, Math.min(((container.clientWidt
 // within 1e-4 of 1 is labelled 0.9999, 1, not 1, 1, 1.
 function tickLabels(u, splits) {
   const step = splits.length > 1 ? Math.abs(splits[1] - splits[0]) : 0;
-  const decimals = step > 0 ? Math.min(12, Math.max(0, -Math.floor(Math.log10(step)))) : 0;
+  // Enough decimals to write the step exactly: 0.25 needs 2, 5e-5 needs 5.
+  let decimals = step > 0 ? Math.max(0, -Math.floor(Math.log10(step))) : 0;
+  while (step > 0 && decimals < 12 && Math.abs(step * 10 ** decimals - Math.round(step * 10 ** decimals)) > 1e-6) ++decimals;
   return splits.map(v => (v === null ? '' : Math.abs(v) >= 1e5 || (v !== 0 && Math.abs(v) < 1e-4) ? v.toExponential(1) : v.toFixed(decimals)));
 }
 

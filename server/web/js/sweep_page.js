@@ -56,7 +56,7 @@ export function renderSweep(root, id) {
       quantities.map(q => el('option', { value: q, selected: q === quantity }, q)));
     function draw() {
       clear(plot);
-      if (quantity) { plot.append(el('label', {}, 'quantity ', picker)); errorPlot(plot, t, quantity); }
+      if (quantity) { plot.append(el('p', {}, el('label', {}, 'quantity ', picker))); errorPlot(plot, t, quantity); }
       clear(rows).append(rowsTable(t, quantity || 'taylor_D'));
       if (t.extrapolated) rows.append(el('h2', {}, 'Richardson extrapolation'),
         keyValueTable(Object.entries(t.extrapolated).map(([k, v]) => [k, num(v, 6)])));
