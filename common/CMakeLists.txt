@@ -16,3 +16,14 @@ file(GLOB WIRE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp)
 add_library(ghostflow_wire STATIC ${WIRE_SOURCES})
 target_include_directories(ghostflow_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostflow_wire PUBLIC ghostflow_spec nlohmann_json::nlohmann_json)
+
+# Boost.Asio, Beast and URL compiled once, in their separate-compilation modes, for the daemon,
+# the CLI and the tests: every file that includes them then parses and optimises only the
+# templates it uses, not the libraries' own code again (README "Build time").
+find_package(Boost 1.81 REQUIRED)
+find_package(Threads REQUIRED)
+file(GLOB BOOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/boost/*.cpp)
+add_library(ghostflow_boost STATIC ${BOOST_SOURCES})
+target_compile_definitions(ghostflow_boost PUBLIC BOOST_ASIO_SEPARATE_COMPILATION BOOST_BEAST_SEPARATE_COMPILATION
+                           BOOST_URL_NO_LIB)
+target_link_libraries(ghostflow_boost PUBLIC Boost::headers Threads::Threads)

@@ -1,4 +1,3 @@
-find_package(Boost 1.81 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -47,7 +46,7 @@ add_executable(ghostflowd ${SERVER_SOURCES})
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ghostflowd PRIVATE ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
-                      spdlog::spdlog Boost::headers SQLite::SQLite3 Threads::Threads)
+                      spdlog::spdlog ghostflow_boost SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 
 if(GHOSTFLOW_BUILD_BENCH)

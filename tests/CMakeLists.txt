@@ -1,28 +1,51 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
+# Catch2's main and runner (CATCH_CONFIG_MAIN, the costliest file of any suite) compiled once for
+# every test executable, instead of once per executable.
+add_library(ghostflow_test_main STATIC main.cpp)
+target_link_libraries(ghostflow_test_main PUBLIC Catch2::Catch2)
+
+# Precompiled headers for the test executables: Catch2, and nlohmann/json where named, parsed once
+# per executable instead of in every test file (README "Build time"). Off by default under ccache:
+# it cannot cache a file compiled with a precompiled header unless its sloppiness setting allows
+# it, and its hits save more than the header does.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(ghostflow_test_pch_default OFF)
+else()
+  set(ghostflow_test_pch_default ON)
+endif()
+option(GHOSTFLOW_TEST_PCH "Precompile Catch2 (and nlohmann/json) for the test executables" ${ghostflow_test_pch_default})
+function(ghostflow_test_pch target)
+  if(GHOSTFLOW_TEST_PCH)
+    target_precompile_headers(${target} PRIVATE <catch2/catch.hpp> ${ARGN})
+  endif()
+endfunction()
+
 # Unit and validation tests of the engine, the spec layer and the wire (JSON) layer. Test cases tagged [long] are the
 # slow validation runs: registered under the ctest label `long`, which the default run excludes.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
-add_executable(ghostflow_tests main.cpp ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp
+add_executable(ghostflow_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map/stability_map.cpp)
 target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce
                            ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map)
-target_link_libraries(ghostflow_tests PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim Catch2::Catch2)
+target_link_libraries(ghostflow_tests PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim ghostflow_test_main)
 target_compile_definitions(ghostflow_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
 add_dependencies(ghostflow_tests ghostflowd)
+ghostflow_test_pch(ghostflow_tests <nlohmann/json.hpp>)
 
 catch_discover_tests(ghostflow_tests TEST_SPEC "~[long]" TEST_PREFIX "unit: ")
 catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
 
 # The job store (server/store) against real SQLite files, without a daemon.
 file(GLOB STORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
-add_executable(ghostflow_store_tests main.cpp ${STORE_TEST_SOURCES})
-target_link_libraries(ghostflow_store_tests PRIVATE ghostflow_store Catch2::Catch2)
+add_executable(ghostflow_store_tests ${STORE_TEST_SOURCES})
+target_link_libraries(ghostflow_store_tests PRIVATE ghostflow_store ghostflow_test_main)
 target_compile_definitions(ghostflow_store_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ghostflow_test_pch(ghostflow_store_tests)
 catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
@@ -30,11 +53,12 @@ catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp)
-add_executable(ghostflow_server_tests main.cpp ${SERVER_UNIT_TEST_SOURCES}
+add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(ghostflow_server_tests PRIVATE Catch2::Catch2 Threads::Threads)
+target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads)
+ghostflow_test_pch(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
 
 # The reproduction record of the paper (README "Validation"): runs schema/examples/paper and writes
@@ -55,16 +79,16 @@ add_subdirectory(cli)
 
 # Integration tests: the real ghostflowd on an ephemeral loopback port with a fresh data directory,
 # driven over raw HTTP (tests/integration/). One daemon per test case, so they may run in parallel.
-find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
 file(GLOB INTEGRATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
-add_executable(ghostflow_integration_tests main.cpp ${INTEGRATION_SOURCES})
+add_executable(ghostflow_integration_tests ${INTEGRATION_SOURCES})
 # ghostflow_store: a test edits the store between two daemon runs (a job's end moved into the past).
-target_link_libraries(ghostflow_integration_tests PRIVATE Catch2::Catch2 Boost::headers nlohmann_json::nlohmann_json
+target_link_libraries(ghostflow_integration_tests PRIVATE ghostflow_test_main ghostflow_boost nlohmann_json::nlohmann_json
                       Threads::Threads ghostflow_store)
 target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
 add_dependencies(ghostflow_integration_tests ghostflowd)
+ghostflow_test_pch(ghostflow_integration_tests <nlohmann/json.hpp>)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
                      PROPERTIES LABELS integration TIMEOUT 120)
 

@@ -1,11 +1,11 @@
 # The JSON Schemas in schema/ against the spec layer and ghostflowd: Catch2 for the C++ side
 # (parse_job, the field declarations), Debian's python3-fastjsonschema for the schema side.
-add_executable(ghostflow_schema_tests ${CMAKE_CURRENT_SOURCE_DIR}/../main.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_examples.cpp
+add_executable(ghostflow_schema_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_examples.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_agreement.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_fields.cpp)
-target_link_libraries(ghostflow_schema_tests PRIVATE ghostflow_spec Catch2::Catch2)
+target_link_libraries(ghostflow_schema_tests PRIVATE ghostflow_spec ghostflow_test_main)
 target_compile_definitions(ghostflow_schema_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ghostflow_test_pch(ghostflow_schema_tests <nlohmann/json.hpp>)
 catch_discover_tests(ghostflow_schema_tests TEST_PREFIX "schema: ")
 
 # Debian's interpreter on purpose: python3-fastjsonschema is installed for it, not for a pyenv one.
