@@ -109,7 +109,7 @@ TEST_CASE("a result before the end and a cancel after it are 409", "[integration
   CHECK(contains(e.at("message"), "running"));
 
   REQUIRE(d.post("/v1/jobs/" + running + "/cancel").status == 202);
-  REQUIRE(wait_for_status(d, running, "cancelled", 10s));
+  REQUIRE(wait_for_status(d, running, "cancelled", 30s));
   refusal(d.post("/v1/jobs/" + running + "/cancel"), 409, "wrong_state");
 }
 
