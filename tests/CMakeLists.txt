@@ -5,6 +5,8 @@ include(Catch)
 # every test executable, instead of once per executable.
 add_library(ghostflow_test_main STATIC main.cpp)
 target_link_libraries(ghostflow_test_main PUBLIC Catch2::Catch2)
+# The runner's speed does not matter and -O1 compiles it in two thirds of the time of -O3.
+target_compile_options(ghostflow_test_main PRIVATE -O1)
 
 # Precompiled headers for the test executables: Catch2, and nlohmann/json where named, parsed once
 # per executable instead of in every test file (README "Build time"). Off by default under ccache:
