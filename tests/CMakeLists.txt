@@ -24,6 +24,14 @@ function(ghostflow_test_pch target)
   endif()
 endfunction()
 
+# Test executables whose own code does no numerics (HTTP, SQLite, JSON, the CLI's text) compile at
+# -O1: their Catch2 and JSON templates take about 60 % of the CPU time of -O3, and how fast the
+# test code itself runs does not matter. The libraries they test keep their own flags; the engine's
+# tests (ghostflow_tests) keep -O3.
+function(ghostflow_test_without_numerics target)
+  target_compile_options(${target} PRIVATE -O1)
+endfunction()
+
 # Unit and validation tests of the engine, the spec layer and the wire (JSON) layer. Test cases tagged [long] are the
 # slow validation runs: registered under the ctest label `long`, which the default run excludes.
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
@@ -48,6 +56,7 @@ add_executable(ghostflow_store_tests ${STORE_TEST_SOURCES})
 target_link_libraries(ghostflow_store_tests PRIVATE ghostflow_store ghostflow_test_main)
 target_compile_definitions(ghostflow_store_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ghostflow_test_pch(ghostflow_store_tests)
+ghostflow_test_without_numerics(ghostflow_store_tests)
 catch_discover_tests(ghostflow_store_tests TEST_PREFIX "store: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
@@ -61,6 +70,7 @@ add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads)
 ghostflow_test_pch(ghostflow_server_tests)
+ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
 
 # The reproduction record of the paper (README "Validation"): runs schema/examples/paper and writes
@@ -91,6 +101,7 @@ target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_SOURCE_
                            GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
 add_dependencies(ghostflow_integration_tests ghostflowd)
 ghostflow_test_pch(ghostflow_integration_tests <nlohmann/json.hpp>)
+ghostflow_test_without_numerics(ghostflow_integration_tests)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
                      PROPERTIES LABELS integration TIMEOUT 120)
 

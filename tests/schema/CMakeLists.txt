@@ -6,6 +6,7 @@ add_executable(ghostflow_schema_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_schema_ex
 target_link_libraries(ghostflow_schema_tests PRIVATE ghostflow_spec ghostflow_test_main)
 target_compile_definitions(ghostflow_schema_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ghostflow_test_pch(ghostflow_schema_tests <nlohmann/json.hpp>)
+ghostflow_test_without_numerics(ghostflow_schema_tests)
 catch_discover_tests(ghostflow_schema_tests TEST_PREFIX "schema: ")
 
 # Debian's interpreter on purpose: python3-fastjsonschema is installed for it, not for a pyenv one.
