@@ -1,4 +1,3 @@
-find_package(Boost 1.81 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: the tokens' random bytes and SHA-256
@@ -58,7 +57,7 @@ target_link_libraries(ghostflow_store PUBLIC SQLite::SQLite3 PRIVATE spdlog::spd
 file(GLOB AUTH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/auth/*.cpp)
 add_library(ghostflow_auth STATIC ${AUTH_SOURCES})
 target_include_directories(ghostflow_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ghostflow_auth PUBLIC ghostflow_store PRIVATE OpenSSL::Crypto Boost::headers)
+target_link_libraries(ghostflow_auth PUBLIC ghostflow_store PRIVATE OpenSSL::Crypto ghostflow_boost)
 
 file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
@@ -69,7 +68,7 @@ add_executable(ghostflowd ${SERVER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generate
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ghostflowd PRIVATE ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
-                      spdlog::spdlog Boost::headers SQLite::SQLite3 Threads::Threads)
+                      spdlog::spdlog ghostflow_boost SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 
 if(GHOSTFLOW_BUILD_BENCH)
