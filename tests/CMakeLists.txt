@@ -125,6 +125,10 @@ ghostflow_test_pch(ghostflow_integration_tests <nlohmann/json.hpp>)
 ghostflow_test_without_numerics(ghostflow_integration_tests)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
                      PROPERTIES LABELS integration TIMEOUT 120)
+# The bounded load test (test_load.cpp, tag [load]): 100 clients on loopback, latencies printed.
+# Under the label `long`, so that the default suite leaves it out: ctest -R '^load:' -V runs it.
+catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[load]" TEST_PREFIX "load: "
+                     PROPERTIES LABELS long TIMEOUT 300)
 
 # The web page in a real browser (tests/browser): Debian's chromium driven by playwright-core
 # against a real daemon. It needs chromium, node and `npm ci` in tests/browser, which the default
