@@ -134,6 +134,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     request.request["prior"] = prior_outputs(sink);
     request.resume_state = resume->state;
   }
+  sink.stop_keeping_outputs();  // the child builds the result; the daemon only stores
   const JobProcessOutcome out = run_job_process(request, sink, stop);
   spdlog::debug("job.process_ended id={} pid={}", job.id, out.pid);
   if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))

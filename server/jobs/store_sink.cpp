@@ -31,20 +31,20 @@ StoreSink::StoreSink(JobStore& store, long long job_id, double t_end, long steps
 }
 
 void StoreSink::on_sample(const sim::Sample& s) {
-  MemorySink::on_sample(s);
+  if (keep_outputs_) MemorySink::on_sample(s);
   pending_.samples.push_back({sample_seq_++, s.t, json(s.values).dump()});
   maybe_flush();
 }
 
 void StoreSink::on_histogram(double t, const sim::StrainHistogram& h) {
-  MemorySink::on_histogram(t, h);
+  if (keep_outputs_) MemorySink::on_histogram(t, h);
   pending_.histograms.push_back(
       {histogram_seq_++, t, h.bin_width, json(h.centres).dump(), json(h.weights).dump(), h.capsule});
   maybe_flush();
 }
 
 void StoreSink::on_profile(const sim::Profile& p) {
-  MemorySink::on_profile(p);
+  if (keep_outputs_) MemorySink::on_profile(p);
   pending_.profiles.push_back({profile_seq_++, p.t, job_process::loops_json(p.loops).dump(), p.capsule});
   maybe_flush();
 }
@@ -137,6 +137,13 @@ void StoreSink::resume_from(const CheckpointRecord& c) {
   histogram_seq_ = c.histogram_seq;
   profile_seq_ = c.profile_seq;
   restore_snapshot_files(json::parse(c.snapshots).get<std::vector<std::pair<double, std::string>>>());
+}
+
+void StoreSink::stop_keeping_outputs() {
+  keep_outputs_ = false;
+  samples = {};
+  histograms = {};
+  profiles = {};
 }
 
 OutputBatch StoreSink::take_pending() {

@@ -42,6 +42,10 @@ class StoreSink : public RunSink {
   // A job resuming from `c`: what it had stored before (read back for the final result) and the
   // seq it goes on from, as if this sink had received all of it.
   void resume_from(const CheckpointRecord& c);
+  // From now on outputs go to the store only, and those held are let go: for a job whose result
+  // JSON is built elsewhere (by its job process), so that the daemon does not hold every sample in
+  // memory as well as in SQLite.
+  void stop_keeping_outputs();
   // A VTK file the job process wrote.
   void note_snapshot_file(double t, std::string path) { add_snapshot_file(t, std::move(path)); }
 
@@ -65,6 +69,7 @@ class StoreSink : public RunSink {
   long long sample_seq_ = 0, histogram_seq_ = 0, profile_seq_ = 0;
   bool stepping_ = false;
   bool dirty_ = false;  // progress has moved since the last flush
+  bool keep_outputs_ = true;
   Clock::time_point last_flush_ = Clock::now();
   Clock::time_point last_checkpoint_ = Clock::now();
   Clock::time_point rate_mark_;
