@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <iostream>
 #include <iterator>
@@ -112,8 +113,11 @@ void limit_address_space(long long bytes) {
 int job_process_command() {
   // A daemon killed outright (SIGKILL) takes its job processes with it: the next daemon resumes
   // the job from its checkpoint, and must not find the old run still going.
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() == 1) return 2;  // the daemon died before prctl took effect
+  // A Slurm job's (jobs/slurm_executor.hpp) parent is slurmstepd, and its daemon is elsewhere.
+  if (std::getenv("GHOSTFLOW_DETACHED_JOB") == nullptr) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() == 1) return 2;  // the daemon died before prctl took effect
+  }
   // Nothing of the daemon's but the three standard streams: no listening socket, no database.
   ::close_range(3, ~0U, 0);
   // A daemon that dies otherwise takes the pipe with it: writes then fail instead of killing us.

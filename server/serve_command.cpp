@@ -68,6 +68,17 @@ void report_access(JobStore& store, bool loopback_only) {
                  "until one is made with ghostflowd token create --data DIR --user NAME");
 }
 
+// --executor slurm: the settings of jobs/slurm_executor.hpp, checked before anything starts.
+std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const CostConstants& cost) {
+  if (o.executor != "slurm") return std::nullopt;
+  if (o.slurm_dir.empty()) throw std::runtime_error("--executor slurm needs --slurm-dir (a directory the compute nodes share)");
+  if (o.in_process_jobs) throw std::runtime_error("--executor slurm runs jobs as Slurm jobs: not with --in-process-jobs");
+  std::filesystem::create_directories(o.slurm_dir);
+  spdlog::info("serve.executor slurm dir={} partition={} account={}", o.slurm_dir, log_quoted(o.slurm_partition),
+               log_quoted(o.slurm_account));
+  return SlurmSettings{std::filesystem::absolute(o.slurm_dir), o.slurm_partition, o.slurm_account, o.slurm_extra, cost};
+}
+
 }  // namespace
 
 int serve_command(const ServeOptions& o) {
@@ -90,7 +101,7 @@ int serve_command(const ServeOptions& o) {
 
     WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget,
                      o.checkpoint_every, o.in_process_jobs ? std::filesystem::path() : this_executable(),
-                     o.job_memory_limit, o.max_attempts});
+                     o.job_memory_limit, o.max_attempts, slurm_settings_of(o, cost)});
     const bool loopback_only = endpoint.address().is_loopback();
     report_access(store, loopback_only);
     ApiContext ctx{store,    pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(),

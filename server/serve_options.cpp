@@ -95,6 +95,18 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
   serve.add_flag("--in-process-jobs", o.in_process_jobs,
                  "run jobs in the daemon's worker threads instead of a child process each (a crashing job then "
                  "takes the daemon down with it)");
+  serve.add_option("--executor", o.executor,
+                   "where job processes run: local (children of the daemon) or slurm (one sbatch job each; "
+                   "needs --slurm-dir; README: Running on a cluster)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"local", "slurm"}));
+  serve.add_option("--slurm-dir", o.slurm_dir,
+                   "with --executor slurm: a directory the login node and the compute nodes share, where each job's "
+                   "request and frames go (<dir>/<job id>/)");
+  serve.add_option("--slurm-partition", o.slurm_partition, "with --executor slurm: sbatch --partition (default: the cluster's)");
+  serve.add_option("--slurm-account", o.slurm_account, "with --executor slurm: sbatch --account (default: the user's)");
+  serve.add_option("--slurm-extra", o.slurm_extra,
+                   "with --executor slurm: one more sbatch argument (e.g. --slurm-extra=--qos=long); may be repeated");
   serve.add_option("--retain-days", o.retain_days,
                    "delete finished jobs (rows, outputs, snapshots) this many days after they ended, at start "
                    "and every hour; 0: keep them for ever")

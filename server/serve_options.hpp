@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace ghostflow::server {
 
@@ -22,6 +23,11 @@ struct ServeOptions {
   double checkpoint_every = 60;         // seconds between a running job's checkpoints; 0: only at shutdown
   long long job_memory_limit = 0;       // a job process's address space; 0: from its estimate
   bool in_process_jobs = false;         // run jobs in the worker threads instead of child processes
+  std::string executor = "local";       // local (child processes) or slurm (sbatch, jobs/slurm_executor.hpp)
+  std::string slurm_dir;                // shared with the compute nodes; required by --executor slurm
+  std::string slurm_partition;
+  std::string slurm_account;
+  std::vector<std::string> slurm_extra;  // more sbatch arguments
   std::string log_level = "info";
   bool print_config = false;  // print the effective options as a config file and exit
 };

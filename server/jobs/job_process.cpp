@@ -1,5 +1,6 @@
 #include "jobs/job_process.hpp"
 
+#include "jobs/frame_relay.hpp"
 #include "jobs/job_process_protocol.hpp"
 #include "log_text.hpp"
 
@@ -28,26 +29,6 @@ using json = nlohmann::json;
 
 // How long the relay waits for the child's output before it looks at the stop flag again.
 constexpr int poll_ms = 100;
-
-void dispatch(const jp::Frame& f, StoreSink& sink, JobProcessOutcome& out) {
-  switch (f.kind) {
-    case jp::Kind::sample: sink.on_sample(jp::sample_of(json::parse(f.payload))); break;
-    case jp::Kind::histogram: {
-      const auto [t, h] = jp::histogram_of(json::parse(f.payload));
-      sink.on_histogram(t, h);
-      break;
-    }
-    case jp::Kind::profile: sink.on_profile(jp::profile_of(json::parse(f.payload))); break;
-    case jp::Kind::progress: sink.on_progress(jp::progress_of(json::parse(f.payload))); break;
-    case jp::Kind::snapshot: {
-      const json s = json::parse(f.payload);
-      sink.note_snapshot_file(s.at("t").get<double>(), s.at("file").get<std::string>());
-      break;
-    }
-    case jp::Kind::checkpoint: sink.on_checkpoint(jp::checkpoint_of(f.payload)); break;
-    case jp::Kind::result: out.result = json::parse(f.payload); break;
-  }
-}
 
 std::string ending_of(int status) {
   if (WIFSIGNALED(status)) {
@@ -85,7 +66,7 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
     to_child.close();
   }
 
-  jp::FrameReader reader;
+  FrameRelay relay(sink);
   bool signalled = false;
   std::string protocol_error;
   std::vector<char> chunk(1 << 16);
@@ -102,9 +83,8 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
     const ssize_t n = ::read(fd, chunk.data(), chunk.size());
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;  // the child closed its stdout: it has ended
-    reader.feed(chunk.data(), std::size_t(n));
     try {
-      while (const auto frame = reader.next()) dispatch(*frame, sink, out);
+      relay.feed(chunk.data(), std::size_t(n));
     } catch (const std::exception& e) {
       // A child that sends garbage is broken: it is treated as crashed.
       protocol_error = e.what();
@@ -114,6 +94,7 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
   }
   from_child.close();
   child.wait();
+  out.result = relay.result();
   if (!protocol_error.empty()) {
     out.result.reset();
     out.what = "its job process sent what the daemon could not read (" + protocol_error + ") and was killed";

@@ -27,6 +27,10 @@ struct JobProcessOutcome {
   std::optional<nlohmann::json> result;  // the result frame, when the child got that far
   std::string what;                      // how it ended, when it ended without one
   int pid = 0;
+  // Slurm only (slurm_executor.hpp): cancelled by someone else than the daemon (scancel), or
+  // checkpointed and stopped by Slurm before its time limit (to resume, not a cancel).
+  bool cancelled_outside = false;
+  bool stopped_to_resume = false;
 };
 
 JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& sink, const StopFlag& stop);

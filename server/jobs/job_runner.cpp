@@ -4,6 +4,7 @@
 #include "jobs/crash_recovery.hpp"
 #include "jobs/job_process.hpp"
 #include "jobs/job_process_protocol.hpp"
+#include "jobs/slurm_executor.hpp"
 #include "jobs/store_sink.hpp"
 #include "sim/run_checkpoint.hpp"
 #include "sim/simulation.hpp"
@@ -112,6 +113,14 @@ json prior_outputs(const StoreSink& sink) {
   return prior;
 }
 
+// The executor seam: the job process as a child of the daemon, or as a Slurm batch job.
+JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const JobProcessRequest& request, const sim::Scene& scene,
+                                  StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings) {
+  if (!settings.slurm) return run_job_process(request, sink, stop);
+  return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop,
+                       [&](const std::string& slurm_id) { store.add_event(job.id, "submitted to Slurm", "job " + slurm_id); });
+}
+
 RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
                               const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume,
                               const std::filesystem::path& snapshot_dir, const JobRunSettings& settings) {
@@ -135,15 +144,19 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     request.resume_state = resume->state;
   }
   sink.stop_keeping_outputs();  // the child builds the result; the daemon only stores
-  const JobProcessOutcome out = run_job_process(request, sink, stop);
+  const JobProcessOutcome out = run_on_executor(job, store, request, scene, sink, stop, settings);
   spdlog::debug("job.process_ended id={} pid={}", job.id, out.pid);
   if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))
     return requeue_after_shutdown(job, store);
+  if (out.stopped_to_resume) {
+    store.requeue(job.id, "stopped by Slurm before its time limit");
+    return RunOutcome::requeued;
+  }
   if (out.result) return finish_with(job, store, sink, *out.result);
-  if (stop.reason() == StopFlag::Reason::cancel) {
+  if (stop.reason() == StopFlag::Reason::cancel || out.cancelled_outside) {
     // A cancel that reached the child before it had set up its signals ends it at once, with no
-    // result: still a cancel, not a crash.
-    const json error = {{"code", "cancelled"}, {"message", "cancelled; its job process stopped before it sent a result"}};
+    // result: still a cancel, not a crash. So does a scancel of a Slurm job that had not started.
+    const json error = {{"code", "cancelled"}, {"message", "cancelled; " + (out.what.empty() ? std::string("its job process stopped before it sent a result") : out.what)}};
     return finish_with(job, store, sink,
                        {{"id", std::to_string(job.id)}, {"status", "cancelled"}, {"spec", normalised}, {"error", error}});
   }

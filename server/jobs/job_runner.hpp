@@ -2,10 +2,12 @@
 // One claimed job, start (or its checkpoint) to end: the stored spec -> a scene, the engine run
 // through a StoreSink, and the outcome recorded (finished with its result, or requeued when the
 // daemon is stopping, with a checkpoint to resume from).
+#include "jobs/slurm_job.hpp"
 #include "jobs/stop_flag.hpp"
 #include "store/job_store.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace ghostflow::server {
 
@@ -22,6 +24,9 @@ struct JobRunSettings {
   std::filesystem::path job_executable;
   long long job_memory_limit = 0;  // the child's RLIMIT_AS; 0: from the job's estimate
   int max_attempts = 2;            // crashes of its process (and unclean daemon stops) before it fails
+  // The executor: with these, the job process is a Slurm batch job (jobs/slurm_executor.hpp)
+  // instead of a child of the daemon. Needs job_executable.
+  std::optional<SlurmSettings> slurm;
 };
 
 RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings);

@@ -138,7 +138,7 @@ void WorkerPool::work(int index) {
     try {
       const RunOutcome outcome = run_job(*job, store, flag,
                                        {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
-                                        settings_.job_memory_limit, settings_.max_attempts});
+                                        settings_.job_memory_limit, settings_.max_attempts, settings_.slurm});
       spdlog::info("job.{} id={} worker={}", to_string(outcome), job->id, index);
     } catch (const std::exception& e) {
       record_store_failure(store, *job, index, e.what());

@@ -7,11 +7,14 @@
 #include "jobs/stop_flag.hpp"
 #include "store/job_store.hpp"
 
+#include "jobs/slurm_job.hpp"
+
 #include <condition_variable>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <thread>
+#include <optional>
 #include <vector>
 
 namespace ghostflow::server {
@@ -28,6 +31,7 @@ struct WorkerPoolSettings {
   std::filesystem::path job_executable;    // see JobRunSettings (empty: jobs run in the worker thread)
   long long job_memory_limit = 0;
   int max_attempts = 2;
+  std::optional<SlurmSettings> slurm;  // see JobRunSettings (empty: jobs run on this machine)
 };
 
 class WorkerPool {

@@ -1,0 +1,179 @@
+#include "jobs/slurm_executor.hpp"
+
+#include "jobs/frame_relay.hpp"
+#include "log_text.hpp"
+
+#define BOOST_PROCESS_USE_STD_FS
+#include <boost/process/args.hpp>
+#include <boost/process/child.hpp>
+#include <boost/process/io.hpp>
+#include <boost/process/pipe.hpp>
+#include <boost/process/search_path.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+namespace ghostflow::server {
+
+namespace {
+
+namespace bp = boost::process;
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// How often the frames file is read, and Slurm asked about the job while the file is quiet.
+constexpr auto read_every = std::chrono::milliseconds(100);
+constexpr auto ask_slurm_every = std::chrono::seconds(1);
+
+struct CommandOutput {
+  int status = -1;
+  std::string text;  // stdout and stderr together
+};
+
+CommandOutput run_command(const std::string& program, const std::vector<std::string>& args) {
+  CommandOutput out;
+  try {
+    bp::ipstream text;
+    bp::child c(bp::search_path(program), bp::args = args, (bp::std_out & bp::std_err) > text);
+    out.text.assign(std::istreambuf_iterator<char>(text), std::istreambuf_iterator<char>());
+    c.wait();
+    out.status = c.exit_code();
+  } catch (const std::exception& e) {
+    out.text = program + ": " + e.what();
+  }
+  while (!out.text.empty() && (out.text.back() == '\n' || out.text.back() == ' ')) out.text.pop_back();
+  return out;
+}
+
+SlurmJobState ask_slurm(const std::string& slurm_id) {
+  const CommandOutput o = run_command("scontrol", {"show", "job", "-o", slurm_id});
+  if (o.status != 0) return {};  // forgotten (MinJobAge) or never known: ended
+  return parse_scontrol_job(o.text);
+}
+
+void write_request(const SlurmJobFiles& files, const JobProcessRequest& request) {
+  std::filesystem::create_directories(files.dir);
+  std::filesystem::remove(files.frames);
+  std::ofstream f(files.request, std::ios::binary | std::ios::trunc);
+  f << request.request.dump(-1, ' ', false, json::error_handler_t::replace) << '\n' << request.resume_state;
+  if (!f.flush()) throw std::runtime_error("cannot write " + files.request.string());
+}
+
+// A Slurm job of this daemon's job left running by a daemon that died (its id still on file):
+// it must not go on writing frames beside the new run.
+void cancel_leftover(const SlurmJobFiles& files) {
+  std::ifstream f(files.slurm_id);
+  std::string old;
+  if (!(f >> old)) return;
+  if (!ask_slurm(old).ended()) {
+    spdlog::warn("slurm.leftover_cancelled slurm_id={}", old);
+    run_command("scancel", {"--full", "--signal=KILL", old});
+    run_command("scancel", {old});
+  }
+}
+
+// Reads what was added to the frames file since the last call.
+class FramesTail {
+ public:
+  explicit FramesTail(std::filesystem::path file) : file_(std::move(file)) {}
+  std::size_t read_into(FrameRelay& relay) {
+    if (!in_.is_open()) {
+      in_.open(file_, std::ios::binary);
+      if (!in_.is_open()) return 0;
+    }
+    in_.clear();
+    std::size_t total = 0;
+    for (;;) {
+      in_.read(chunk_.data(), std::streamsize(chunk_.size()));
+      const auto n = std::size_t(in_.gcount());
+      if (n == 0) break;
+      total += n;
+      relay.feed(chunk_.data(), n);
+    }
+    return total;
+  }
+
+ private:
+  std::filesystem::path file_;
+  std::ifstream in_;
+  std::vector<char> chunk_ = std::vector<char>(1 << 16);
+};
+
+}  // namespace
+
+JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
+                                const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
+                                const std::function<void(const std::string& slurm_id)>& submitted) {
+  JobProcessOutcome out;
+  const SlurmJobFiles files(settings.dir, job_id);
+  try {
+    cancel_leftover(files);
+    write_request(files, request);
+  } catch (const std::exception& e) {
+    out.what = std::string("could not prepare its Slurm job: ") + e.what();
+    return out;
+  }
+  const CommandOutput submit =
+      run_command("sbatch", sbatch_arguments(job_id, resources, settings, files, request.executable));
+  const std::string slurm_id = submit.text.substr(submit.text.find_last_of('\n') + 1);
+  if (submit.status != 0 || slurm_id.empty()) {
+    out.what = "sbatch failed: " + submit.text;
+    return out;
+  }
+  std::ofstream(files.slurm_id) << slurm_id << '\n';
+  if (submitted) submitted(slurm_id);
+  spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
+
+  FrameRelay relay(sink);
+  FramesTail tail(files.frames);
+  bool signalled = false;
+  SlurmJobState last;
+  auto asked = Clock::now() - ask_slurm_every;
+  try {
+    for (;;) {
+      if (stop.requested() && !signalled) {
+        const bool pending = ask_slurm(slurm_id).state == "PENDING";
+        const char* sig = stop.reason() == StopFlag::Reason::shutdown ? "--signal=USR1" : "--signal=TERM";
+        // A job that has not started has nothing to stop cleanly: it is taken off the queue.
+        if (pending) run_command("scancel", {slurm_id});
+        else run_command("scancel", {sig, "--full", slurm_id});
+        signalled = true;
+      }
+      if (tail.read_into(relay) > 0) {
+        if (relay.result()) break;
+        continue;
+      }
+      if (Clock::now() - asked >= ask_slurm_every) {
+        asked = Clock::now();
+        last = ask_slurm(slurm_id);
+        if (last.ended()) {
+          tail.read_into(relay);  // what it wrote before it ended
+          break;
+        }
+      }
+      std::this_thread::sleep_for(read_every);
+    }
+  } catch (const std::exception& e) {
+    run_command("scancel", {slurm_id});
+    out.what = "its Slurm job " + slurm_id + " wrote what the daemon could not read (" + e.what() + ") and was cancelled";
+    return out;
+  }
+  out.result = relay.result();
+  if (out.result) {
+    // SIGUSR1 from Slurm before the time limit (--signal), not from the daemon: the job stopped
+    // after a checkpoint and resumes from it.
+    if (!stop.requested() && out.result->value("status", "") == "cancelled" && relay.checkpoint_just_before_result())
+      out.stopped_to_resume = true;
+    return out;
+  }
+  const std::string state = last.state.empty() ? "forgotten by Slurm" : last.state;
+  out.cancelled_outside = last.state == "CANCELLED" && !stop.requested();
+  out.what = "its Slurm job " + slurm_id + " ended (" + state + ", reason " + (last.reason.empty() ? "unknown" : last.reason) +
+             ") before it sent a result";
+  return out;
+}
+
+}  // namespace ghostflow::server

@@ -1,0 +1,56 @@
+#pragma once
+// What the daemon asks of Slurm for one job and what it reads back, without running anything:
+// the sbatch command line (resources from the job's estimates) and scontrol's view of the job.
+// slurm_executor.hpp runs the commands.
+#include "api/cost_calibration.hpp"
+#include "sim/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ghostflow::server {
+
+// `ghostflowd serve --executor slurm`: where jobs exchange files with the daemon, and the daemon's
+// say in where they run.
+struct SlurmSettings {
+  std::filesystem::path dir;  // shared by the login node and the compute nodes: <dir>/<job id>/
+  std::string partition;      // empty: the cluster's default
+  std::string account;        // empty: the user's default
+  std::vector<std::string> extra;  // more sbatch arguments, as given
+  CostConstants cost;              // for the time limit
+};
+
+struct SlurmResources {
+  int cpus = 1;                 // the job's threads
+  long long memory_mib = 0;     // twice the memory estimate plus 512 MiB (the binary, FFTW's work arrays)
+  long long time_minutes = 0;   // three times the cost model's run time plus 10 minutes
+};
+SlurmResources slurm_resources(const sim::Scene& scene, const CostConstants& cost);
+
+// The files of one job under SlurmSettings::dir.
+struct SlurmJobFiles {
+  std::filesystem::path dir, request, frames, log, slurm_id;
+  explicit SlurmJobFiles(const std::filesystem::path& root, long long job_id);
+};
+
+// sbatch's arguments (without "sbatch"): one batch job that runs `<executable> job-process` with
+// the request file on stdin and the frames file as stdout. Sixty seconds before the time limit it
+// gets SIGUSR1 (checkpoint and stop), so that a job that overruns its estimate resumes instead of
+// losing its work.
+std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources& r, const SlurmSettings& settings,
+                                          const SlurmJobFiles& files, const std::filesystem::path& executable);
+
+// `scontrol show job -o ID`: its JobState and Reason. Unknown (empty state) when scontrol no
+// longer knows the job (it forgets finished ones after MinJobAge).
+struct SlurmJobState {
+  std::string state;   // PENDING, RUNNING, COMPLETED, CANCELLED, TIMEOUT, NODE_FAIL, ...
+  std::string reason;  // "None" when Slurm has nothing to say
+  bool ended() const;  // a state after which the job runs no more (or unknown)
+};
+SlurmJobState parse_scontrol_job(const std::string& text);
+
+// A value for the shell: in single quotes, any single quote escaped.
+std::string shell_quoted(const std::string& s);
+
+}  // namespace ghostflow::server
