@@ -68,14 +68,15 @@ ghostflow_test_pch(ghostflow_auth_tests)
 catch_discover_tests(ghostflow_auth_tests TEST_PREFIX "auth: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
-# quoting; tests/api: the snapshot listing and formats), compiled from their sources, without a daemon.
+# quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line and scontrol's answer), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
 add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
-               ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp)
+               ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
+               ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads)
 ghostflow_test_pch(ghostflow_server_tests)
@@ -129,6 +130,22 @@ catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_
 # Under the label `long`, so that the default suite leaves it out: ctest -R '^load:' -V runs it.
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[load]" TEST_PREFIX "load: "
                      PROPERTIES LABELS long TIMEOUT 300)
+
+# The Slurm executor against a real one-node cluster on localhost (tests/slurm): Debian's slurmctld,
+# slurmd, slurm-client and munge, started as root by start_cluster.sh as a ctest fixture. Registered
+# only on request, under the label `slurm` (README: Running on a cluster).
+option(GHOSTFLOW_SLURM_TESTS "Register the Slurm executor tests (need slurmctld, slurmd, slurm-client, munge; run as root)" OFF)
+if(GHOSTFLOW_SLURM_TESTS)
+  target_sources(ghostflow_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_executor.cpp)
+  set(GHOSTFLOW_SLURM_STATE ${CMAKE_CURRENT_BINARY_DIR}/slurm-cluster)
+  add_test(NAME "slurm: start the one-node cluster" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/start_cluster.sh ${GHOSTFLOW_SLURM_STATE})
+  add_test(NAME "slurm: stop the one-node cluster" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/stop_cluster.sh ${GHOSTFLOW_SLURM_STATE})
+  set_tests_properties("slurm: start the one-node cluster" PROPERTIES FIXTURES_SETUP slurm_cluster LABELS slurm TIMEOUT 120)
+  set_tests_properties("slurm: stop the one-node cluster" PROPERTIES FIXTURES_CLEANUP slurm_cluster LABELS slurm)
+  catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[slurm]" TEST_PREFIX "slurm: "
+                       PROPERTIES LABELS slurm TIMEOUT 300 FIXTURES_REQUIRED slurm_cluster
+                                  ENVIRONMENT SLURM_CONF=${GHOSTFLOW_SLURM_STATE}/slurm.conf)
+endif()
 
 # The web page in a real browser (tests/browser): Debian's chromium driven by playwright-core
 # against a real daemon. It needs chromium, node and `npm ci` in tests/browser, which the default

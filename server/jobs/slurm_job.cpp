@@ -1,21 +1,9 @@
 #include "jobs/slurm_job.hpp"
 
-#include "api/cost_model.hpp"
-
 #include <algorithm>
-#include <cmath>
 #include <regex>
 
 namespace ghostflow::server {
-
-SlurmResources slurm_resources(const sim::Scene& scene, const CostConstants& cost) {
-  constexpr long long MiB = 1LL << 20;
-  SlurmResources r;
-  r.cpus = std::max(1, scene.numerics.threads);
-  r.memory_mib = (2 * estimate_memory(scene) + MiB - 1) / MiB + 512;
-  r.time_minutes = std::lround(std::ceil(3 * estimate_cost(scene, cost).run_time_s / 60)) + 10;
-  return r;
-}
 
 SlurmJobFiles::SlurmJobFiles(const std::filesystem::path& root, long long job_id)
     : dir(root / std::to_string(job_id)),

@@ -3,11 +3,14 @@
 // the sbatch command line (resources from the job's estimates) and scontrol's view of the job.
 // slurm_executor.hpp runs the commands.
 #include "api/cost_calibration.hpp"
-#include "sim/scene.hpp"
 
 #include <filesystem>
 #include <string>
 #include <vector>
+
+namespace ghostflow::sim {
+struct Scene;
+}
 
 namespace ghostflow::server {
 

@@ -1,0 +1,57 @@
+#include "jobs/slurm_job.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+using namespace ghostflow::server;
+
+namespace {
+
+bool has(const std::vector<std::string>& args, const std::string& a) {
+  return std::find(args.begin(), args.end(), a) != args.end();
+}
+
+}  // namespace
+
+TEST_CASE("sbatch gets the job's resources, the daemon's partition and account, and runs the job process on its files",
+          "[slurm_job]") {
+  SlurmSettings settings{"/shared/gf", "short", "lab1", {"--qos=fast"}, {}};
+  const SlurmJobFiles files(settings.dir, 42);
+  const auto args = sbatch_arguments(42, {4, 1536, 25}, settings, files, "/opt/gf/ghostflowd");
+  CHECK(has(args, "--parsable"));
+  CHECK(has(args, "--job-name=ghostflow-42"));
+  CHECK(has(args, "--cpus-per-task=4"));
+  CHECK(has(args, "--mem=1536M"));
+  CHECK(has(args, "--time=25"));
+  CHECK(has(args, "--partition=short"));
+  CHECK(has(args, "--account=lab1"));
+  CHECK(has(args, "--qos=fast"));
+  CHECK(has(args, "--output=/shared/gf/42/slurm.log"));
+  CHECK(args.back() ==
+        "--wrap=GHOSTFLOW_DETACHED_JOB=1 exec '/opt/gf/ghostflowd' job-process < '/shared/gf/42/request' > "
+        "'/shared/gf/42/frames'");
+}
+
+TEST_CASE("without a partition or an account sbatch is left to the cluster's defaults", "[slurm_job]") {
+  SlurmSettings settings{"/d", "", "", {}, {}};
+  const auto args = sbatch_arguments(1, {1, 600, 11}, settings, SlurmJobFiles(settings.dir, 1), "ghostflowd");
+  CHECK(std::none_of(args.begin(), args.end(), [](const std::string& a) {
+    return a.rfind("--partition", 0) == 0 || a.rfind("--account", 0) == 0;
+  }));
+}
+
+TEST_CASE("a path with a single quote stays one word for the batch shell", "[slurm_job]") {
+  CHECK(shell_quoted("/a b/it's") == "'/a b/it'\\''s'");
+}
+
+TEST_CASE("scontrol's one-line answer gives the job's state and reason", "[slurm_job]") {
+  const auto s = parse_scontrol_job("JobId=7 JobName=ghostflow-3 UserId=root(0) Priority=1 JobState=NODE_FAIL "
+                                    "Reason=NodeDown Dependency=(null)");
+  CHECK(s.state == "NODE_FAIL");
+  CHECK(s.reason == "NodeDown");
+  CHECK(s.ended());
+  CHECK_FALSE(parse_scontrol_job("JobId=7 JobState=RUNNING Reason=None").ended());
+  CHECK_FALSE(parse_scontrol_job("JobId=7 JobState=PENDING Reason=Resources").ended());
+  CHECK(parse_scontrol_job("").ended());  // forgotten by Slurm: it runs no more
+}
