@@ -99,6 +99,9 @@ int serve_command(const ServeOptions& o) {
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());
 
+    // A job process that dies closes its pipes: the worker writing its request must get EPIPE, not
+    // a signal that ends the daemon (job_process.cpp).
+    std::signal(SIGPIPE, SIG_IGN);
     WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget,
                      o.checkpoint_every, o.in_process_jobs ? std::filesystem::path() : this_executable(),
                      o.job_memory_limit, o.max_attempts, slurm_settings_of(o, cost)});

@@ -59,8 +59,8 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
 
   {
     const std::string line = request.request.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
-    // A child that died at once closes its stdin: the writes fail, and the relay below sees it end.
-    std::signal(SIGPIPE, SIG_IGN);
+    // A child that died at once closes its stdin: the writes fail (the daemon ignores SIGPIPE,
+    // serve_command.cpp), and the relay below sees it end.
     const int fd = to_child.native_sink();
     if (jp::write_all(fd, line)) jp::write_all(fd, request.resume_state);
     to_child.close();

@@ -41,6 +41,14 @@ bool in_squeue(const std::string& slurm_id, const std::string& state) {
   return shell_output("squeue -h -j " + slurm_id + " -o %T 2>/dev/null").find(state) != std::string::npos;
 }
 
+// Submits `job` and waits until the daemon has handed it to Slurm: its Slurm job id.
+std::string submit_to_slurm(const Daemon& d, const TempDir& shared, const json& job, std::string& id) {
+  id = submit(d, job);
+  std::string slurm_id;
+  REQUIRE(wait_until([&] { return !(slurm_id = slurm_id_of(shared, id)).empty(); }, 60s));
+  return slurm_id;
+}
+
 }  // namespace
 
 TEST_CASE("a job on the slurm executor runs through sbatch, shows in squeue, and stores the local executor's series",
@@ -53,9 +61,8 @@ TEST_CASE("a job on the slurm executor runs through sbatch, shows in squeue, and
 
   TempDir dir;
   Daemon d(dir.path() / "data", slurm_args(dir));
-  const std::string id = submit(d, job);
-  std::string slurm_id;
-  REQUIRE(wait_until([&] { return !(slurm_id = slurm_id_of(dir, id)).empty(); }, 60s));
+  std::string id;
+  const std::string slurm_id = submit_to_slurm(d, dir, job, id);
   CHECK(wait_until([&] { return in_squeue(slurm_id, "RUNNING") || job_status(d, id).at("status") != "running"; }, 60s));
   CHECK(in_squeue(slurm_id, "RUNNING"));
   REQUIRE(wait_for_status(d, id, "succeeded", 120s));
@@ -66,9 +73,8 @@ TEST_CASE("a job on the slurm executor runs through sbatch, shows in squeue, and
 TEST_CASE("a scancel from outside the daemon shows up as cancelled", "[slurm]") {
   TempDir dir;
   Daemon d(dir.path() / "data", slurm_args(dir));
-  const std::string id = submit(d, tiny_job(40.0));
-  std::string slurm_id;
-  REQUIRE(wait_until([&] { return !(slurm_id = slurm_id_of(dir, id)).empty(); }, 60s));
+  std::string id;
+  const std::string slurm_id = submit_to_slurm(d, dir, tiny_job(40.0), id);
   REQUIRE(wait_until_running(d, id, 5, 60s));
   shell_output("scancel " + slurm_id);
   REQUIRE(wait_for_status(d, id, "cancelled", 60s));
@@ -78,9 +84,8 @@ TEST_CASE("a scancel from outside the daemon shows up as cancelled", "[slurm]") 
 TEST_CASE("a cancel through the API becomes a scancel of the job's Slurm job", "[slurm]") {
   TempDir dir;
   Daemon d(dir.path() / "data", slurm_args(dir));
-  const std::string id = submit(d, tiny_job(40.0));
-  std::string slurm_id;
-  REQUIRE(wait_until([&] { return !(slurm_id = slurm_id_of(dir, id)).empty(); }, 60s));
+  std::string id;
+  const std::string slurm_id = submit_to_slurm(d, dir, tiny_job(40.0), id);
   REQUIRE(wait_until_running(d, id, 5, 60s));
   REQUIRE(d.post("/v1/jobs/" + id + "/cancel").status / 100 == 2);
   REQUIRE(wait_for_status(d, id, "cancelled", 60s));
