@@ -68,7 +68,7 @@ ghostflow_test_pch(ghostflow_auth_tests)
 catch_discover_tests(ghostflow_auth_tests TEST_PREFIX "auth: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
-# quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line and scontrol's answer), compiled from their sources, without a daemon.
+# quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line, the job array's rendezvous and scontrol's answer), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
@@ -76,9 +76,10 @@ add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
                ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
-               ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp)
+               ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp ${PROJECT_SOURCE_DIR}/server/jobs/slurm_array.cpp
+               ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads)
+target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads spdlog::spdlog)
 ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
@@ -137,6 +138,9 @@ catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[load]" TEST_PREFIX 
 option(GHOSTFLOW_SLURM_TESTS "Register the Slurm executor tests (need slurmctld, slurmd, slurm-client, munge; run as root)" OFF)
 if(GHOSTFLOW_SLURM_TESTS)
   target_sources(ghostflow_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_executor.cpp)
+  # The sweep test compares `ghostflow report` against both executors.
+  target_compile_definitions(ghostflow_integration_tests PRIVATE GHOSTFLOW_CLI_PATH="$<TARGET_FILE:ghostflow>")
+  add_dependencies(ghostflow_integration_tests ghostflow)
   set(GHOSTFLOW_SLURM_STATE ${CMAKE_CURRENT_BINARY_DIR}/slurm-cluster)
   add_test(NAME "slurm: start the one-node cluster" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/start_cluster.sh ${GHOSTFLOW_SLURM_STATE})
   add_test(NAME "slurm: stop the one-node cluster" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/stop_cluster.sh ${GHOSTFLOW_SLURM_STATE})

@@ -13,6 +13,7 @@
 #include "stable_dt_estimate.hpp"
 #include "time_step_choice.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -70,9 +71,16 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
            "the grid or the mesh";
   else if (rep.dt_stable_estimate > 0 && sc.time.dt > 0.9 * rep.dt_stable_estimate)
     msg << ": reduce dt below about " << 0.8 * rep.dt_stable_estimate;
+  else if (alarm.volume_leak)
+    msg << "; dt is within the linear limit: fluid has leaked through the membrane (the immersed boundary's "
+           "leak, first order in h, grows with the deformation and the length of the run): refine the grid "
+           "(halving h about halves it), or end the run sooner";
+  else if (std::any_of(sc.capsules.begin(), sc.capsules.end(), [](const CapsuleSpec& c) { return c.membrane.bending.modulus > 0; }))
+    msg << "; dt is within the linear limit, so the membrane itself has failed: refine the grid or the mesh, or "
+           "lower G";
   else
     msg << "; dt is within the linear limit, so the membrane itself has failed (for example "
-           "buckling without bending stiffness): refine the grid or the mesh, or lower G";
+           "buckling without bending stiffness): refine the grid or the mesh, lower G, or add bending";
   msg << ".";
   r.status = RunSummary::Status::failed;
   r.error_code = "numerical_instability";

@@ -74,7 +74,7 @@ std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
   if (step % 10 == 0) {
     const double V = enclosed_volume(x, tris);
     if (!(std::abs(V / V0_ - 1.0) <= kMaxVolumeDrift))
-      return Alarm{"runaway volume (V/V0 = " + std::to_string(V / V0_) + ")", worst};
+      return Alarm{"runaway volume (V/V0 = " + std::to_string(V / V0_) + ")", worst, 0, true};
     const double A = surface_area(x, tris);
     if (!(A / A0_ <= kMaxTotalAreaRatio))
       return Alarm{"runaway area (A/A0 = " + std::to_string(A / A0_) + ")", worst};

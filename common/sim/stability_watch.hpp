@@ -16,6 +16,7 @@ struct Alarm {
   std::string reason;
   int worst_element = -1;  // within its capsule's elements
   int capsule = 0;
+  bool volume_leak = false;  // the enclosed volume drifted: the immersed boundary's leak, not the membrane
 };
 
 // One watch per capsule: `tris` its triangles in the global numbering, its nodes

@@ -118,7 +118,11 @@ JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const J
                                   StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings) {
   if (!settings.slurm) return run_job_process(request, sink, stop);
   return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop,
-                       [&](const std::string& slurm_id) { store.add_event(job.id, "submitted to Slurm", "job " + slurm_id); });
+                       [&](const std::string& slurm_id) {
+                         const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
+                         store.add_event(job.id, "submitted to Slurm", "job " + slurm_id + array);
+                       },
+                       settings.slurm_array.get());
 }
 
 RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,

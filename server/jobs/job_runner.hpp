@@ -7,9 +7,12 @@
 #include "store/job_store.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 namespace ghostflow::server {
+
+class SlurmArray;
 
 enum class RunOutcome { succeeded, failed, cancelled, requeued };
 const char* to_string(RunOutcome o);
@@ -27,6 +30,9 @@ struct JobRunSettings {
   // The executor: with these, the job process is a Slurm batch job (jobs/slurm_executor.hpp)
   // instead of a child of the daemon. Needs job_executable.
   std::optional<SlurmSettings> slurm;
+  // With slurm: the job array this job is a task of (a sweep's children claimed together,
+  // jobs/slurm_array.hpp); empty: its own sbatch.
+  std::shared_ptr<SlurmArray> slurm_array;
 };
 
 RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings);

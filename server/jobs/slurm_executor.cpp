@@ -3,53 +3,44 @@
 #include "jobs/frame_relay.hpp"
 #include "log_text.hpp"
 
-#define BOOST_PROCESS_USE_STD_FS
-#include <boost/process/args.hpp>
-#include <boost/process/child.hpp>
-#include <boost/process/io.hpp>
-#include <boost/process/pipe.hpp>
-#include <boost/process/search_path.hpp>
+#include "jobs/external_command.hpp"
+#include "jobs/slurm_array.hpp"
+
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
-#include <iterator>
 #include <thread>
 
 namespace ghostflow::server {
 
 namespace {
 
-namespace bp = boost::process;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-// How often the frames file is read, and Slurm asked about the job while the file is quiet.
+// How often the frames file is read, and Slurm asked about the job while the file is quiet: once
+// a second for a single job; the tasks of an array ask less often each, so that a sweep of 256
+// children costs slurmctld at most about eight scontrol calls a second.
 constexpr auto read_every = std::chrono::milliseconds(100);
-constexpr auto ask_slurm_every = std::chrono::seconds(1);
+std::chrono::seconds ask_slurm_every(const SlurmArray* array) {
+  return std::chrono::seconds(std::max<std::size_t>(1, array ? array->size() / 8 : 1));
+}
 
-struct CommandOutput {
-  int status = -1;
-  std::string text;  // stdout and stderr together
-};
-
-CommandOutput run_command(const std::string& program, const std::vector<std::string>& args) {
-  CommandOutput out;
-  try {
-    bp::ipstream text;
-    bp::child c(bp::search_path(program), bp::args = args, (bp::std_out & bp::std_err) > text);
-    out.text.assign(std::istreambuf_iterator<char>(text), std::istreambuf_iterator<char>());
-    c.wait();
-    out.status = c.exit_code();
-  } catch (const std::exception& e) {
-    out.text = program + ": " + e.what();
-  }
-  while (!out.text.empty() && (out.text.back() == '\n' || out.text.back() == ' ')) out.text.pop_back();
-  return out;
+// Submits the job on its own, or as its task of the sweep's array: its Slurm id, or throws.
+std::string submit(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
+                   const SlurmSettings& settings, const SlurmJobFiles& files, SlurmArray* array) {
+  if (array) return array->join(job_id, resources);
+  const CommandOutput o = run_external("sbatch", sbatch_arguments(job_id, resources, settings, files, request.executable));
+  std::string id = o.text.substr(o.text.find_last_of('\n') + 1);
+  id = id.substr(0, id.find(';'));  // "<id>;<cluster>" on a federation
+  if (o.status != 0 || id.empty()) throw std::runtime_error("sbatch failed: " + o.text);
+  return id;
 }
 
 SlurmJobState ask_slurm(const std::string& slurm_id) {
-  const CommandOutput o = run_command("scontrol", {"show", "job", "-o", slurm_id});
+  const CommandOutput o = run_external("scontrol", {"show", "job", "-o", slurm_id});
   if (o.status != 0) return {};  // forgotten (MinJobAge) or never known: ended
   return parse_scontrol_job(o.text);
 }
@@ -70,8 +61,8 @@ void cancel_leftover(const SlurmJobFiles& files) {
   if (!(f >> old)) return;
   if (!ask_slurm(old).ended()) {
     spdlog::warn("slurm.leftover_cancelled slurm_id={}", old);
-    run_command("scancel", {"--full", "--signal=KILL", old});
-    run_command("scancel", {old});
+    run_external("scancel", {"--full", "--signal=KILL", old});
+    run_external("scancel", {old});
   }
 }
 
@@ -106,21 +97,22 @@ class FramesTail {
 
 JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
                                 const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
-                                const std::function<void(const std::string& slurm_id)>& submitted) {
+                                const std::function<void(const std::string& slurm_id)>& submitted, SlurmArray* array) {
   JobProcessOutcome out;
   const SlurmJobFiles files(settings.dir, job_id);
   try {
     cancel_leftover(files);
     write_request(files, request);
   } catch (const std::exception& e) {
+    if (array) array->leave(job_id);
     out.what = std::string("could not prepare its Slurm job: ") + e.what();
     return out;
   }
-  const CommandOutput submit =
-      run_command("sbatch", sbatch_arguments(job_id, resources, settings, files, request.executable));
-  const std::string slurm_id = submit.text.substr(submit.text.find_last_of('\n') + 1);
-  if (submit.status != 0 || slurm_id.empty()) {
-    out.what = "sbatch failed: " + submit.text;
+  std::string slurm_id;
+  try {
+    slurm_id = submit(job_id, request, resources, settings, files, array);
+  } catch (const std::exception& e) {
+    out.what = e.what();
     return out;
   }
   std::ofstream(files.slurm_id) << slurm_id << '\n';
@@ -131,22 +123,23 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
   FramesTail tail(files.frames);
   bool signalled = false;
   SlurmJobState last;
-  auto asked = Clock::now() - ask_slurm_every;
+  const auto ask_every = ask_slurm_every(array);
+  auto asked = Clock::now() - ask_every;
   try {
     for (;;) {
       if (stop.requested() && !signalled) {
         const bool pending = ask_slurm(slurm_id).state == "PENDING";
         const char* sig = stop.reason() == StopFlag::Reason::shutdown ? "--signal=USR1" : "--signal=TERM";
         // A job that has not started has nothing to stop cleanly: it is taken off the queue.
-        if (pending) run_command("scancel", {slurm_id});
-        else run_command("scancel", {sig, "--full", slurm_id});
+        if (pending) run_external("scancel", {slurm_id});
+        else run_external("scancel", {sig, "--full", slurm_id});
         signalled = true;
       }
       if (tail.read_into(relay) > 0) {
         if (relay.result()) break;
         continue;
       }
-      if (Clock::now() - asked >= ask_slurm_every) {
+      if (Clock::now() - asked >= ask_every) {
         asked = Clock::now();
         last = ask_slurm(slurm_id);
         if (last.ended()) {
@@ -157,7 +150,7 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
       std::this_thread::sleep_for(read_every);
     }
   } catch (const std::exception& e) {
-    run_command("scancel", {slurm_id});
+    run_external("scancel", {slurm_id});
     out.what = "its Slurm job " + slurm_id + " wrote what the daemon could not read (" + e.what() + ") and was cancelled";
     return out;
   }

@@ -18,22 +18,60 @@ std::string shell_quoted(const std::string& s) {
   return q + "'";
 }
 
-std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources& r, const SlurmSettings& settings,
-                                          const SlurmJobFiles& files, const std::filesystem::path& executable) {
+namespace {
+
+// What every submission says: its name, resources, the pre-timeout signal, its log, and the
+// daemon's placement settings.
+std::vector<std::string> common_arguments(const std::string& name, const SlurmResources& r, const SlurmSettings& settings,
+                                          const std::string& output) {
   std::vector<std::string> a = {"--parsable",
-                                "--job-name=ghostflow-" + std::to_string(job_id),
+                                "--job-name=" + name,
                                 "--cpus-per-task=" + std::to_string(r.cpus),
                                 "--mem=" + std::to_string(r.memory_mib) + "M",
                                 "--time=" + std::to_string(r.time_minutes),
                                 "--signal=B:USR1@60",
-                                "--output=" + files.log.string()};
+                                // The daemon requeues a lost job itself, from its latest
+                                // checkpoint; Slurm's own requeue (after a node failure) would
+                                // rerun the request file, which holds the state it started from.
+                                "--no-requeue",
+                                "--output=" + output};
   if (!settings.partition.empty()) a.push_back("--partition=" + settings.partition);
   if (!settings.account.empty()) a.push_back("--account=" + settings.account);
   a.insert(a.end(), settings.extra.begin(), settings.extra.end());
+  return a;
+}
+
+}  // namespace
+
+SlurmResources covering(const SlurmResources& a, const SlurmResources& b) {
+  return {std::max(a.cpus, b.cpus), std::max(a.memory_mib, b.memory_mib), std::max(a.time_minutes, b.time_minutes)};
+}
+
+std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources& r, const SlurmSettings& settings,
+                                          const SlurmJobFiles& files, const std::filesystem::path& executable) {
+  std::vector<std::string> a = common_arguments("ghostflow-" + std::to_string(job_id), r, settings, files.log.string());
   // exec: the job process is the batch step's shell itself, so that Slurm's signals reach it.
   // GHOSTFLOW_DETACHED_JOB: its parent is slurmstepd, not a daemon whose death should end it.
   a.push_back("--wrap=GHOSTFLOW_DETACHED_JOB=1 exec " + shell_quoted(executable.string()) + " job-process < " +
               shell_quoted(files.request.string()) + " > " + shell_quoted(files.frames.string()));
+  return a;
+}
+
+std::vector<std::string> sbatch_array_arguments(long long sweep_id, const std::vector<long long>& job_ids,
+                                                const SlurmResources& r, const SlurmSettings& settings,
+                                                const std::filesystem::path& executable) {
+  const std::string sweep = std::to_string(sweep_id);
+  std::vector<std::string> a =
+      common_arguments("ghostflow-sweep-" + sweep, r, settings, (settings.dir / ("sweep-" + sweep + "-%A_%a.log")).string());
+  a.push_back("--array=0-" + std::to_string(job_ids.size() - 1));
+  // The task's job id: the list as the positional parameters, shifted by the task index (plain
+  // sh, which --wrap runs, has no arrays).
+  std::string wrap = "--wrap=set --";
+  for (const long long id : job_ids) wrap += " " + std::to_string(id);
+  const std::string dir = shell_quoted(settings.dir.string()) + "/\"$1\"/";
+  wrap += "; shift \"$SLURM_ARRAY_TASK_ID\"; GHOSTFLOW_DETACHED_JOB=1 exec " + shell_quoted(executable.string()) +
+          " job-process < " + dir + "request > " + dir + "frames 2> " + dir + "slurm.log";
+  a.push_back(wrap);
   return a;
 }
 

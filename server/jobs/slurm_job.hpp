@@ -30,6 +30,8 @@ struct SlurmResources {
   long long time_minutes = 0;   // three times the cost model's run time plus 10 minutes
 };
 SlurmResources slurm_resources(const sim::Scene& scene, const CostConstants& cost);
+// What a job array needs so that every task fits: each resource's largest value.
+SlurmResources covering(const SlurmResources& a, const SlurmResources& b);
 
 // The files of one job under SlurmSettings::dir.
 struct SlurmJobFiles {
@@ -43,6 +45,13 @@ struct SlurmJobFiles {
 // losing its work.
 std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources& r, const SlurmSettings& settings,
                                           const SlurmJobFiles& files, const std::filesystem::path& executable);
+
+// sbatch's arguments for a sweep's children as one job array (`--array=0-(k-1)`): task i runs
+// the job process of job_ids[i] on that job's files, its stderr in that job's slurm.log; Slurm's
+// own messages go to <dir>/sweep-<sweep id>-<array id>_<task>.log. Resources cover every child.
+std::vector<std::string> sbatch_array_arguments(long long sweep_id, const std::vector<long long>& job_ids,
+                                                const SlurmResources& r, const SlurmSettings& settings,
+                                                const std::filesystem::path& executable);
 
 // `scontrol show job -o ID`: its JobState and Reason. Unknown (empty state) when scontrol no
 // longer knows the job (it forgets finished ones after MinJobAge).

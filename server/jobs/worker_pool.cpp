@@ -2,6 +2,7 @@
 
 #include "api/cost_model.hpp"
 #include "jobs/job_runner.hpp"
+#include "jobs/slurm_array.hpp"
 #include "jobs/wisdom_file.hpp"
 #include "log_text.hpp"
 #include "spec/job_spec.hpp"
@@ -95,25 +96,30 @@ void WorkerPool::shutdown() {
   threads_.clear();
 }
 
+bool WorkerPool::fits_locked(const JobRecord& next, long long& needed) const {
+  needed = memory_of(next);
+  const bool ok = settings_.memory_budget <= 0 || reserved_total_ == 0 || reserved_total_ + needed <= settings_.memory_budget;
+  if (!ok)
+    spdlog::debug("job.waiting_for_memory id={} needs={} reserved={} budget={}", next.id, needed, reserved_total_,
+                  settings_.memory_budget);
+  return ok;
+}
+
+void WorkerPool::register_locked(long long id, StopFlag& flag, long long needed) {
+  running_[id] = &flag;
+  reserved_[id] = needed;
+  reserved_total_ += needed;
+}
+
 std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, StopFlag& flag) {
   std::unique_lock lock(mutex_);
   while (!stopping_) {
     try {
       long long needed = 0;
       // The queue's head runs when its estimate fits beside the running jobs, or alone.
-      const auto fits = [&](const JobRecord& next) {
-        needed = memory_of(next);
-        const bool ok = settings_.memory_budget <= 0 || reserved_total_ == 0 ||
-                        reserved_total_ + needed <= settings_.memory_budget;
-        if (!ok)
-          spdlog::debug("job.waiting_for_memory id={} needs={} reserved={} budget={}", next.id, needed,
-                        reserved_total_, settings_.memory_budget);
-        return ok;
-      };
-      if (auto job = store.claim_next_if("worker " + std::to_string(index), fits)) {
-        running_[job->id] = &flag;
-        reserved_[job->id] = needed;
-        reserved_total_ += needed;
+      if (auto job = store.claim_next_if("worker " + std::to_string(index),
+                                         [&](const JobRecord& next) { return fits_locked(next, needed); })) {
+        register_locked(job->id, flag, needed);
         return job;
       }
       wake_.wait_for(lock, idle_poll);
@@ -125,6 +131,44 @@ std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, St
   return std::nullopt;
 }
 
+std::vector<std::unique_ptr<WorkerPool::Claimed>> WorkerPool::claim_siblings(JobStore& store, int index,
+                                                                             const JobRecord& job) {
+  std::vector<std::unique_ptr<Claimed>> siblings;
+  std::lock_guard lock(mutex_);
+  try {
+    for (;;) {
+      long long needed = 0;
+      auto next = store.claim_next_if("worker " + std::to_string(index) + ", with its sweep's job array",
+                                      [&](const JobRecord& n) { return n.sweep_id == job.sweep_id && fits_locked(n, needed); });
+      if (!next) break;
+      siblings.push_back(std::make_unique<Claimed>(std::move(*next)));
+      register_locked(siblings.back()->job.id, siblings.back()->flag, needed);
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("worker.claim_failed worker={} error={}", index, log_quoted(e.what()));  // run those claimed so far
+  }
+  return siblings;
+}
+
+void WorkerPool::run_claimed(JobStore& store, int index, const JobRecord& job, const StopFlag& flag,
+                             const std::shared_ptr<SlurmArray>& array) {
+  spdlog::info("job.started id={} name={} worker={} attempt={}", job.id, log_quoted(job.name), index, job.attempts);
+  try {
+    const RunOutcome outcome = run_job(job, store, flag,
+                                       {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
+                                        settings_.job_memory_limit, settings_.max_attempts, settings_.slurm, array});
+    spdlog::info("job.{} id={} worker={}", to_string(outcome), job.id, index);
+  } catch (const std::exception& e) {
+    record_store_failure(store, job, index, e.what());
+  }
+  if (array) array->leave(job.id);  // it never got as far as joining: the others must not wait for it
+  std::lock_guard lock(mutex_);
+  running_.erase(job.id);
+  reserved_total_ -= reserved_[job.id];
+  reserved_.erase(job.id);
+  wake_.notify_all();  // memory is free again: a waiting queue head may fit now
+}
+
 void WorkerPool::work(int index) {
   // A worker's commits need not survive a power cut: the outputs of a running job are discarded
   // when it is requeued, and a lost finish only means the job runs again. Without an fsync per
@@ -134,21 +178,27 @@ void WorkerPool::work(int index) {
     StopFlag flag;
     const auto job = wait_for_job(store, index, flag);
     if (!job) return;
-    spdlog::info("job.started id={} name={} worker={} attempt={}", job->id, log_quoted(job->name), index, job->attempts);
-    try {
-      const RunOutcome outcome = run_job(*job, store, flag,
-                                       {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
-                                        settings_.job_memory_limit, settings_.max_attempts, settings_.slurm});
-      spdlog::info("job.{} id={} worker={}", to_string(outcome), job->id, index);
-    } catch (const std::exception& e) {
-      record_store_failure(store, *job, index, e.what());
-    }
-    {
-      std::lock_guard lock(mutex_);
-      running_.erase(job->id);
-      reserved_total_ -= reserved_[job->id];
-      reserved_.erase(job->id);
-      wake_.notify_all();  // memory is free again: a waiting queue head may fit now
+    std::vector<std::unique_ptr<Claimed>> siblings;
+    if (settings_.slurm && job->sweep_id) siblings = claim_siblings(store, index, *job);
+    if (siblings.empty()) {
+      run_claimed(store, index, *job, flag, nullptr);
+    } else {
+      std::vector<long long> ids = {job->id};
+      for (const auto& s : siblings) ids.push_back(s->job.id);
+      const auto array = std::make_shared<SlurmArray>(*job->sweep_id, ids, *settings_.slurm, settings_.job_executable);
+      std::vector<std::thread> followers;
+      for (const auto& s : siblings)
+        followers.emplace_back([this, index, array, c = s.get()] {
+          try {
+            JobStore own(settings_.db_file, Durability::normal);  // a connection per thread
+            run_claimed(own, index, c->job, c->flag, array);
+          } catch (const std::exception& e) {  // the store would not even open: requeued at the next start
+            array->leave(c->job.id);
+            spdlog::critical("job.unrecorded id={} error={}", c->job.id, log_quoted(e.what()));
+          }
+        });
+      run_claimed(store, index, *job, flag, array);
+      for (auto& t : followers) t.join();
     }
     save_wisdom(settings_.wisdom_file, "worker" + std::to_string(index));
   }

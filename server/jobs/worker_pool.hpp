@@ -3,7 +3,11 @@
 // (priority, then FIFO), run it, repeat; it sleeps on a condition variable while the queue is
 // empty. A job runs on exactly one worker: the claim is one UPDATE in the store, made under the
 // pool's mutex together with the registration of the job's stop flag, so that a cancel request
-// (which takes the same mutex) always finds a running job's flag.
+// (which takes the same mutex) always finds a running job's flag. With the Slurm executor, a
+// worker that claims a sweep's child claims the sweep's other queued children with it (as far as
+// the memory budget allows) and submits them as one job array, each followed by a thread of its
+// own until it ends: the cluster, not --workers, decides how many run at once.
+#include "jobs/job_runner.hpp"
 #include "jobs/stop_flag.hpp"
 #include "store/job_store.hpp"
 
@@ -12,6 +16,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <optional>
@@ -56,8 +61,21 @@ class WorkerPool {
   void request_stop();
 
  private:
+  struct Claimed {
+    explicit Claimed(JobRecord j) : job(std::move(j)) {}
+    JobRecord job;
+    StopFlag flag;  // registered in running_: it must not move
+  };
   void work(int index);
   std::optional<JobRecord> wait_for_job(JobStore& store, int index, StopFlag& flag);
+  // Under mutex_: whether `next` fits the memory budget beside the running jobs (its need in `needed`).
+  bool fits_locked(const JobRecord& next, long long& needed) const;
+  void register_locked(long long id, StopFlag& flag, long long needed);
+  // The queued children of `job`'s sweep that come next in the queue, claimed and registered.
+  std::vector<std::unique_ptr<Claimed>> claim_siblings(JobStore& store, int index, const JobRecord& job);
+  // Runs one claimed job to its outcome and unregisters it.
+  void run_claimed(JobStore& store, int index, const JobRecord& job, const StopFlag& flag,
+                   const std::shared_ptr<SlurmArray>& array);
 
   WorkerPoolSettings settings_;
   mutable std::mutex mutex_;

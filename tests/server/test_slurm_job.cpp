@@ -28,6 +28,7 @@ TEST_CASE("sbatch gets the job's resources, the daemon's partition and account, 
   CHECK(has(args, "--account=lab1"));
   CHECK(has(args, "--qos=fast"));
   CHECK(has(args, "--output=/shared/gf/42/slurm.log"));
+  CHECK(has(args, "--no-requeue"));  // the daemon requeues from the checkpoint, not Slurm from the start
   CHECK(args.back() ==
         "--wrap=GHOSTFLOW_DETACHED_JOB=1 exec '/opt/gf/ghostflowd' job-process < '/shared/gf/42/request' > "
         "'/shared/gf/42/frames'");
@@ -54,4 +55,29 @@ TEST_CASE("scontrol's one-line answer gives the job's state and reason", "[slurm
   CHECK_FALSE(parse_scontrol_job("JobId=7 JobState=RUNNING Reason=None").ended());
   CHECK_FALSE(parse_scontrol_job("JobId=7 JobState=PENDING Reason=Resources").ended());
   CHECK(parse_scontrol_job("").ended());  // forgotten by Slurm: it runs no more
+}
+
+TEST_CASE("a sweep's children go to sbatch as one job array, each task running its own child's files",
+          "[slurm_job]") {
+  SlurmSettings settings{"/shared/gf", "short", "", {}, {}};
+  const auto args = sbatch_array_arguments(5, {12, 13, 17}, {2, 900, 40}, settings, "/opt/gf/ghostflowd");
+  CHECK(has(args, "--parsable"));
+  CHECK(has(args, "--job-name=ghostflow-sweep-5"));
+  CHECK(has(args, "--array=0-2"));
+  CHECK(has(args, "--cpus-per-task=2"));
+  CHECK(has(args, "--mem=900M"));
+  CHECK(has(args, "--time=40"));
+  CHECK(has(args, "--signal=B:USR1@60"));
+  CHECK(has(args, "--partition=short"));
+  CHECK(has(args, "--output=/shared/gf/sweep-5-%A_%a.log"));
+  CHECK(args.back() ==
+        "--wrap=set -- 12 13 17; shift \"$SLURM_ARRAY_TASK_ID\"; GHOSTFLOW_DETACHED_JOB=1 exec '/opt/gf/ghostflowd' "
+        "job-process < '/shared/gf'/\"$1\"/request > '/shared/gf'/\"$1\"/frames 2> '/shared/gf'/\"$1\"/slurm.log");
+}
+
+TEST_CASE("a job array's resources cover its largest child", "[slurm_job]") {
+  const SlurmResources r = covering({4, 600, 11}, {2, 1500, 30});
+  CHECK(r.cpus == 4);
+  CHECK(r.memory_mib == 1500);
+  CHECK(r.time_minutes == 30);
 }

@@ -66,12 +66,15 @@ TEST_CASE("an inverted element, a degenerate element and runaway geometry are ca
     const auto a = w.check_positions(m.nodes, J, 1);
     REQUIRE(a);
     CHECK(a->worst_element == 5);
+    CHECK_FALSE(a->volume_leak);
   }
   {
     StabilityWatch w(m.nodes, m.tris);
     Positions x = m.nodes;
     for (auto& p : x) p *= 1.1;  // volume +33 %
-    CHECK(w.check_positions(x, unit_ratios(m), 10));
+    const auto a = w.check_positions(x, unit_ratios(m), 10);
+    REQUIRE(a);
+    CHECK(a->volume_leak);  // told apart from a failing membrane: the advice differs
   }
   {
     StabilityWatch w(m.nodes, m.tris);

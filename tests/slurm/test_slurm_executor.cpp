@@ -6,8 +6,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 using namespace ghostflow::test;
 using json = nlohmann::json;
@@ -49,7 +53,158 @@ std::string submit_to_slurm(const Daemon& d, const TempDir& shared, const json& 
   return slurm_id;
 }
 
+// The events of job `id`, as "event: detail" lines.
+std::string events_of(const Daemon& d, const std::string& id) {
+  std::string lines;
+  const json body = d.get("/v1/jobs/" + id + "/events").json();  // kept: a range-for over a temporary's member dangles
+  for (const auto& e : body.at("events"))
+    lines += e.at("event").get<std::string>() + ": " + e.at("detail").get<std::string>() + "\n";
+  return lines;
+}
+
+// `ghostflow report SWEEP --markdown` against daemon `d`, without the WALL (s) column (measured,
+// so it differs between any two runs).
+std::string report_without_wall_time(const Daemon& d, const std::string& sweep_id) {
+  const std::string text = shell_output("GHOSTFLOW_URL=http://127.0.0.1:" + std::to_string(d.port()) + " '" +
+                                        GHOSTFLOW_CLI_PATH + "' report " + sweep_id + " --markdown 2>&1");
+  std::istringstream in(text);
+  std::string out, line;
+  long wall_column = -1;
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) != 0) {
+      out += line + "\n";
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    if (wall_column < 0)
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (cells[i].find("WALL") != std::string::npos) wall_column = long(i);
+    if (wall_column >= 0 && wall_column < long(cells.size())) cells.erase(cells.begin() + wall_column);
+    for (const auto& c : cells) out += "|" + c;
+    out += "|\n";
+  }
+  return out;
+}
+
+// SIGKILL to every process of a Slurm job on this node, past Slurm (which turns a scancel
+// --signal=KILL into a cancel): the job dies without a word, as its node failing would end it.
+// How many it killed: none before slurmd has launched the job.
+int kill_processes_of(const std::string& slurm_id) {
+  std::istringstream pids(shell_output("scontrol listpids " + slurm_id + " 2>/dev/null"));
+  std::string line;
+  std::getline(pids, line);  // PID JOBID STEPID ...
+  int killed = 0;
+  while (std::getline(pids, line)) {
+    const long pid = std::atol(line.c_str());
+    if (pid > 1 && ::kill(pid_t(pid), SIGKILL) == 0) ++killed;
+  }
+  return killed;
+}
+
+// The job's progress has passed its checkpoint: its (resumed) process runs and reports.
+bool past_its_checkpoint(const Daemon& d, const std::string& id) {
+  const json s = job_status(d, id);
+  return s.contains("checkpoint") && s.contains("progress") &&
+         s["progress"].value("step", 0L) > s["checkpoint"].value("step", 0L) + 100;
+}
+
+nlohmann::json four_grid_sweep() {
+  json sweep = tiny_job(1.0, "slurm-sweep");
+  sweep["sweep"] = {{"domain.grid", {12, 16, 20, 24}}};
+  return sweep;
+}
+
 }  // namespace
+
+TEST_CASE("a sweep of four children runs on the slurm executor as one job array, and reports the local executor's table",
+          "[slurm]") {
+  TempDir local_dir;
+  Daemon local(local_dir.path());
+  const auto local_sweep = local.post("/v1/jobs", four_grid_sweep().dump());
+  REQUIRE(local_sweep.status == 201);
+  const std::string local_sweep_id = local_sweep.json().at("sweep_id");
+  const std::vector<std::string> local_ids = local_sweep.json().at("jobs");
+  for (const auto& id : local_ids) REQUIRE(wait_for_status(local, id, "succeeded", 120s));
+
+  TempDir dir;
+  Daemon d(dir.path() / "data", slurm_args(dir));
+  const auto r = d.post("/v1/jobs", four_grid_sweep().dump());
+  REQUIRE(r.status == 201);
+  const std::string sweep_id = r.json().at("sweep_id");
+  const std::vector<std::string> ids = r.json().at("jobs");
+  REQUIRE(ids.size() == 4);
+  // One array: every child's Slurm id is "<array>_<task>" with the same array and its own task.
+  std::vector<std::string> slurm_ids(4);
+  REQUIRE(wait_until([&] {
+    for (std::size_t i = 0; i < 4; ++i) slurm_ids[i] = slurm_id_of(dir, ids[i]);
+    return std::none_of(slurm_ids.begin(), slurm_ids.end(), [](const std::string& s) { return s.empty(); });
+  }, 60s));
+  std::set<std::string> arrays, tasks;
+  for (const auto& s : slurm_ids) {
+    INFO(s);
+    REQUIRE(s.find('_') != std::string::npos);
+    arrays.insert(s.substr(0, s.find('_')));
+    tasks.insert(s.substr(s.find('_') + 1));
+  }
+  CHECK(arrays.size() == 1);
+  CHECK(tasks == std::set<std::string>{"0", "1", "2", "3"});
+  CHECK(wait_until([&] {
+    return shell_output("squeue -h -r -j " + *arrays.begin() + " -o %i 2>/dev/null").find(*arrays.begin()) != std::string::npos ||
+           job_status(d, ids.back()).at("status") == "succeeded";
+  }, 60s));
+  CHECK_THAT(events_of(d, ids[0]), Catch::Contains("a task of its sweep's job array"));
+  for (const auto& id : ids) REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  for (const auto& id : ids) CHECK(stored_samples(d, id) == expected_samples(1.0));
+
+  const std::string local_report = report_without_wall_time(local, local_sweep_id);
+  CHECK_THAT(local_report, Catch::Contains("richardson"));
+  CHECK(report_without_wall_time(d, sweep_id) == local_report);
+}
+
+TEST_CASE("a Slurm job told to stop before its time limit checkpoints, is requeued and resumes to the same samples",
+          "[slurm]") {
+  TempDir dir;
+  auto args = slurm_args(dir);
+  args.insert(args.end(), {"--checkpoint-every", "0.5"});
+  Daemon d(dir.path() / "data", args);
+  std::string id;
+  const std::string first = submit_to_slurm(d, dir, tiny_job(30.0), id);
+  REQUIRE(wait_until_running(d, id, 100, 60s));
+  // What Slurm does sixty seconds before the time limit (sbatch --signal=B:USR1@60).
+  shell_output("scancel --batch --signal=USR1 " + first);
+  std::string second;
+  REQUIRE(wait_until([&] { return (second = slurm_id_of(dir, id)) != first && !second.empty(); }, 60s));
+  REQUIRE(wait_for_status(d, id, "succeeded", 240s));
+  CHECK_THAT(events_of(d, id), Catch::Contains("stopped by Slurm before its time limit"));
+  CHECK(stored_samples(d, id) == expected_samples(30.0));  // none lost, none twice
+  const json result = d.get("/v1/jobs/" + id + "/result").json();
+  CHECK(result.at("runtime").contains("resumed_from"));
+}
+
+TEST_CASE("a Slurm job that dies without a result (as on a node failure) is requeued from its checkpoint once, then fails "
+          "with Slurm's state",
+          "[slurm]") {
+  TempDir dir;
+  auto args = slurm_args(dir);
+  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "2"});
+  Daemon d(dir.path() / "data", args);
+  std::string id;
+  const std::string first = submit_to_slurm(d, dir, tiny_job(120.0), id);
+  REQUIRE(wait_until([&] { return past_its_checkpoint(d, id); }, 60s));
+  REQUIRE(wait_until([&] { return kill_processes_of(first) > 0; }, 30s));
+  std::string second;
+  const bool resubmitted = wait_until([&] { return (second = slurm_id_of(dir, id)) != first && !second.empty(); }, 90s);
+  REQUIRE(resubmitted);
+  CHECK_THAT(events_of(d, id), Catch::Contains("requeued after its process crashed"));
+  REQUIRE(wait_until([&] { return past_its_checkpoint(d, id); }, 60s));  // the resumed run, not the samples kept
+  REQUIRE(wait_until([&] { return kill_processes_of(second) > 0; }, 30s));
+  REQUIRE(wait_for_status(d, id, "failed", 90s));
+  const json result = d.get("/v1/jobs/" + id + "/result").json();
+  CHECK(result.at("error").at("code") == "worker_crashed");
+  CHECK_THAT(result.at("error").at("message").get<std::string>(), Catch::Contains("its Slurm job " + second + " ended ("));
+}
 
 TEST_CASE("a job on the slurm executor runs through sbatch, shows in squeue, and stores the local executor's series",
           "[slurm]") {
