@@ -2,6 +2,7 @@
 
 #include "api/api_error.hpp"
 #include "api/job_admission.hpp"
+#include "api/sweep_endpoints.hpp"
 #include "plan/observation_store.hpp"
 #include "plan/planner.hpp"
 #include "sim/observables.hpp"
@@ -83,11 +84,13 @@ ApiResponse plan_job(ApiContext& ctx, const ApiCall& call) {
                        membrane.G / sim::shear_modulus_in_law_units(membrane), r.quantity};
 
   refresh_error_observations(ctx.store.db());
+  refresh_sweep_observations(ctx.store.db(), [&](long long sweep_id) { return finished_sweep_table(ctx, sweep_id); });
   const ErrorModel model = fit_error_model(similar_observations(ctx.store.db(), cls));
   const Plan plan = make_plan(r, model, ctx.limits, ctx.threads_per_job, ctx.cost);
 
   json answer = {{"quantity", r.quantity}, {"tolerance", r.tolerance}, {"model", model_json(model, cls)},
-                 {"considered", plan.considered}, {"refused", plan.refused}};
+                 {"considered", plan.considered}, {"refused", plan.refused},
+                 {"under_resolved", plan.under_resolved}};
   if (plan.meeting.empty()) {
     std::string best = "no resolution was admitted";
     if (plan.most_accurate) {

@@ -3,10 +3,13 @@
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "sim/companion_run.hpp"
+#include "sim/mesh.hpp"
+#include "sim/simulation.hpp"
 #include "sim/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <variant>
 
 namespace ghostflow::server {
@@ -98,6 +101,13 @@ Plan make_plan(const PlanRequest& request, const ErrorModel& model, const Server
   // The plan's own runs: no companion (the plan prices it separately), its own resolution.
   if (base.contains("outputs") && base["outputs"].is_object()) base["outputs"].erase("error_estimate");
   std::vector<PlanCandidate> all;
+  // The rest mesh's longest edge for each n (the shape is the job's), built once.
+  std::map<int, double> edge_max;
+  const auto longest_edge = [&](const sim::Scene& sc) {
+    const int n = sc.capsule().mesh.n;
+    if (!edge_max.count(n)) edge_max[n] = sim::mesh_quality(sim::build_initial_mesh(sc)).edge_max;
+    return edge_max[n];
+  };
   for (const int grid : planned_grids()) {
     if (grid > limits.max_grid) continue;
     for (const int n : planned_mesh_ns()) {
@@ -110,6 +120,12 @@ Plan make_plan(const PlanRequest& request, const ErrorModel& model, const Server
         if (!automatic) {
           ++plan.refused;
           continue;
+        }
+        // A mesh whose elements the grid cannot see from the start (edges longer than h: the
+        // engine's under_resolved_membrane warning) has an error the model does not describe.
+        if (longest_edge(automatic->scene) > automatic->scene.domain.box / grid) {
+          ++plan.under_resolved;
+          break;  // the same n on every integrator
         }
         all.push_back(candidate_of(*automatic, model, cost));
         double dt = automatic->scene.time.dt;

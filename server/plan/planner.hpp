@@ -43,6 +43,7 @@ struct Plan {
   std::optional<PlanCandidate> most_accurate;  // when nothing meets the tolerance
   int considered = 0;
   int refused = 0;  // candidates the spec layer or the limits refused
+  int under_resolved = 0;  // (grid, n) pairs left out: the rest mesh's edges are longer than h
 };
 
 // The resolutions tried (before the limits and the spec layer prune them).

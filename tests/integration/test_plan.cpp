@@ -36,6 +36,10 @@ TEST_CASE("a plan answers the cheapest resolution within the tolerance and the r
     CHECK(c.at("grid").get<int>() <= 64);
   }
   CHECK(choice.at("job").at("domain").at("grid") == choice.at("grid"));
+  // The n = 12 sphere's edges (0.13 a) are longer than h from 48^3 (0.083 a) on: never proposed there.
+  CHECK(plan.at("under_resolved").get<int>() > 0);
+  for (const json& c : {choice, plan["runner_ups"][0], plan["runner_ups"][1]})
+    CHECK_FALSE((c.at("mesh_n") == 12 && c.at("grid").get<int>() >= 48));
 }
 
 TEST_CASE("a tolerance no resolution within the limits meets is 422 tolerance_unreachable", "[integration][plan]") {
@@ -80,4 +84,38 @@ TEST_CASE("a job with a companion reports its estimated error, and the plan's mo
   REQUIRE(r.status == 200);
   CHECK(r.json().at("model").at("grid").at("observations").get<int>() >= 1);
   CHECK(r.json().at("model").at("grid").at("source") == "data");
+}
+
+TEST_CASE("a finished grid-refinement sweep teaches the plan's model its grid constant", "[integration][plan]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1", "--threads-per-job", "1"});
+  const auto before = d.post("/v1/plan", json{{"job", tiny_job(0.05)}, {"tolerance", 0.2}}.dump());
+  REQUIRE(before.status == 200);
+  CHECK(before.json().at("model").at("grid").at("observations") == 0);
+
+  json sweep = tiny_job(0.05, "grid-study");
+  sweep["outputs"]["reference"] = "none";
+  sweep["sweep"] = {{"domain.grid", {12, 16, 24}}};
+  const auto r = d.post("/v1/jobs", sweep.dump());
+  REQUIRE(r.status == 201);
+  const std::vector<std::string> ids = r.json().at("jobs");
+  // While a child runs, the sweep teaches nothing yet; the plan still answers.
+  for (const auto& id : ids) REQUIRE(wait_for_status(d, id, "succeeded", 60s));
+
+  const json table = d.get("/v1/sweeps/" + r.json().at("sweep_id").get<std::string>() + "/table").json();
+  int with_error = 0;
+  for (const auto& row : table.at("rows"))
+    if (row.contains("/accuracy/errors/taylor_D"_json_pointer) && row["accuracy"]["errors"]["taylor_D"].get<double>() > 0)
+      ++with_error;
+  REQUIRE(with_error >= 2);
+
+  const auto after = d.post("/v1/plan", json{{"job", tiny_job(0.05)}, {"tolerance", 0.2}}.dump());
+  INFO(after.body);
+  REQUIRE(after.status == 200);
+  const json grid = after.json().at("model").at("grid");  // a copy: after.json() is a temporary
+  CHECK(grid.at("source") == "data");
+  CHECK(grid.at("observations").get<int>() == with_error);  // one per child with a Richardson error
+  // Read once: a second plan does not count the sweep again.
+  const auto again = d.post("/v1/plan", json{{"job", tiny_job(0.05)}, {"tolerance", 0.2}}.dump());
+  CHECK(again.json().at("model").at("grid").at("observations") == grid.at("observations"));
 }
