@@ -5,10 +5,11 @@
 //
 // Checks: a job submitted from the page's form is in the job list; a running job's D(t) plot
 // grows; a bad spec shows its error at its JSON path; a finished job shows its accuracy, motion,
-// histograms, profiles and snapshots; a sweep page draws its error plot; and the page logs no
-// error (a Content-Security-Policy violation is one). Screenshots of each page go to
+// histograms, profiles and snapshots; a sweep page draws its error plot; the page logs no
+// error (a Content-Security-Policy violation is one); and against a daemon with tokens the page
+// asks for one and, given it, lists the user's jobs. Screenshots of each page go to
 // SCREENSHOT_DIR. Every wait polls for a state with a generous bound, never a fixed sleep.
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -24,6 +25,7 @@ const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'ghostflow-browser-'));
 const dataDir = path.join(scratch, 'data');
 const results = [];
 let daemon = null, context = null;
+const daemons = [];  // every ghostflowd started, stopped at the end
 
 function check(name, ok, detail = '') {
   results.push({ name, ok });
@@ -40,14 +42,15 @@ async function until(what, fn, timeoutMs = 60000, intervalMs = 200) {
   }
 }
 
-async function startDaemon() {
-  fs.mkdirSync(dataDir, { recursive: true });
+async function startDaemon(dir = dataDir) {
+  fs.mkdirSync(dir, { recursive: true });
   const log = fs.openSync(path.join(scratch, 'daemon.log'), 'a');
-  daemon = spawn(ghostflowd, ['serve', '--listen', '127.0.0.1:0', '--data', dataDir, '--workers', '1',
+  daemon = spawn(ghostflowd, ['serve', '--listen', '127.0.0.1:0', '--data', dir, '--workers', '1',
     '--threads-per-job', '1'], { stdio: ['ignore', log, log], env: { ...process.env, OMP_WAIT_POLICY: 'passive' } });
+  daemons.push(daemon);
   const addr = await until('listen.addr', () => {
     if (daemon.exitCode !== null) throw new Error('ghostflowd exited: ' + fs.readFileSync(path.join(scratch, 'daemon.log'), 'utf8'));
-    const f = path.join(dataDir, 'listen.addr');
+    const f = path.join(dir, 'listen.addr');
     return fs.existsSync(f) && fs.readFileSync(f, 'utf8').trim();
   }, 30000);
   return `http://${addr.replace(/^.*?(\d+\.\d+\.\d+\.\d+:\d+).*$/s, '$1')}/`;
@@ -155,6 +158,28 @@ async function main() {
   await page.screenshot({ path: path.join(shots, 'jobs.png'), fullPage: true });
 
   check('the page logged no errors (CSP violations included)', pageErrors.length === 0, pageErrors.join(' | '));
+
+  // 6. A daemon with tokens: the page asks for one, and with it shows the user's jobs.
+  const tokenDir = path.join(scratch, 'data-tokens');
+  fs.mkdirSync(tokenDir, { recursive: true });
+  const created = spawnSync(ghostflowd, ['token', 'create', '--data', tokenDir, '--user', 'alice'], { encoding: 'utf8' });
+  const token = (created.stdout || '').trim();
+  check('a token is created for the daemon', created.status === 0 && token.length > 0, created.status === 0 ? '' : created.stderr);
+  const guarded = await startDaemon(tokenDir);
+  const withToken = { headers: { Authorization: 'Bearer ' + token } };
+  const ownId = (await apiJson(guarded, '/v1/jobs', { method: 'POST', body: JSON.stringify(tinyJob('alice-job', 0.05)), ...withToken })).id;
+  const tokenPage = await context.newPage();
+  tokenPage.on('pageerror', e => pageErrors.push(String(e)));
+  await tokenPage.goto(guarded + '#/');
+  const asked = await tokenPage.waitForSelector('#token-dialog[open]', { timeout: 30000 }).catch(() => null);
+  check('without a token the page asks for one', Boolean(asked), asked ? await tokenPage.textContent('#token-reason') : '');
+  await tokenPage.screenshot({ path: path.join(shots, 'token-prompt.png'), fullPage: true });
+  await tokenPage.fill('#token-input', token);
+  await tokenPage.click('#token-form button[type="submit"]');
+  const ownRow = await tokenPage.waitForSelector(`table.jobs a[href="#/jobs/${ownId}"]`, { timeout: 30000 }).catch(() => null);
+  const closed = await tokenPage.$('#token-dialog[open]') === null;
+  check('with the token the page lists the user\'s job and the prompt is gone', Boolean(ownRow) && closed);
+  await tokenPage.screenshot({ path: path.join(shots, 'token-accepted.png'), fullPage: true });
 }
 
 let failed = false;
@@ -165,10 +190,11 @@ try {
   failed = true;
 } finally {
   if (context) await context.close().catch(() => {});
-  if (daemon && daemon.exitCode === null) {
-    daemon.kill('SIGTERM');
-    await until('ghostflowd to stop', () => daemon.exitCode !== null || daemon.signalCode !== null, 20000).catch(() => daemon.kill('SIGKILL'));
-  }
+  for (const d of daemons)
+    if (d.exitCode === null) {
+      d.kill('SIGTERM');
+      await until('ghostflowd to stop', () => d.exitCode !== null || d.signalCode !== null, 20000).catch(() => d.kill('SIGKILL'));
+    }
   if (failed || results.some(r => !r.ok)) {
     const log = path.join(scratch, 'daemon.log');
     if (fs.existsSync(log)) console.error('daemon log (tail):\n' + fs.readFileSync(log, 'utf8').slice(-3000));

@@ -51,3 +51,13 @@ TEST_CASE("stability map: moderate and soft cells of every shape and integrator 
       CHECK(soft.status != "refused");
     }
 }
+
+TEST_CASE("stability map: with inertia the explicit step runs where its limits allow and the rest is refused",
+          "[long][validation][stability_map]") {
+  for (const double re : {1.0, 10.0, 100.0}) {
+    const CellOutcome soft = run({ShapeType::sphere, 10, 0.3, Integrator::euler, re});
+    CHECK(soft.status == "succeeded");
+    CHECK(run({ShapeType::sphere, 10, 0.3, Integrator::semi_implicit, re}).code == "incompatible_fields");
+    CHECK(run({ShapeType::sphere, 8.3e4, 0.03, Integrator::euler, re}).status == "refused");
+  }
+}

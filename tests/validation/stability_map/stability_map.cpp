@@ -38,14 +38,14 @@ std::string number(double v, int digits = 3) {
 
 }  // namespace
 
-std::vector<MapCell> stability_map_cells() {
+std::vector<MapCell> stability_map_cells(double reynolds) {
   std::vector<MapCell> cells;
   for (const auto shape : {sim::ShapeType::sphere, sim::ShapeType::spheroid, sim::ShapeType::biconcave})
     for (const double beta : {10.0, 100.0, 1e3, 1e4, 8.3e4})
       for (const double G : {0.005, 0.03, 0.3, 1.0})
         for (const auto integrator : {sim::Integrator::euler, sim::Integrator::rk2, sim::Integrator::semi_implicit,
                                       sim::Integrator::ros2})
-          cells.push_back({shape, beta, G, integrator});
+          cells.push_back({shape, beta, G, integrator, reynolds});
   return cells;
 }
 
@@ -64,6 +64,7 @@ sim::Scene cell_scene(const MapCell& cell, double end) {
   c.membrane.beta = cell.beta;
   c.membrane.G = cell.G;
   sc.domain = sim::DomainSpec{4.0, 32};
+  sc.flow.reynolds = cell.reynolds;
   sc.numerics.integrator = cell.integrator;
   sc.numerics.planning = sim::FftPlanning::estimate;
   sc.time.dt_auto = true;
@@ -77,6 +78,14 @@ CellOutcome run_cell(const MapCell& cell, double end, long max_steps, int thread
   sim::Scene sc = cell_scene(cell, end);
   sc.numerics.threads = threads;
   CellOutcome out;
+  // The spec layer's rule (common/spec/job_spec.cpp): with inertia only euler steps; rk2 would
+  // evaluate the velocity twice a step, the implicit steps linearise a Stokes velocity.
+  if (cell.reynolds > 0 && cell.integrator != sim::Integrator::euler) {
+    out.status = "refused";
+    out.code = "incompatible_fields";
+    out.message = std::string(integrator_name(cell.integrator)) + " with reynolds > 0";
+    return out;
+  }
   // What the service does first: the admission's prediction against its step limit.
   const sim::TimeStepChoice predicted = sim::predict_time_step(sc);
   const long predicted_steps = std::lround(std::ceil(end / predicted.dt));
@@ -113,20 +122,23 @@ CellOutcome run_cell(const MapCell& cell, double end, long max_steps, int thread
 }
 
 std::string markdown_header() {
-  return "| shape | β | G | integrator | dt (limited by) | outcome | D | area change | GMRES/solve | wall |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n";
+  return "| shape | β | G | Re | integrator | dt (limited by) | outcome | D | area change | GMRES/solve | wall |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 std::string markdown_row(const MapCell& cell, const CellOutcome& out) {
   std::ostringstream s;
   s << "| " << shape_name(cell.shape) << " | " << number(cell.beta, 2) << " | " << number(cell.G) << " | "
-    << integrator_name(cell.integrator) << " | " << number(out.dt) << " (" << out.dt_limited_by << ") | ";
+    << number(cell.reynolds) << " | " << integrator_name(cell.integrator) << " | "
+    << (out.dt > 0 ? number(out.dt) + " (" + out.dt_limited_by + ")" : std::string("–")) << " | ";
   if (out.status == "succeeded") {
     s << "ok";
     for (const auto& w : out.warnings) s << ", " << w;
     s << " | " << number(out.taylor_D, 4) << " | " << number(out.area_change, 2) << " | ";
-  } else if (out.status == "refused") {
+  } else if (out.status == "refused" && out.code == "too_many_steps") {
     s << "refused: " << out.steps << " steps | | | ";
+  } else if (out.status == "refused") {
+    s << "refused: " << out.code << " | | | ";
   } else {
     s << out.code << " at γ̇t " << number(out.t_reached + out.dt) << " | | | ";
   }

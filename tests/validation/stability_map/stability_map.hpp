@@ -17,6 +17,7 @@ struct MapCell {
   double beta = 10;
   double G = 0.03;
   sim::Integrator integrator = sim::Integrator::euler;
+  double reynolds = 0;  // > 0: a Navier-Stokes fluid, which only euler steps (the spec layer's rule)
 };
 
 struct CellOutcome {
@@ -36,8 +37,8 @@ struct CellOutcome {
 };
 
 // Every cell: {sphere, 2:1 oblate, biconcave} x beta {10, 100, 1e3, 1e4, 8.3e4} x
-// G {0.005, 0.03, 0.3, 1} x {euler, rk2, semi_implicit, ros2}.
-std::vector<MapCell> stability_map_cells();
+// G {0.005, 0.03, 0.3, 1} x {euler, rk2, semi_implicit, ros2}, at the given Reynolds number.
+std::vector<MapCell> stability_map_cells(double reynolds = 0);
 // Evans-Skalak membrane, mesh n = 18 (edges below h at rest), box 4a on 32^3, dt "auto", to gd*t = end.
 sim::Scene cell_scene(const MapCell& cell, double end);
 CellOutcome run_cell(const MapCell& cell, double end, long max_steps, int threads);
