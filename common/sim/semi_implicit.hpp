@@ -39,9 +39,11 @@ class SemiImplicitEuler final : public LinearlyImplicitStep {
   // The right-hand side's; every Krylov iteration costs about one more (see last_solve()).
   int evaluations_per_step() const override { return 1; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
+  void save_state(StateWriter& w) const override { w.positions(k_); }
+  void load_state(StateReader& r) override { k_ = r.positions(); }
 
  private:
-  std::vector<Vec3> k_;
+  std::vector<Vec3> k_;  // the last step's velocity: the next solve's first guess
 };
 
 // last_solve(): both solves, iterations summed, the larger residual.
@@ -51,10 +53,19 @@ class Rosenbrock2 final : public LinearlyImplicitStep {
   const char* name() const override { return "ros2"; }
   int evaluations_per_step() const override { return 2; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
+  void save_state(StateWriter& w) const override {
+    w.positions(k1_);
+    w.positions(k2_);
+  }
+  void load_state(StateReader& r) override {
+    k1_ = r.positions();
+    k2_ = r.positions();
+  }
 
  private:
   Positions x_stage_;
-  std::vector<Vec3> k1_, k2_, b2_, u2_, u2_mem_;
+  std::vector<Vec3> k1_, k2_;  // the last step's stages: the next solves' first guesses
+  std::vector<Vec3> b2_, u2_, u2_mem_;
 };
 
 }  // namespace ghostflow::sim

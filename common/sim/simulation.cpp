@@ -260,6 +260,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
       watches[c].save(w);
     }
     sys.save_state(w);
+    integrator->save_state(w);
     sink.on_checkpoint(Checkpoint{done, double(done) * dt, w.bytes()});
   };
 
@@ -274,6 +275,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
       watches[c].load(*state);
     }
     sys.load_state(*state);
+    integrator->load_state(*state);
     state->expect_end();
     const long fluid_bytes = r.work.fluid_bytes, plane_force_bytes = r.work.plane_force_bytes;
     r.work = resumed->work;

@@ -89,15 +89,39 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   // of 3 x nodes doubles is small next to the fluid grid.
   gmres.set_restart(std::min(max_iterations, 100));
   gmres.compute(A);
-  // A zero first guess: Eigen's GMRES measures its tolerance against the first residual, so a
-  // guess (the explicit step, say) would make it stop early by the guess's own accuracy.
-  const Eigen::VectorXd sol = gmres.solve(rhs);
+  const double bn = rhs.norm();
+  Eigen::VectorXd guess = Eigen::VectorXd::Zero(rhs.size());
+  bool warm = k.size() == nn;
+  if (warm)
+    for (std::size_t i = 0; i < nn; ++i) guess.segment<3>(Eigen::Index(3 * i)) = k[i];
+  warm = warm && guess.allFinite() && guess.squaredNorm() > 0 && bn > 0;
+  Eigen::VectorXd sol;
+  int extra_products = 0;
+  bool solved = false;
+  if (warm) {
+    // Eigen's GMRES stops at tolerance x |r0| (its first residual), so the tolerance handed to
+    // it is rescaled to keep the criterion at tolerance x |b|.
+    Eigen::VectorXd Ag;
+    A.apply(guess, Ag);
+    extra_products = 1;
+    const double r0 = (rhs - Ag).norm();
+    if (!(r0 < bn)) {
+      warm = false;  // a guess worse than zero: start from zero
+    } else if (r0 <= tolerance * bn) {
+      sol = guess;  // already within the tolerance: no iteration
+      solved = true;
+    } else {
+      gmres.setTolerance(tolerance * bn / r0);
+      sol = gmres.solveWithGuess(rhs, guess);
+    }
+  }
+  if (!warm) sol = gmres.solve(rhs);
+  const int iterations = solved ? 0 : int(gmres.iterations());
 
   Eigen::VectorXd Ak;
   A.apply(sol, Ak);
-  const double bn = rhs.norm();
   LinearSolveReport report;
-  report.iterations = int(gmres.iterations());
+  report.iterations = iterations + extra_products;  // operator products beyond the right-hand side's
   report.residual = bn > 0 ? (rhs - Ak).norm() / bn : 0.0;
   report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= 2 * tolerance;
   k.resize(nn);

@@ -9,14 +9,21 @@
 // Unpreconditioned on purpose: a sparse near-field mobility (I - c S_near dF) was tried and made it
 // worse, because S_near does not filter the sub-grid force patterns that the kernel's own S
 // filters (README, "Stiff membranes"). The iterations therefore grow with c times the stiffest
-// grid-resolved mode: ~25 at 100x the explicit limit, ~90 at 600x (32^3).
+// grid-resolved mode: from zero ~25 at 100x the explicit limit, ~90 at 600x (32^3); the warm
+// start below takes the 600x case to ~48.
 #include "time_integrator.hpp"
 
 namespace ghostflow::sim {
 
-// k = the solution from a zero first guess; the report carries the recomputed residual
-// |b - (I - c J) k| / |b| and whether it is within twice `tolerance` (GMRES's own estimate and the
-// recomputed residual differ by the round-off of the Arnoldi basis, no more).
+// k = the solution; the report carries the recomputed residual |b - (I - c J) k| / |b| and whether
+// it is within twice `tolerance` (GMRES's own estimate and the recomputed residual differ by the
+// round-off of the Arnoldi basis, no more).
+//
+// Warm start: a `k` of the right size on entry (the same stage's solution a step earlier, which
+// moves by O(dt) a step) is the first guess; GMRES then only has to reduce the guess's residual
+// r0 to tolerance x |b|, not |b| itself, which saves log(r0/|b|) / log(its convergence rate)
+// iterations for one more operator product (r0's). The stopping criterion stays the same
+// relative residual against |b|, guess or not. An empty `k` starts from zero.
 LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, double c, const std::vector<Vec3>& b,
                                      double tolerance, int max_iterations, std::vector<Vec3>& k);
 

@@ -10,6 +10,7 @@
 // Which integrator may run with which flow is a spec-layer rule (rk2 is Stokes-only); the engine
 // asserts it in check_scene.
 #include "scene.hpp"
+#include "state_archive.hpp"
 #include "types.hpp"
 
 #include <memory>
@@ -55,6 +56,10 @@ class TimeIntegrator {
   // The last step's linear solve; nullopt for an explicit integrator. A step whose solve did not
   // converge leaves x unchanged and says so here.
   virtual std::optional<LinearSolveReport> last_solve() const { return std::nullopt; }
+  // What a step carries over to the next beyond the positions (the implicit steps' last
+  // solutions, their solves' first guesses), for a checkpoint; nothing for the explicit ones.
+  virtual void save_state(StateWriter&) const {}
+  virtual void load_state(StateReader&) {}
 
  protected:
   std::vector<Vec3> u_, u_mem_;  // at the start of the step

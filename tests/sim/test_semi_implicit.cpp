@@ -4,6 +4,7 @@
 #include "sim/semi_implicit.hpp"
 
 #include "sim/simulation.hpp"
+#include "sim/stiff_solve.hpp"
 #include "sim/stable_dt_estimate.hpp"
 #include "test_scenes.hpp"
 
@@ -73,6 +74,32 @@ TEST_CASE("the semi-implicit step solves the linearly implicit Euler system of a
   CHECK(std::sqrt(error2) <= solve->residual * std::sqrt(b2) * (1 + 1e-6));
   // And far from what forward Euler would do to the stiffest component (1 - dt k = -999).
   CHECK(std::abs(x[n - 1][2]) < std::abs(x0[n - 1][2]) * 1e-2);
+}
+
+TEST_CASE("a solve warm-started from the last step's solution needs fewer iterations for the same residual",
+          "[integrator]") {
+  const std::size_t n = 20;
+  LinearDecay field(stiffness(n));
+  Positions x(n, Vec3(1, -2, 0.5));
+  std::vector<Vec3> b(n), cold, warm;
+  for (std::size_t i = 0; i < n; ++i) b[i] = Vec3(1.0 + 0.1 * double(i), -1.0, 0.5);
+  const double tol = 1e-8;
+  const LinearSolveReport from_zero = solve_stiff_system(field, x, 0.01, b, tol, 200, cold);
+  REQUIRE(from_zero.converged);
+  // The next step's right-hand side, moved by 1 %: last step's solution is a first guess within
+  // about 1 % of the new one.
+  for (auto& v : b) v *= 1.01;
+  warm = cold;
+  std::vector<Vec3> again;  // and the same system from zero, for the count
+  const LinearSolveReport warmed = solve_stiff_system(field, x, 0.01, b, tol, 200, warm);
+  const LinearSolveReport cold_again = solve_stiff_system(field, x, 0.01, b, tol, 200, again);
+  CHECK(warmed.converged);
+  CHECK(warmed.residual <= 2 * tol);  // the criterion is still against |b|
+  CHECK(warmed.iterations < cold_again.iterations);
+  for (std::size_t i = 0; i < n; ++i) CHECK((warm[i] - again[i]).norm() <= 1e-6 * again[i].norm() + 1e-12);
+  // The exact solution as a guess: nothing left to iterate.
+  std::vector<Vec3> exact = warm;
+  CHECK(solve_stiff_system(field, x, 0.01, b, 1e-6, 200, exact).iterations == 1);  // the guess's residual only
 }
 
 TEST_CASE("ros2 takes the Rosenbrock step of a stiff linear field and damps its stiffest modes", "[integrator]") {
