@@ -135,6 +135,7 @@ std::vector<std::unique_ptr<WorkerPool::Claimed>> WorkerPool::claim_siblings(Job
                                                                              const JobRecord& job) {
   std::vector<std::unique_ptr<Claimed>> siblings;
   std::lock_guard lock(mutex_);
+  if (stopping_) return siblings;  // a job claimed now would miss the stop request's flags
   try {
     for (;;) {
       long long needed = 0;
@@ -162,10 +163,14 @@ void WorkerPool::run_claimed(JobStore& store, int index, const JobRecord& job, c
     record_store_failure(store, job, index, e.what());
   }
   if (array) array->leave(job.id);  // it never got as far as joining: the others must not wait for it
+  unregister(job.id);
+}
+
+void WorkerPool::unregister(long long id) {
   std::lock_guard lock(mutex_);
-  running_.erase(job.id);
-  reserved_total_ -= reserved_[job.id];
-  reserved_.erase(job.id);
+  running_.erase(id);
+  reserved_total_ -= reserved_[id];
+  reserved_.erase(id);
   wake_.notify_all();  // memory is free again: a waiting queue head may fit now
 }
 
@@ -194,6 +199,7 @@ void WorkerPool::work(int index) {
             run_claimed(own, index, c->job, c->flag, array);
           } catch (const std::exception& e) {  // the store would not even open: requeued at the next start
             array->leave(c->job.id);
+            unregister(c->job.id);  // its flag dies with this worker's list
             spdlog::critical("job.unrecorded id={} error={}", c->job.id, log_quoted(e.what()));
           }
         });

@@ -73,6 +73,8 @@ class WorkerPool {
   void register_locked(long long id, StopFlag& flag, long long needed);
   // The queued children of `job`'s sweep that come next in the queue, claimed and registered.
   std::vector<std::unique_ptr<Claimed>> claim_siblings(JobStore& store, int index, const JobRecord& job);
+  // Forgets a job that has ended here: its flag and its memory.
+  void unregister(long long id);
   // Runs one claimed job to its outcome and unregisters it.
   void run_claimed(JobStore& store, int index, const JobRecord& job, const StopFlag& flag,
                    const std::shared_ptr<SlurmArray>& array);
