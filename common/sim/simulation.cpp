@@ -115,6 +115,31 @@ void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const Linea
   r.error_message = msg.str();
 }
 
+// Area locking: with K far above the viscous stress, each flat triangle's area is all but fixed,
+// and the immersed boundary's smooth node velocities cannot keep every triangle's area while the
+// membrane turns. Measured on a sphere (Evans-Skalak, G = 0.03, 32^3, whose membrane should turn
+// at gamma_dot/2, 28.6 degrees per unit of gamma_dot t): K/(eta gamma_dot a) = 3.3e4 turns at
+// 28.8, 3.3e5 at 14.1, 2.8e6 at 5.3 (n = 18) and 1.3 (n = 36: a finer mesh locks more). The
+// explicit and implicit steps lock alike (it is the discretisation, not the time step).
+constexpr double max_unlocked_area_stiffness = 1e5;
+
+void warn_of_area_locking(RunSummary& r, const Scene& sc) {
+  for (std::size_t c = 0; c < sc.capsules.size(); ++c) {
+    const MembraneSpec& m = sc.capsules[c].membrane;
+    const double stiffness = area_modulus_in_law_units(m) / m.G;  // K / (eta gamma_dot a)
+    if (!(stiffness > max_unlocked_area_stiffness)) continue;
+    const std::string who = sc.capsules.size() > 1 ? "capsule " + std::to_string(c) + ": " : "";
+    r.warnings.push_back(
+        {"membrane_area_locking",
+         who + "the area modulus is K = " + text(stiffness) + " eta gamma_dot a, above " +
+             text(max_unlocked_area_stiffness) + ": the triangles' areas then lock the membrane's tangential motion "
+             "(a sphere's membrane that should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a "
+             "fifth or less at 2.8e6 on 32^3), so its motion and inclination are those of a stuck membrane, not of an "
+             "inextensible one; a finer mesh locks more, a finer grid less. Read the motion as unconverged, or lower "
+             "the area modulus to K <= 1e5 eta gamma_dot a"});
+  }
+}
+
 // Resolution and wrinkling of each capsule at the end (or at the last good state of a failed run).
 // Resolution: Peskin's rule wants node spacings below h/2, which the paper's own 7,778-node mesh
 // does not meet on 64^3 at rest; what a user must hear about is a membrane that stretched past it
@@ -230,6 +255,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
                std::to_string(int(std::ceil(sc.flow.reynolds * in.speed * sc.domain.box / max_resolved_cell_reynolds))) +
                " or lower reynolds"});
   }
+  warn_of_area_locking(r, sc);
   // The positions at the start of the current step: the last state that passed every check, kept
   // for the snapshot of a failed run.
   Positions x_good = x;

@@ -327,6 +327,24 @@ TEST_CASE("a Navier-Stokes run whose grid does not resolve the flow says so", "[
   CHECK(warned);
 }
 
+TEST_CASE("an area modulus far above the viscous stress is reported as locking the membrane", "[simulation][warnings]") {
+  // The locking warning's message, or "" when there is none.
+  const auto locking_warning = [](double beta) {
+    Scene sc = ghostflow::test::sphere_scene(LawType::evans_skalak, 0.3, 16, 0.002, 0.004);
+    sc.capsule().mesh.n = 8;
+    sc.capsule().membrane.beta = beta;
+    sc.numerics.integrator = Integrator::semi_implicit;
+    MemorySink sink;
+    const RunSummary r = run_simulation(sc, sink);
+    REQUIRE(r.status == RunSummary::Status::succeeded);
+    for (const auto& w : r.warnings)
+      if (w.code == "membrane_area_locking") return w.message;
+    return std::string();
+  };
+  CHECK_THAT(locking_warning(1e5), Catch::Contains("K = 3.33e+05 eta gamma_dot a"));  // 1e5 / 0.3
+  CHECK(locking_warning(100).empty());  // 333: free
+}
+
 TEST_CASE("a failed run keeps its last good state as a VTK snapshot", "[simulation][stability]") {
   Scene sc = ghostflow::test::sphere_scene(LawType::evans_skalak, 0.01, 16, 0.05, 2.0);  // far past the limit
   sc.capsule().mesh.n = 8;
