@@ -42,9 +42,8 @@ void SlurmArray::submit_if_complete(std::unique_lock<std::mutex>& lock) {
     // the list it submits.
     const CommandOutput o =
         run_external("sbatch", sbatch_array_arguments(sweep_id_, joined_, resources_, settings_, executable_));
-    std::string id = o.text.substr(o.text.find_last_of('\n') + 1);
-    id = id.substr(0, id.find(';'));  // "<id>;<cluster>" on a federation
-    if (o.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    const std::string id = parsable_job_id(o.text);
+    if (o.status != 0 || id.empty())
       error_ = "sbatch --array failed: " + o.text;
     else
       array_id_ = id;

@@ -33,8 +33,7 @@ std::string submit(long long job_id, const JobProcessRequest& request, const Slu
                    const SlurmSettings& settings, const SlurmJobFiles& files, SlurmArray* array) {
   if (array) return array->join(job_id, resources);
   const CommandOutput o = run_external("sbatch", sbatch_arguments(job_id, resources, settings, files, request.executable));
-  std::string id = o.text.substr(o.text.find_last_of('\n') + 1);
-  id = id.substr(0, id.find(';'));  // "<id>;<cluster>" on a federation
+  const std::string id = parsable_job_id(o.text);
   if (o.status != 0 || id.empty()) throw std::runtime_error("sbatch failed: " + o.text);
   return id;
 }

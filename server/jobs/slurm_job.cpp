@@ -12,6 +12,12 @@ SlurmJobFiles::SlurmJobFiles(const std::filesystem::path& root, long long job_id
       log(dir / "slurm.log"),
       slurm_id(dir / "slurm_id") {}
 
+std::string parsable_job_id(const std::string& sbatch_output) {
+  std::string id = sbatch_output.substr(sbatch_output.find_last_of('\n') + 1);
+  id = id.substr(0, id.find(';'));
+  return !id.empty() && id.find_first_not_of("0123456789") == std::string::npos ? id : std::string();
+}
+
 std::string shell_quoted(const std::string& s) {
   std::string q = "'";
   for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);

@@ -62,6 +62,10 @@ struct SlurmJobState {
 };
 SlurmJobState parse_scontrol_job(const std::string& text);
 
+// The job id in `sbatch --parsable`'s answer: its last line, without the ";<cluster>" a federation
+// adds; "" when that is not a number.
+std::string parsable_job_id(const std::string& sbatch_output);
+
 // A value for the shell: in single quotes, any single quote escaped.
 std::string shell_quoted(const std::string& s);
 

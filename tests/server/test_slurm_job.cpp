@@ -81,3 +81,10 @@ TEST_CASE("a job array's resources cover its largest child", "[slurm_job]") {
   CHECK(r.memory_mib == 1500);
   CHECK(r.time_minutes == 30);
 }
+
+TEST_CASE("sbatch --parsable's answer gives the job id, with or without a cluster name", "[slurm_job]") {
+  CHECK(parsable_job_id("4242") == "4242");
+  CHECK(parsable_job_id("sbatch: warning: something\n77;cluster-a") == "77");
+  CHECK(parsable_job_id("sbatch: error: Batch job submission failed").empty());
+  CHECK(parsable_job_id("").empty());
+}
