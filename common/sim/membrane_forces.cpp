@@ -1,5 +1,7 @@
 #include "membrane_forces.hpp"
 
+#include "global_area.hpp"
+
 #include <stdexcept>
 
 namespace ghostflow::sim {
@@ -19,6 +21,8 @@ MembraneForces::MembraneForces(const std::vector<TriMesh>& meshes, const std::ve
       ct.bending = bending.get();
       terms_.push_back(std::move(bending));
     }
+    if (m.global_area_modulus > 0)
+      terms_.push_back(std::make_unique<GlobalAreaPenalty>(meshes[c], m.global_area_modulus / m.G, nodes_));
     capsules_.push_back(ct);
     nodes_ += meshes[c].nodes.size();
   }

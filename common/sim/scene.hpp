@@ -56,6 +56,9 @@ struct MembraneSpec {
   double C = 1.0;                           // Skalak area constant
   std::array<double, 3> alpha{0, 2.0 / 3, 1.0 / 3};  // quadratic, in units of M
   BendingSpec bending;
+  // k_A / M of a penalty (k_A/2) (A - A0)^2 / A0 on the capsule's total area (global_area.hpp);
+  // 0: none.
+  double global_area_modulus = 0.0;
 };
 
 struct FlowSpec {

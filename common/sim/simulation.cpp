@@ -135,8 +135,9 @@ void warn_of_area_locking(RunSummary& r, const Scene& sc) {
              text(max_unlocked_area_stiffness) + ": the triangles' areas then lock the membrane's tangential motion "
              "(a sphere's membrane that should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a "
              "fifth or less at 2.8e6 on 32^3), so its motion and inclination are those of a stuck membrane, not of an "
-             "inextensible one; a finer mesh locks more, a finer grid less. Read the motion as unconverged, or lower "
-             "the area modulus to K <= 1e5 eta gamma_dot a"});
+             "inextensible one; a finer mesh locks more, a finer grid less. Read the motion as unconverged, or hold "
+             "the total area with capsule.membrane.global_area_modulus and a local area modulus K <= 1e5 eta gamma_dot "
+             "a, which does not lock"});
   }
 }
 

@@ -81,6 +81,8 @@ const FieldDoc bending_modulus = declare(field("/capsule/membrane/bending/modulu
                                              .ge(0));
 const FieldDoc spontaneous_curvature = declare(field("/capsule/membrane/bending/spontaneous_curvature", F::number, "c0, in units of 1/a (a sphere of radius R has 2H = 2/R)")
                                                    .by_default(0.0).in_unit("1/a"));
+const FieldDoc global_area_modulus = declare(field("/capsule/membrane/global_area_modulus", F::number, "k_A/M, M the law's modulus: a penalty (k_A/2)(A - A0)^2/A0 on the capsule's total area, which holds it without locking the triangles as a stiff local area modulus does; 0: none")
+                                                 .ge(0).by_default(0.0));
 const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
 const FieldDoc viscosity = declare(field("/capsule/membrane/physical/viscosity_cP", F::number, "suspending-fluid viscosity eta").gt(0).in_unit("cP").mandatory());
 const FieldDoc shear_rate = declare(field("/capsule/membrane/physical/shear_rate_per_s", F::number, "shear rate gamma_dot").gt(0).in_unit("1/s").mandatory());
@@ -316,6 +318,7 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
     m.G = r.number(doc::G).value_or(m.G);
   }
   read_bending(r, m.bending, kb);
+  m.global_area_modulus = r.number(doc::global_area_modulus).value_or(m.global_area_modulus);
 
   switch (m.law) {
     case sim::LawType::neo_hookean: break;
@@ -768,6 +771,7 @@ json capsule_json(const sim::CapsuleSpec& c, const json& original) {
   }
   if (m.bending.modulus > 0)
     membrane["bending"] = {{"modulus", m.bending.modulus}, {"spontaneous_curvature", m.bending.spontaneous_curvature}};
+  if (m.global_area_modulus > 0) membrane["global_area_modulus"] = m.global_area_modulus;
   // Physical inputs are reported next to the G (and beta) derived from them: both forms.
   const json::json_pointer physical("/membrane/physical");
   if (original.is_object() && original.contains(physical)) membrane["physical"] = original.at(physical);

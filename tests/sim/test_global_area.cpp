@@ -1,0 +1,71 @@
+// The global area penalty: its forces are minus the gradient of its energy, it is zero at rest
+// and under rigid motions, and it pulls a stretched membrane back without net force.
+#include "sim/global_area.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
+
+using namespace ghostflow::sim;
+
+namespace {
+
+// The cubed sphere with every node moved by up to `amplitude` in each coordinate.
+Positions perturbed(const TriMesh& m, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  Positions x = m.nodes;
+  for (auto& p : x) p += Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("global area forces equal minus the finite-difference gradient of its energy", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(4, 1.0);
+  GlobalAreaPenalty term(m, 50.0);
+  const Positions x = perturbed(m, 0.05, 3);
+  std::vector<Vec3> f(x.size(), Vec3::Zero());
+  term.add_forces(x, f);
+  const double eps = 1e-6;
+  double worst = 0, scale = 0;
+  for (std::size_t i = 0; i < x.size(); i += 7)
+    for (int c = 0; c < 3; ++c) {
+      Positions xp = x, xm = x;
+      xp[i][c] += eps;
+      xm[i][c] -= eps;
+      const double grad = (term.energy(xp) - term.energy(xm)) / (2 * eps);
+      worst = std::max(worst, std::abs(f[i][c] + grad));
+      scale = std::max(scale, std::abs(grad));
+    }
+  REQUIRE(scale > 0);
+  CHECK(worst < 1e-6 * scale);
+}
+
+TEST_CASE("global area penalty: zero at rest and under rigid motions, no net force, and it resists stretching",
+          "[membrane]") {
+  const TriMesh m = make_cubed_sphere(6, 1.0);
+  GlobalAreaPenalty term(m, 10.0);
+  CHECK(term.energy(m.nodes) == Approx(0).margin(1e-14));
+  Positions moved = m.nodes;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  for (auto& p : moved) p = R * p + Vec3(0.3, -1, 2);
+  CHECK(term.energy(moved) == Approx(0).margin(1e-12));
+
+  Positions stretched = m.nodes;
+  for (auto& p : stretched) p *= 1.1;  // area + 21 %
+  std::vector<Vec3> f(stretched.size(), Vec3::Zero());
+  term.add_forces(stretched, f);
+  Vec3 net = Vec3::Zero();
+  double inward = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    net += f[i];
+    inward -= f[i].dot(stretched[i].normalized());
+  }
+  CHECK(net.norm() < 1e-10);
+  CHECK(inward > 0);  // it pulls the membrane back towards its rest area
+  CHECK(term.energy(stretched) == Approx(0.5 * 10.0 * std::pow(term.area(stretched) - term.rest_area(), 2) / term.rest_area()));
+}
