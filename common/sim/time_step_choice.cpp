@@ -47,7 +47,11 @@ double rule_of_thumb_explicit_limit(const Scene& sc) {
   double limit = std::numeric_limits<double>::infinity();
   for (const auto& c : sc.capsules) {
     const auto& m = c.membrane;
-    limit = std::min(limit, elastic_limit_constant * h / (area_modulus(m) + shear_modulus(m)));
+    // A global area penalty is counted as a local area modulus of the same size: on the cases
+    // measured its own limit is about 4 times looser (8.2e-6 against 1.85e-6 for k_A = 2.8e6
+    // eta gamma_dot a on 32^3), so the prediction errs towards more steps, never fewer.
+    limit = std::min(limit, elastic_limit_constant * h /
+                                (area_modulus(m) + shear_modulus(m) + m.global_area_modulus / m.G));
     if (m.bending.modulus > 0) limit = std::min(limit, bending_limit_constant * h * h * h / bending_modulus(m));
   }
   return limit;

@@ -115,3 +115,14 @@ TEST_CASE("auto: with inertia the explicit advection's limit bounds the step", "
   CHECK(c.inertia_limit == Approx(inertia_limits(sc).dt_max()));
   CHECK(c.dt <= 0.8 * c.inertia_limit * (1 + 1e-12));
 }
+
+TEST_CASE("a global area penalty shortens the predicted explicit limit below its measured one", "[time_step]") {
+  Scene sc = auto_scene(Integrator::euler, 100);
+  const double local_only = rule_of_thumb_explicit_limit(sc);
+  sc.capsule().membrane.global_area_modulus = 1e4;
+  const double with_global = rule_of_thumb_explicit_limit(sc);
+  CHECK(with_global < 0.1 * local_only);
+  // The admission's prediction must not promise fewer steps than the run will take.
+  const double measured = estimate_stable_dt(sc).dt_max;
+  CHECK(with_global <= measured);
+}
