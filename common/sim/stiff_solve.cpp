@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ghostflow::sim::detail {
 
@@ -37,8 +38,13 @@ class StepOperator : public Eigen::EigenBase<StepOperator> {
     return Eigen::Product<StepOperator, Rhs, Eigen::AliasFreeProduct>(*this, v.derived());
   }
 
-  // out = v - c J v, over the flat coordinates 3 node + component.
+  // out = v - c J v, over the flat coordinates 3 node + component. Zero for a zero v without
+  // the field's work: Eigen's GMRES forms its first residual b - A x0 even from x0 = 0.
   void apply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+    if (v.squaredNorm() == 0) {
+      out.setZero(n_);
+      return;
+    }
     const std::size_t nn = x_.size();
     v_.resize(nn);
     for (std::size_t i = 0; i < nn; ++i) v_[i] = v.segment<3>(Eigen::Index(3 * i));
@@ -90,38 +96,39 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   gmres.set_restart(std::min(max_iterations, 100));
   gmres.compute(A);
   const double bn = rhs.norm();
-  Eigen::VectorXd guess = Eigen::VectorXd::Zero(rhs.size());
-  bool warm = k.size() == nn;
-  if (warm)
-    for (std::size_t i = 0; i < nn; ++i) guess.segment<3>(Eigen::Index(3 * i)) = k[i];
-  warm = warm && guess.allFinite() && guess.squaredNorm() > 0 && bn > 0;
+  LinearSolveReport report;
   Eigen::VectorXd sol;
-  int extra_products = 0;
-  bool solved = false;
-  if (warm) {
-    // Eigen's GMRES stops at tolerance x |r0| (its first residual), so the tolerance handed to
-    // it is rescaled to keep the criterion at tolerance x |b|.
-    Eigen::VectorXd Ag;
-    A.apply(guess, Ag);
-    extra_products = 1;
-    const double r0 = (rhs - Ag).norm();
-    if (!(r0 < bn)) {
-      warm = false;  // a guess worse than zero: start from zero
-    } else if (r0 <= tolerance * bn) {
-      sol = guess;  // already within the tolerance: no iteration
-      solved = true;
-    } else {
-      gmres.setTolerance(tolerance * bn / r0);
-      sol = gmres.solveWithGuess(rhs, guess);
-    }
+  // Warm start: GMRES solves for the guess's correction, A d = b - A g, from zero, to the
+  // tolerance rescaled by |b| / |b - A g| (Eigen's stops at tolerance x its first residual), so
+  // that the criterion stays |b - A k| <= tolerance x |b| and the guess's product is made once.
+  std::optional<Eigen::VectorXd> guess;
+  if (k.size() == nn && bn > 0) {
+    guess.emplace(rhs.size());
+    for (std::size_t i = 0; i < nn; ++i) guess->segment<3>(Eigen::Index(3 * i)) = k[i];
+    if (!guess->allFinite() || guess->squaredNorm() == 0) guess.reset();
   }
-  if (!warm) sol = gmres.solve(rhs);
-  const int iterations = solved ? 0 : int(gmres.iterations());
+  Eigen::VectorXd r0;
+  double r0_norm = 0;
+  if (guess) {
+    A.apply(*guess, r0);
+    r0 = rhs - r0;
+    r0_norm = r0.norm();
+    report.iterations = 1;  // the guess's product
+    if (!(r0_norm < bn)) guess.reset();  // worse than zero: start from zero
+  }
+  if (!guess) {
+    sol = gmres.solve(rhs);
+    report.iterations += int(gmres.iterations());
+  } else if (r0_norm <= tolerance * bn) {
+    sol = *guess;  // already within the tolerance: nothing to iterate
+  } else {
+    gmres.setTolerance(tolerance * bn / r0_norm);
+    sol = *guess + gmres.solve(r0);
+    report.iterations += int(gmres.iterations());
+  }
 
   Eigen::VectorXd Ak;
   A.apply(sol, Ak);
-  LinearSolveReport report;
-  report.iterations = iterations + extra_products;  // operator products beyond the right-hand side's
   report.residual = bn > 0 ? (rhs - Ak).norm() / bn : 0.0;
   report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= 2 * tolerance;
   k.resize(nn);
