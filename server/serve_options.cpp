@@ -78,8 +78,9 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   serve.add_option("--max-attempts", o.max_attempts,
-                   "a job that was running when the daemon stopped uncleanly (crash, SIGKILL) this many times fails "
-                   "with worker_crashed instead of being queued again")
+                   "a job lost this many times (its process crashed or was killed, its Slurm job ended without a "
+                   "result, or the daemon stopped uncleanly while it ran) fails with worker_crashed instead of being "
+                   "queued again")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   serve.add_option("--checkpoint-every", o.checkpoint_every,

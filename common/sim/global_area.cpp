@@ -24,18 +24,20 @@ double GlobalAreaPenalty::energy(const Positions& x) const {
 
 void GlobalAreaPenalty::add_forces(const Positions& x, std::vector<Vec3>& force) {
   // F_i = -k (A - A0) / A0 dA/dx_i, with a triangle's dA/dx_a = (1/2) n^ x (x_c - x_b) for its
-  // corners (a, b, c) in order (n^ its unit normal).
-  const double tension = modulus_ * (area(x) - area0_) / area0_;
+  // corners (a, b, c) in order (n^ its unit normal): dA and A in one pass over the triangles,
+  // then scaled by the tension they give.
+  grad_.assign(x.size(), Vec3::Zero());
+  double A = 0;
   for (const auto& t : tris_) {
     const Vec3 n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
     const double norm = n.norm();
+    A += 0.5 * norm;
     if (!(norm > 0)) continue;
     const Vec3 nh = n / norm;
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
-      force[a] -= tension * 0.5 * nh.cross(x[c] - x[b]);
-    }
+    for (int k = 0; k < 3; ++k) grad_[t[k]] += 0.5 * nh.cross(x[t[(k + 2) % 3]] - x[t[(k + 1) % 3]]);
   }
+  const double tension = modulus_ * (A - area0_) / area0_;
+  for (std::size_t i = 0; i < x.size(); ++i) force[i] -= tension * grad_[i];
 }
 
 }  // namespace ghostflow::sim

@@ -28,6 +28,7 @@ class GlobalAreaPenalty final : public ForceTerm {
   std::vector<Triangle> tris_;  // in the global numbering
   double modulus_;
   double area0_;
+  std::vector<Vec3> grad_;  // dA/dx of the last add_forces
 };
 
 }  // namespace ghostflow::sim

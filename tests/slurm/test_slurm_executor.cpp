@@ -53,6 +53,14 @@ std::string submit_to_slurm(const Daemon& d, const TempDir& shared, const json& 
   return slurm_id;
 }
 
+// Waits until the daemon has submitted job `id` to Slurm again, under an id other than `before`:
+// the new Slurm id, or "" when that did not happen within `timeout`.
+std::string resubmitted(const TempDir& shared, const std::string& id, const std::string& before,
+                        std::chrono::seconds timeout) {
+  std::string now;
+  return wait_until([&] { return (now = slurm_id_of(shared, id)) != before && !now.empty(); }, timeout) ? now : "";
+}
+
 // The events of job `id`, as "event: detail" lines.
 std::string events_of(const Daemon& d, const std::string& id) {
   std::string lines;
@@ -174,8 +182,7 @@ TEST_CASE("a Slurm job told to stop before its time limit checkpoints, is requeu
   REQUIRE(wait_until_running(d, id, 100, 60s));
   // What Slurm does sixty seconds before the time limit (sbatch --signal=B:USR1@60).
   shell_output("scancel --batch --signal=USR1 " + first);
-  std::string second;
-  REQUIRE(wait_until([&] { return (second = slurm_id_of(dir, id)) != first && !second.empty(); }, 60s));
+  REQUIRE_FALSE(resubmitted(dir, id, first, 60s).empty());
   REQUIRE(wait_for_status(d, id, "succeeded", 240s));
   CHECK_THAT(events_of(d, id), Catch::Contains("stopped by Slurm before its time limit"));
   CHECK(stored_samples(d, id) == expected_samples(30.0));  // none lost, none twice
@@ -194,9 +201,8 @@ TEST_CASE("a Slurm job that dies without a result (as on a node failure) is requ
   const std::string first = submit_to_slurm(d, dir, tiny_job(120.0), id);
   REQUIRE(wait_until([&] { return past_its_checkpoint(d, id); }, 60s));
   REQUIRE(wait_until([&] { return kill_processes_of(first) > 0; }, 30s));
-  std::string second;
-  const bool resubmitted = wait_until([&] { return (second = slurm_id_of(dir, id)) != first && !second.empty(); }, 90s);
-  REQUIRE(resubmitted);
+  const std::string second = resubmitted(dir, id, first, 90s);
+  REQUIRE_FALSE(second.empty());
   CHECK_THAT(events_of(d, id), Catch::Contains("requeued after its process crashed"));
   REQUIRE(wait_until([&] { return past_its_checkpoint(d, id); }, 60s));  // the resumed run, not the samples kept
   REQUIRE(wait_until([&] { return kill_processes_of(second) > 0; }, 30s));
