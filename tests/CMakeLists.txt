@@ -47,8 +47,14 @@ target_compile_definitions(ghostflow_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJE
 add_dependencies(ghostflow_tests ghostflowd)
 ghostflow_test_pch(ghostflow_tests <nlohmann/json.hpp>)
 
-catch_discover_tests(ghostflow_tests TEST_SPEC "~[long]" TEST_PREFIX "unit: ")
-catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: " PROPERTIES LABELS long)
+# ctest -j2 runs two tests at once, many of them with two OpenMP threads, on two cores: threads
+# that spin at a barrier (GOMP's default) then burn the time slice of the other test's threads,
+# and measured here a pair of 0.2 s tests took anything from 1 to 22 s. Waiting threads sleep.
+set(GHOSTFLOW_TEST_ENVIRONMENT OMP_WAIT_POLICY=passive)
+catch_discover_tests(ghostflow_tests TEST_SPEC "~[long]" TEST_PREFIX "unit: "
+                     PROPERTIES ENVIRONMENT "${GHOSTFLOW_TEST_ENVIRONMENT}")
+catch_discover_tests(ghostflow_tests TEST_SPEC "[long]" TEST_PREFIX "long: "
+                     PROPERTIES LABELS long ENVIRONMENT "${GHOSTFLOW_TEST_ENVIRONMENT}")
 
 # The job store (server/store) against real SQLite files, without a daemon.
 file(GLOB STORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
@@ -126,7 +132,7 @@ add_dependencies(ghostflow_integration_tests ghostflowd)
 ghostflow_test_pch(ghostflow_integration_tests <nlohmann/json.hpp>)
 ghostflow_test_without_numerics(ghostflow_integration_tests)
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[integration]" TEST_PREFIX "integration: "
-                     PROPERTIES LABELS integration TIMEOUT 120)
+                     PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "${GHOSTFLOW_TEST_ENVIRONMENT}")
 # The bounded load test (test_load.cpp, tag [load]): 100 clients on loopback, latencies printed.
 # Under the label `long`, so that the default suite leaves it out: ctest -R '^load:' -V runs it.
 catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[load]" TEST_PREFIX "load: "

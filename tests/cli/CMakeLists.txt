@@ -21,5 +21,6 @@ if(CLI_INTEGRATION_SOURCES)
   add_dependencies(ghostflow_cli_integration_tests ghostflowd ghostflow)
   ghostflow_test_pch(ghostflow_cli_integration_tests <nlohmann/json.hpp>)
   ghostflow_test_without_numerics(ghostflow_cli_integration_tests)
-  catch_discover_tests(ghostflow_cli_integration_tests TEST_PREFIX "cli integration: ")
+  catch_discover_tests(ghostflow_cli_integration_tests TEST_PREFIX "cli integration: "
+                       PROPERTIES ENVIRONMENT "${GHOSTFLOW_TEST_ENVIRONMENT}")
 endif()
