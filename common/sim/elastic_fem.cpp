@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -101,22 +102,36 @@ void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Pos
   }
 }
 
+ElasticFem::ElementLinearisation ElasticFem::linearise(const Positions& x, std::size_t e) const {
+  const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
+  const EnergyDensity w = law_.evaluate(s.I, s.J);
+  ElementLinearisation L;
+  L.F = s.F;
+  L.adjC = adjugate(s.C);
+  L.FadjC = s.F * L.adjC;
+  L.invJ = 1 / s.J;
+  L.W_I = w.W_I;
+  L.W_II = w.W_II;
+  L.W_IJ = w.W_IJ;
+  L.W_JJ = w.W_JJ;
+  L.c = w.W_J / s.J;
+  return L;
+}
+
 namespace {
 
 // The derivative of an element's energy gradient rows along the edge-matrix change dDs (the
-// directional derivative of P = 2 W_I F + (W_J / J) F adj(C), then A0 dP Dm^-T).
-Mat32 gradient_derivative(const ElementStrain& s, const EnergyDensity& w, const Eigen::Matrix2d& Dm_inv, double A0,
+// directional derivative of P = 2 W_I F + c F adj(C), c = W_J / J, then A0 dP Dm^-T).
+Mat32 gradient_derivative(const ElasticFem::ElementLinearisation& L, const Eigen::Matrix2d& Dm_inv, double A0,
                           const Mat32& dDs) {
   const Mat32 dF = dDs * Dm_inv;
-  const Eigen::Matrix2d adjC = adjugate(s.C);
-  const Eigen::Matrix2d dC = dF.transpose() * s.F + s.F.transpose() * dF;
-  const double dI = 2.0 * (s.F.array() * dF.array()).sum();
-  const double dJ = ((s.F * adjC).array() * dF.array()).sum() / s.J;
-  const double dW_I = w.W_II * dI + w.W_IJ * dJ;
-  const double dW_J = w.W_IJ * dI + w.W_JJ * dJ;
-  const double c = w.W_J / s.J;
-  const double dc = dW_J / s.J - w.W_J * dJ / (s.J * s.J);
-  const Mat32 dP = 2.0 * dW_I * s.F + 2.0 * w.W_I * dF + dc * (s.F * adjC) + c * (dF * adjC + s.F * adjugate(dC));
+  const Eigen::Matrix2d dC = dF.transpose() * L.F + L.F.transpose() * dF;
+  const double dI = 2.0 * (L.F.array() * dF.array()).sum();
+  const double dJ = (L.FadjC.array() * dF.array()).sum() * L.invJ;  // dJ/dF = F adj(C) / J
+  const double dW_I = L.W_II * dI + L.W_IJ * dJ;
+  const double dW_J = L.W_IJ * dI + L.W_JJ * dJ;
+  const double dc = (dW_J - L.c * dJ) * L.invJ;
+  const Mat32 dP = 2.0 * dW_I * L.F + 2.0 * L.W_I * dF + dc * L.FadjC + L.c * (dF * L.adjC + L.F * adjugate(dC));
   return A0 * dP * Dm_inv.transpose();
 }
 
@@ -126,8 +141,7 @@ void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vect
   entries.reserve(entries.size() + 81 * tris_.size());
   for (std::size_t e = 0; e < tris_.size(); ++e) {
     const Triangle& t = tris_[e];
-    const ElementStrain s = strain_of(x, t, Dm_inv_[e]);
-    const EnergyDensity w = law_.evaluate(s.I, s.J);
+    const ElementLinearisation L = linearise(x, e);
     for (int v = 0; v < 3; ++v)
       for (int c = 0; c < 3; ++c) {
         // A unit move of vertex v along axis c changes the edge matrix Ds = [x1 - x0, x2 - x0].
@@ -136,7 +150,7 @@ void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vect
         dDs(c, 0) = d0;
         dDs(c, 1) = d1;
         std::array<Vec3, 3> rows;
-        store_rows(rows, gradient_derivative(s, w, Dm_inv_[e], A0_[e], dDs));
+        store_rows(rows, gradient_derivative(L, Dm_inv_[e], A0_[e], dDs));
         for (int r = 0; r < 3; ++r)
           for (int k = 0; k < 3; ++k)
             entries.emplace_back(3 * t[r] + k, 3 * t[v] + c, scale * rows[r][k]);
@@ -145,18 +159,32 @@ void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vect
 }
 
 void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {
-  const std::size_t ne = tris_.size();
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) {
+  const std::size_t ne = tris_.size(), nn = node_count();
+  // A Krylov solve (or the power iteration) asks for many products at one x: the strain and the
+  // law's derivatives there are kept, with a copy of this capsule's nodes to tell when x moved.
+  const bool fresh = lin_x_.size() == nn && std::equal(lin_x_.begin(), lin_x_.end(), x.begin() + long(first_));
+  if (!fresh) {
+    lin_x_.assign(x.begin() + long(first_), x.begin() + long(first_ + nn));
+    lin_.resize(ne);
+  }
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
+    element_gradient_derivatives(ne * me / threads, ne * (me + 1) / threads, x, v, !fresh);
+  }
+  gather(out);
+}
+
+void ElasticFem::element_gradient_derivatives(std::size_t begin, std::size_t end, const Positions& x,
+                                              const std::vector<Vec3>& v, bool relinearise) {
+  for (std::size_t e = begin; e < end; ++e) {
+    if (relinearise) lin_[e] = linearise(x, e);
     const Triangle& t = tris_[e];
-    const ElementStrain s = strain_of(x, t, Dm_inv_[e]);
-    const EnergyDensity w = law_.evaluate(s.I, s.J);
     Mat32 dDs;
     dDs.col(0) = v[t[1]] - v[t[0]];
     dDs.col(1) = v[t[2]] - v[t[0]];
-    store_rows(elem_grad_[e], gradient_derivative(s, w, Dm_inv_[e], A0_[e], dDs));
+    store_rows(elem_grad_[e], gradient_derivative(lin_[e], Dm_inv_[e], A0_[e], dDs));
   }
-  gather(out);
 }
 
 void ElasticFem::gather(std::vector<Vec3>& out) const {

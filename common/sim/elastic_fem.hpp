@@ -44,7 +44,20 @@ class ElasticFem final : public ForceTerm {
   std::size_t first_node() const { return first_; }
   const StrainEnergy& law() const { return law_; }
 
+  // What the force derivative of one element needs of its state at x (P = 2 W_I F + c F adj(C),
+  // c = W_J / J): the same for every direction, so computed once per x.
+  struct ElementLinearisation {
+    Eigen::Matrix<double, 3, 2> F, FadjC;
+    Eigen::Matrix2d adjC;
+    double invJ, W_I, W_II, W_IJ, W_JJ, c;
+  };
+
  private:
+  ElementLinearisation linearise(const Positions& x, std::size_t e) const;
+  // The derivative rows of elements [begin, end) along v, re-linearising them at x first when
+  // asked: the implicit steps' hot loop, compiled twice like element_gradients.
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradient_derivatives(
+      std::size_t begin, std::size_t end, const Positions& x, const std::vector<Vec3>& v, bool relinearise);
   // Adds minus the per-element gradient rows into out, node by node (gather, no atomics).
   void gather(std::vector<Vec3>& out) const;
   // The energy gradient rows of elements [begin, end), and their area ratios: the hot loop,
@@ -66,6 +79,9 @@ class ElasticFem final : public ForceTerm {
   std::vector<std::array<Vec3, 3>> elem_grad_;
   std::vector<int> node_start_, node_slot_;
   std::vector<double> J_;
+  // The linearisation of the last add_force_derivative() call and the nodes it was made at.
+  std::vector<ElementLinearisation> lin_;
+  Positions lin_x_;
 };
 
 }  // namespace ghostflow::sim

@@ -16,6 +16,7 @@
 // Both are Stokes-only (the spec refuses them for reynolds > 0). A step whose solve misses its
 // tolerance is not taken: X is unchanged and last_solve() says so, so the run fails with a
 // diagnosis instead of taking an inaccurate step.
+#include "first_guess.hpp"
 #include "time_integrator.hpp"
 
 namespace ghostflow::sim {
@@ -39,11 +40,12 @@ class SemiImplicitEuler final : public LinearlyImplicitStep {
   // The right-hand side's; every Krylov iteration costs about one more (see last_solve()).
   int evaluations_per_step() const override { return 1; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
-  void save_state(StateWriter& w) const override { w.positions(k_); }
-  void load_state(StateReader& r) override { k_ = r.positions(); }
+  void save_state(StateWriter& w) const override { guess_.save(w); }
+  void load_state(StateReader& r) override { guess_.load(r); }
 
  private:
-  std::vector<Vec3> k_;  // the last step's velocity: the next solve's first guess
+  std::vector<Vec3> k_;  // the step's velocity dX/dt
+  FirstGuess guess_;     // from the last two steps' velocities
 };
 
 // last_solve(): both solves, iterations summed, the larger residual.
@@ -54,17 +56,18 @@ class Rosenbrock2 final : public LinearlyImplicitStep {
   int evaluations_per_step() const override { return 2; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
   void save_state(StateWriter& w) const override {
-    w.positions(k1_);
-    w.positions(k2_);
+    guess1_.save(w);
+    guess2_.save(w);
   }
   void load_state(StateReader& r) override {
-    k1_ = r.positions();
-    k2_ = r.positions();
+    guess1_.load(r);
+    guess2_.load(r);
   }
 
  private:
   Positions x_stage_;
-  std::vector<Vec3> k1_, k2_;  // the last step's stages: the next solves' first guesses
+  std::vector<Vec3> k1_, k2_;  // the step's stages
+  FirstGuess guess1_, guess2_;  // each from the last two steps' same stage
   std::vector<Vec3> b2_, u2_, u2_mem_;
 };
 

@@ -119,18 +119,18 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   if (!guess) {
     sol = gmres.solve(rhs);
     report.iterations += int(gmres.iterations());
+    report.residual = gmres.error();
   } else if (r0_norm <= tolerance * bn) {
     sol = *guess;  // already within the tolerance: nothing to iterate
+    report.residual = r0_norm / bn;
   } else {
     gmres.setTolerance(tolerance * bn / r0_norm);
     sol = *guess + gmres.solve(r0);
     report.iterations += int(gmres.iterations());
+    report.residual = gmres.error() * r0_norm / bn;
   }
-
-  Eigen::VectorXd Ak;
-  A.apply(sol, Ak);
-  report.residual = bn > 0 ? (rhs - Ak).norm() / bn : 0.0;
-  report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= 2 * tolerance;
+  if (!(bn > 0)) report.residual = 0;
+  report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= tolerance;
   k.resize(nn);
   for (std::size_t i = 0; i < nn; ++i) k[i] = sol.segment<3>(Eigen::Index(3 * i));
   return report;

@@ -15,12 +15,13 @@
 
 namespace ghostflow::sim {
 
-// k = the solution; the report carries the recomputed residual |b - (I - c J) k| / |b| and whether
-// it is within twice `tolerance` (GMRES's own estimate and the recomputed residual differ by the
-// round-off of the Arnoldi basis, no more).
+// k = the solution; the report carries the relative residual |b - (I - c J) k| / |b| that GMRES
+// reached and whether it is within `tolerance`. It is GMRES's own value (the Householder
+// variant's residual recurrence, exact to the round-off of the basis), not a recomputed one: a
+// recomputation would cost one more operator product a solve, 10 % of a typical solve.
 //
-// Warm start: a `k` of the right size on entry (the same stage's solution a step earlier, which
-// moves by O(dt) a step) is the first guess; GMRES then only has to reduce the guess's residual
+// Warm start: a `k` of the right size on entry (the same stage's solutions of the last steps,
+// extrapolated: first_guess.hpp) is the first guess; GMRES then only has to reduce the guess's residual
 // r0 to tolerance x |b|, not |b| itself, which saves log(r0/|b|) / log(its convergence rate)
 // iterations for one more operator product (r0's). The stopping criterion stays the same
 // relative residual against |b|, guess or not. An empty `k` starts from zero.

@@ -37,7 +37,7 @@ class VelocityField {
 struct LinearSolveReport {
   int solves = 1;      // linear systems solved in the step
   int iterations = 0;  // summed over them
-  double residual = 0;  // |b - A dx| / |b|, recomputed after the solve
+  double residual = 0;  // |b - A dx| / |b| reached (GMRES's residual)
   bool converged = true;
 };
 

@@ -190,3 +190,36 @@ TEST_CASE("the assembled Hessian times v is minus the force derivative along v",
     CHECK((Eigen::MatrixXd(H) - Eigen::MatrixXd(H).transpose()).cwiseAbs().maxCoeff() < 1e-9 * Eigen::MatrixXd(H).cwiseAbs().maxCoeff());
   }
 }
+
+TEST_CASE("the force derivative follows the nodes: after a move it is the one of a fresh membrane there", "[membrane]") {
+  // The term keeps its linearisation between products at the same x; a product at other nodes
+  // must not reuse it.
+  const TriMesh mesh = make_cubed_sphere(5, 1.0);
+  const Positions x1 = deformed(mesh, 0.05, 13), x2 = deformed(mesh, 0.08, 14);
+  std::vector<Vec3> v(x1.size());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gauss;
+  for (Vec3& e : v) e = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& [name, law] : laws()) {
+    ElasticFem used(mesh, law, 2), fresh(mesh, law, 2);
+    std::vector<Vec3> a(x1.size(), Vec3::Zero()), b(x1.size(), Vec3::Zero()), c(x1.size(), Vec3::Zero());
+    used.add_force_derivative(x1, v, a);
+    used.add_force_derivative(x2, v, b);
+    fresh.add_force_derivative(x2, v, c);
+    double moved = 0, worst = 0;
+    for (std::size_t n = 0; n < x1.size(); ++n) {
+      moved = std::max(moved, (a[n] - c[n]).norm());
+      worst = std::max(worst, (b[n] - c[n]).norm());
+    }
+    INFO(name << ": at x2, used vs fresh " << worst << "; x1 vs x2 " << moved);
+    CHECK(moved > 1e-3 * worst + 1e-8);  // the two points differ, so the test can tell
+    CHECK(worst == 0.0);
+    // Back at x1 (re-linearised), then once more there (kept): both equal the first product.
+    std::vector<Vec3> back(x1.size(), Vec3::Zero()), again(x1.size(), Vec3::Zero());
+    used.add_force_derivative(x1, v, back);
+    used.add_force_derivative(x1, v, again);
+    bool same = true;
+    for (std::size_t n = 0; n < x1.size(); ++n) same = same && back[n] == a[n] && again[n] == a[n];
+    CHECK(same);
+  }
+}
