@@ -10,7 +10,7 @@
 // worse, because S_near does not filter the sub-grid force patterns that the kernel's own S
 // filters (README, "Stiff membranes"). The iterations therefore grow with c times the stiffest
 // grid-resolved mode: from zero ~25 at 100x the explicit limit, ~90 at 600x (32^3); the warm
-// start below takes the 600x case to ~48.
+// start below (an extrapolated first guess) takes the 600x case to ~29.
 #include "time_integrator.hpp"
 
 namespace ghostflow::sim {
