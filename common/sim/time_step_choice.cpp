@@ -12,8 +12,18 @@ namespace ghostflow::sim {
 namespace {
 
 constexpr double stability_safety = 0.8;
-constexpr double first_order_fraction = 0.25, first_order_cap = 0.005;
-constexpr double second_order_fraction = 1.0, second_order_cap = 0.04;
+constexpr double first_order_fraction = 0.25, second_order_fraction = 1.0;
+
+// The cap on gamma_dot dt, by integrator (the measured D errors behind them: time_step_choice.hpp).
+double accuracy_cap(Integrator i) {
+  switch (i) {
+    case Integrator::euler: return 0.005;
+    case Integrator::semi_implicit: return 0.001;
+    case Integrator::rk2: return 0.04;
+    case Integrator::ros2: return 0.01;
+  }
+  return 0.001;
+}
 constexpr double solver_factor = 1000;
 // The measured scaling laws of the explicit limit (README, Stability and Bending).
 constexpr double elastic_limit_constant = 41, bending_limit_constant = 11;
@@ -38,8 +48,8 @@ double membrane_time_scale(const Scene& sc) {
 
 double accuracy_time_step(const Scene& sc) {
   const double tau = membrane_time_scale(sc);
-  return second_order(sc.numerics.integrator) ? std::min(second_order_fraction * tau, second_order_cap)
-                                              : std::min(first_order_fraction * tau, first_order_cap);
+  const Integrator i = sc.numerics.integrator;
+  return std::min((second_order(i) ? second_order_fraction : first_order_fraction) * tau, accuracy_cap(i));
 }
 
 double rule_of_thumb_explicit_limit(const Scene& sc) {

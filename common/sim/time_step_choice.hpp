@@ -7,21 +7,24 @@
 //    must follow, tau = min(Ca, eta a^3 / kappa) in units of 1/gamma_dot (the membrane's shear
 //    relaxation time eta a / G_s and, with bending, its bending one): 0.25 tau for the
 //    first-order steps (euler, semi_implicit), tau for the second-order ones (rk2, ros2), and
-//    never more than 0.005 (first order) or 0.04 (second order) so that the shear's own rotation
-//    is followed (forward Euler gains ~1.6 gamma_dot dt of amplitude per turn of the vorticity);
+//    never more than a cap on gamma_dot dt by integrator, so that the deformation the shear
+//    drives is followed: euler 0.005, semi_implicit 0.001, rk2 0.04, ros2 0.01;
 //  - the linear solver (semi_implicit, ros2): 1000 times the explicit limit. The implicit steps
 //    have no stability bound, but unpreconditioned GMRES needs more iterations the further dt is
 //    past that limit (measured: ~25 at 30x, ~95 at 630x), and past ~1000x it outgrows its restart
 //    length and stalls;
 //  - inertia (reynolds > 0): 0.8 of the explicit advection's limit (inertia_limits.hpp);
 // and then shortens it to outputs.every / k (k whole) so that samples fall on steps.
-// The accuracy constants come from our own convergence runs (the 2:1 oblate ghost at G = 0.03,
-// beta = 100: the first-order step's D(2) error is about 1.8 % x dt/tau, the second-order one's
-// about 0.02 % x (dt/tau)^2), so that the auto step keeps D within about 0.5 % (first order) and
-// 0.05 % (second order) of its converged value there; they are not tuned to any published number.
-// Measured on a stiff sphere's deformation (D(0) = 0, the README's stability map) the first-order
-// fraction is about 5 times too large (semi_implicit 3-5 % off rk2 at beta >= 1e3): the oblate's
-// rest shape dilutes its relative error. Recalibrating on D - D(0) is still to be done.
+// The accuracy constants come from our own convergence runs, not from any published number. The
+// fractions of tau: the 2:1 oblate ghost at G = 0.03, beta = 100 (the first-order step's D(2)
+// error is about 1.8 % x dt/tau, the second-order one's about 0.02 % x (dt/tau)^2). The caps: the
+// stiff Evans-Skalak sphere (D(0) = 0, so D is all deformation; n = 18, 32^3, to gamma_dot t =
+// 0.5), whose D error is flat in gamma_dot dt rather than in dt/tau. semi_implicit's is first
+// order with |dD| up to 0.45 gamma_dot dt (beta 1e3, G 0.03: -4.8 % of D at dt 0.005, -0.62 % at
+// 6.25e-4; 0.25 gamma_dot dt at beta 100, 0.15 at 1e4, 0.34 at G 0.3), so its cap 0.001 keeps
+// |dD| below about 5e-4; ros2's is second order, |dD| up to 4.6 (gamma_dot dt)^2, 5e-4 at its cap
+// 0.01. Explicit Euler at 0.005 is within 0.3 % of rk2 wherever both run (0.17 gamma_dot dt at
+// most), and rk2 is limited by stability long before its cap matters on these membranes.
 #include "scene.hpp"
 #include "types.hpp"
 

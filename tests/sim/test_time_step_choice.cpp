@@ -78,9 +78,12 @@ TEST_CASE("auto: the run takes the step it chose and records why", "[time_step]"
 
 TEST_CASE("auto: a linearly implicit step on the red-cell modulus goes far past the explicit limit, up to what "
           "GMRES can solve", "[time_step]") {
-  const Scene sc = auto_scene(Integrator::semi_implicit, 8.3e4);
+  // A stiffer membrane (G = Ca = 0.003, so K / (eta gamma_dot a) = 2.8e7), whose explicit limit is short
+  // enough that the solver's bound, not accuracy, sets the step.
+  Scene sc = auto_scene(Integrator::semi_implicit, 8.3e4);
+  sc.capsule().membrane.G = 0.003;
   const TimeStepChoice c = resolve_time_step(sc);
-  INFO("dt " << c.dt << ", explicit limit " << c.explicit_limit);
+  INFO("dt " << c.dt << ", explicit limit " << c.explicit_limit << ", accuracy " << c.accuracy_limit);
   CHECK(c.limited_by == "solver");
   CHECK(c.solver_limit == Approx(1000 * c.explicit_limit));
   CHECK(c.dt <= c.solver_limit);
@@ -90,16 +93,23 @@ TEST_CASE("auto: a linearly implicit step on the red-cell modulus goes far past 
 
 TEST_CASE("auto: accuracy is a fraction of the membrane's time scale, by the integrator's order", "[time_step]") {
   // Neo-Hookean: G_s = Eh/3, so tau = Ca = 3 G.
-  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.004, 16, 0.001, 0.1);
-  CHECK(membrane_time_scale(sc) == Approx(0.012));
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.0002, 16, 0.001, 0.1);
+  CHECK(membrane_time_scale(sc) == Approx(0.0006));
   sc.numerics.integrator = Integrator::euler;
-  CHECK(accuracy_time_step(sc) == Approx(0.003));
+  CHECK(accuracy_time_step(sc) == Approx(0.00015));
+  sc.numerics.integrator = Integrator::semi_implicit;
+  CHECK(accuracy_time_step(sc) == Approx(0.00015));
   sc.numerics.integrator = Integrator::ros2;
-  CHECK(accuracy_time_step(sc) == Approx(0.012));
-  // A soft membrane: the caps that follow the shear's rotation take over.
+  CHECK(accuracy_time_step(sc) == Approx(0.0006));
+  // A soft membrane: the caps that follow the deformation the shear drives take over, by
+  // integrator.
   sc.capsule().membrane.G = 1;
+  CHECK(accuracy_time_step(sc) == Approx(0.01));
+  sc.numerics.integrator = Integrator::rk2;
   CHECK(accuracy_time_step(sc) == Approx(0.04));
   sc.numerics.integrator = Integrator::semi_implicit;
+  CHECK(accuracy_time_step(sc) == Approx(0.001));
+  sc.numerics.integrator = Integrator::euler;
   CHECK(accuracy_time_step(sc) == Approx(0.005));
   // Bending: its relaxation time eta a^3 / kappa = G / kb when that is the shorter one.
   sc.capsule().membrane.bending.modulus = 100;

@@ -38,7 +38,10 @@ TEST_CASE("stability map: the red-cell modulus is refused explicitly and runs se
   CHECK(explicit_step.dt_limited_by == "stability");
   const CellOutcome implicit_step = run({ShapeType::spheroid, 8.3e4, 0.03, Integrator::semi_implicit});
   REQUIRE(implicit_step.status == "succeeded");
-  CHECK(implicit_step.dt_limited_by == "solver");
+  // Set by accuracy (gamma_dot dt 0.001) or by what GMRES can solve, never by stability: far past
+  // the explicit limit, which is about 1.6e-6 here.
+  CHECK((implicit_step.dt_limited_by == "accuracy" || implicit_step.dt_limited_by == "solver"));
+  CHECK(implicit_step.dt > 300 * 1.6e-6);
   CHECK(std::abs(implicit_step.area_change) < 5e-4);
 }
 
