@@ -5,11 +5,6 @@
 // by O(dt) and the extrapolation by O(dt^2); GMRES then only has to reduce a smaller residual
 // (stiff_solve.hpp). With one solution (the first step after the start) it is that solution; with
 // none, empty (GMRES starts from zero).
-//
-// It also sizes the next solve's Krylov basis from the last one's iterations: Eigen's GMRES
-// allocates and zeroes restart + 1 vectors of the system's size each solve (19 MB at 7,778
-// nodes and restart 100), which costs more than the solve itself when a good guess leaves one or
-// two iterations to do.
 #include "state_archive.hpp"
 #include "types.hpp"
 
@@ -21,17 +16,13 @@ class FirstGuess {
  public:
   // Into `guess` (resized; left empty when there is no history).
   void predict(std::vector<Vec3>& guess) const;
-  // The step's converged solution and the GMRES iterations it took.
-  void record(const std::vector<Vec3>& k, int iterations);
-  // The restart length for the next solve: twice the last solve's iterations and 10 more, within
-  // [20, longest]; `longest` for the first solve.
-  int restart(int longest) const;
+  // The step's converged solution.
+  void record(const std::vector<Vec3>& k);
   void save(StateWriter& w) const;
   void load(StateReader& r);
 
  private:
   std::vector<Vec3> last_, before_last_;
-  int last_iterations_ = -1;  // none yet
 };
 
 }  // namespace ghostflow::sim

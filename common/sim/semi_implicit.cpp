@@ -10,10 +10,9 @@ namespace ghostflow::sim {
 void SemiImplicitEuler::end_step(VelocityField& field, Positions& x, double dt) {
   // Solved for the velocity k = dX/dt, whose right-hand side is u(X^n) itself.
   guess_.predict(k_);
-  report_ = solve_stiff_system(field, x, dt, u_, tolerance_, max_iterations_, k_,
-                               guess_.restart(longest_restart(max_iterations_)));
+  report_ = solve_stiff_system(field, x, dt, u_, tolerance_, max_iterations_, k_);
   if (!report_.converged) return;
-  guess_.record(k_, report_.iterations);
+  guess_.record(k_);
   for (std::size_t n = 0; n < x.size(); ++n) x[n] += dt * k_[n];
   field.end_step();
 }
@@ -22,8 +21,7 @@ void Rosenbrock2::end_step(VelocityField& field, Positions& x, double dt) {
   const double gamma = 1 + 1 / std::sqrt(2.0);
   const std::size_t nn = x.size();
   guess1_.predict(k1_);
-  report_ = solve_stiff_system(field, x, gamma * dt, u_, tolerance_, max_iterations_, k1_,
-                               guess1_.restart(longest_restart(max_iterations_)));
+  report_ = solve_stiff_system(field, x, gamma * dt, u_, tolerance_, max_iterations_, k1_);
   if (!report_.converged) return;
 
   x_stage_.resize(nn);
@@ -33,15 +31,14 @@ void Rosenbrock2::end_step(VelocityField& field, Positions& x, double dt) {
   for (std::size_t n = 0; n < nn; ++n) b2_[n] = u2_[n] - 2 * k1_[n];
   // The operator is linearised at X^n, as for k1 (the W-method's one matrix a step).
   guess2_.predict(k2_);
-  const LinearSolveReport second = solve_stiff_system(field, x, gamma * dt, b2_, tolerance_, max_iterations_, k2_,
-                                                      guess2_.restart(longest_restart(max_iterations_)));
+  const LinearSolveReport second = solve_stiff_system(field, x, gamma * dt, b2_, tolerance_, max_iterations_, k2_);
   report_.solves = 2;
   report_.iterations += second.iterations;
   report_.residual = std::max(report_.residual, second.residual);
   report_.converged = second.converged;
   if (!report_.converged) return;
-  guess1_.record(k1_, report_.iterations - second.iterations);
-  guess2_.record(k2_, second.iterations);
+  guess1_.record(k1_);
+  guess2_.record(k2_);
   for (std::size_t n = 0; n < nn; ++n) x[n] += dt * (1.5 * k1_[n] + 0.5 * k2_[n]);
   field.end_step();
 }

@@ -82,7 +82,7 @@ struct generic_product_impl<ghostflow::sim::detail::StepOperator, Rhs, SparseSha
 namespace ghostflow::sim {
 
 LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, double c, const std::vector<Vec3>& b,
-                                     double tolerance, int max_iterations, std::vector<Vec3>& k, int restart) {
+                                     double tolerance, int max_iterations, std::vector<Vec3>& k) {
   const std::size_t nn = x.size();
   Eigen::VectorXd rhs(Eigen::Index(3 * nn));
   for (std::size_t i = 0; i < nn; ++i) rhs.segment<3>(Eigen::Index(3 * i)) = b[i];
@@ -91,7 +91,9 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   Eigen::GMRES<detail::StepOperator, Eigen::IdentityPreconditioner> gmres;
   gmres.setTolerance(tolerance);
   gmres.setMaxIterations(max_iterations);
-  gmres.set_restart(restart > 0 ? restart : longest_restart(max_iterations));
+  // Restarts lose the Krylov space; a stiff step needs ~100 iterations, and a basis of 100 vectors
+  // of 3 x nodes doubles is small next to the fluid grid.
+  gmres.set_restart(std::min(max_iterations, 100));
   gmres.compute(A);
   const double bn = rhs.norm();
   LinearSolveReport report;

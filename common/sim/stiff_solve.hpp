@@ -25,13 +25,7 @@ namespace ghostflow::sim {
 // r0 to tolerance x |b|, not |b| itself, which saves log(r0/|b|) / log(its convergence rate)
 // iterations for one more operator product (r0's). The stopping criterion stays the same
 // relative residual against |b|, guess or not. An empty `k` starts from zero.
-//
-// `restart`: the Krylov basis's length before GMRES restarts (0: min(max_iterations, 100)).
 LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, double c, const std::vector<Vec3>& b,
-                                     double tolerance, int max_iterations, std::vector<Vec3>& k, int restart = 0);
-
-// The longest restart the steps use: a stiff step needs ~100 iterations from zero, and a basis of
-// 100 vectors of 3 x nodes doubles is small next to the fluid grid.
-inline int longest_restart(int max_iterations) { return max_iterations < 100 ? max_iterations : 100; }
+                                     double tolerance, int max_iterations, std::vector<Vec3>& k);
 
 }  // namespace ghostflow::sim
