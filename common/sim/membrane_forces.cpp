@@ -1,6 +1,7 @@
 #include "membrane_forces.hpp"
 
 #include "global_area.hpp"
+#include "nodal_area.hpp"
 
 #include <stdexcept>
 
@@ -13,9 +14,18 @@ MembraneForces::MembraneForces(const std::vector<TriMesh>& meshes, const std::ve
   for (std::size_t c = 0; c < meshes.size(); ++c) {
     const MembraneSpec& m = capsules[c].membrane;
     CapsuleTerms ct;
-    auto elastic = std::make_unique<ElasticFem>(meshes[c], StrainEnergy::from_spec(m), threads, nodes_);
+    // On node patches, Evans-Skalak's area term K/2 (J - 1)^2 leaves the elements, which keep
+    // its shear part (the spec allows "node" for that law only).
+    const bool nodal = m.area_discretisation == AreaDiscretisation::node;
+    if (nodal && m.law != LawType::evans_skalak)
+      throw std::invalid_argument("area_discretisation node: Evans-Skalak only");
+    MembraneSpec element_law = m;
+    if (nodal) element_law.beta = 0;
+    auto elastic = std::make_unique<ElasticFem>(meshes[c], StrainEnergy::from_spec(element_law), threads, nodes_);
     ct.elastic = elastic.get();
     terms_.push_back(std::move(elastic));
+    if (nodal)
+      terms_.push_back(std::make_unique<NodalAreaDilation>(meshes[c], area_modulus_in_law_units(m) / m.G, nodes_));
     if (m.bending.modulus > 0) {
       auto bending = std::make_unique<HelfrichBending>(meshes[c], bending_in_flow_units(m), threads, nodes_);
       ct.bending = bending.get();

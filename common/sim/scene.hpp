@@ -49,6 +49,10 @@ struct BendingSpec {
 // Strain-energy law. Moduli are given through G = eta*gamma_dot*a / M, with M the law's own
 // modulus: Eh (neo-Hookean, quadratic preset), mu (Evans-Skalak), G_s (Skalak), or the modulus
 // the quadratic alphas are expressed in.
+// Where the law's area-dilation energy is evaluated: per triangle (the law as written) or on node
+// patches (nodal_area.hpp, Evans-Skalak only), which does not lock a stiff membrane.
+enum class AreaDiscretisation { element, node };
+
 struct MembraneSpec {
   LawType law = LawType::neo_hookean;
   double G = 0.0;
@@ -59,6 +63,7 @@ struct MembraneSpec {
   // k_A / M of a penalty (k_A/2) (A - A0)^2 / A0 on the capsule's total area (global_area.hpp);
   // 0: none.
   double global_area_modulus = 0.0;
+  AreaDiscretisation area_discretisation = AreaDiscretisation::element;
 };
 
 struct FlowSpec {
@@ -127,7 +132,7 @@ struct CapsuleSpec {
 
 struct Scene {
   std::string name;
-  std::vector<CapsuleSpec> capsules{CapsuleSpec{}};  // at least one; their nodes share one array
+  std::vector<CapsuleSpec> capsules = std::vector<CapsuleSpec>(1);  // at least one; their nodes share one array
   // The first capsule: the only one of a one-capsule job (linear theory, the paper's scenes).
   CapsuleSpec& capsule() { return capsules.front(); }
   const CapsuleSpec& capsule() const { return capsules.front(); }

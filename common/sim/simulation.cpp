@@ -117,27 +117,42 @@ void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const Linea
 
 // Area locking: with K far above the viscous stress, each flat triangle's area is all but fixed,
 // and the immersed boundary's smooth node velocities cannot keep every triangle's area while the
-// membrane turns. Measured on a sphere (Evans-Skalak, G = 0.03, 32^3, whose membrane should turn
-// at gamma_dot/2, 28.6 degrees per unit of gamma_dot t): K/(eta gamma_dot a) = 3.3e4 turns at
-// 28.8, 3.3e5 at 14.1, 2.8e6 at 5.3 (n = 18) and 1.3 (n = 36: a finer mesh locks more). The
-// explicit and implicit steps lock alike (it is the discretisation, not the time step).
-constexpr double max_unlocked_area_stiffness = 1e5;
+// membrane turns. Measured on a sphere (Evans-Skalak, G = 0.03, 32^3, semi_implicit dt 1e-3, to
+// gamma_dot t = 0.5; its membrane turns at about 32 degrees per unit of gamma_dot t when soft),
+// per element: K/(eta gamma_dot a) = 3.3e4 turns at 28.8, 3.3e5 at 14.1 (n = 18) and 11.8
+// (n = 36), 2.8e6 at 5.3 (n = 18) and 1.3 (n = 36: a finer mesh locks more; 5.3 on 64^3). The explicit
+// and implicit steps lock alike (it is the discretisation, not the time step). On node patches
+// (nodal_area.hpp) the same runs turn at 31.8 (3.3e4), 30.3 and 25.1 (3.3e5, n = 18 and 36), 24.9
+// and 21.1 (2.8e6): about three quarters of the free rate at the red cell's modulus, where the
+// per-element term is stuck.
+constexpr double max_unlocked_area_stiffness_element = 1e5, max_unlocked_area_stiffness_node = 1e6;
 
 void warn_of_area_locking(RunSummary& r, const Scene& sc) {
   for (std::size_t c = 0; c < sc.capsules.size(); ++c) {
     const MembraneSpec& m = sc.capsules[c].membrane;
     const double stiffness = area_modulus_in_law_units(m) / m.G;  // K / (eta gamma_dot a)
-    if (!(stiffness > max_unlocked_area_stiffness)) continue;
+    const bool nodal = m.area_discretisation == AreaDiscretisation::node;
+    const double limit = nodal ? max_unlocked_area_stiffness_node : max_unlocked_area_stiffness_element;
+    if (!(stiffness > limit)) continue;
     const std::string who = sc.capsules.size() > 1 ? "capsule " + std::to_string(c) + ": " : "";
-    r.warnings.push_back(
-        {"membrane_area_locking",
-         who + "the area modulus is K = " + text(stiffness) + " eta gamma_dot a, above " +
-             text(max_unlocked_area_stiffness) + ": the triangles' areas then lock the membrane's tangential motion "
-             "(a sphere's membrane that should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a "
-             "fifth or less at 2.8e6 on 32^3), so its motion and inclination are those of a stuck membrane, not of an "
-             "inextensible one; a finer mesh locks more, a finer grid less. Read the motion as unconverged, or hold "
-             "the total area with capsule.membrane.global_area_modulus and a local area modulus K <= 1e5 eta gamma_dot "
-             "a, which does not lock"});
+    const std::string head = who + "the area modulus is K = " + text(stiffness) + " eta gamma_dot a, above " + text(limit);
+    if (nodal) {
+      r.warnings.push_back(
+          {"membrane_area_locking",
+           head + ": even on node patches the areas slow the membrane's tangential motion (a sphere's membrane turns "
+                  "at about three quarters of its free rate at K = 2.8e6 on 32^3), so read its motion and "
+                  "inclination as partly locked; a finer grid locks less"});
+    } else {
+      r.warnings.push_back(
+          {"membrane_area_locking",
+           head + ": the triangles' areas then lock the membrane's tangential motion (a sphere's membrane that "
+                  "should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a fifth or less at 2.8e6 on "
+                  "32^3), so its motion and inclination are those of a stuck membrane, not of an inextensible one; a "
+                  "finer mesh locks more, a finer grid less. Evaluate the area term on node patches "
+                  "(capsule.membrane.area_discretisation: \"node\", Evans-Skalak), which turns at three quarters of "
+                  "the free rate or more up to K = 2.8e6, or hold the total area with "
+                  "capsule.membrane.global_area_modulus and a local area modulus K <= 1e5 eta gamma_dot a"});
+    }
   }
 }
 

@@ -83,6 +83,8 @@ const FieldDoc spontaneous_curvature = declare(field("/capsule/membrane/bending/
                                                    .by_default(0.0).in_unit("1/a"));
 const FieldDoc global_area_modulus = declare(field("/capsule/membrane/global_area_modulus", F::number, "k_A/M, M the law's modulus: a penalty (k_A/2)(A - A0)^2/A0 on the capsule's total area, which holds it without locking the triangles as a stiff local area modulus does; 0: none")
                                                  .ge(0).by_default(0.0));
+const FieldDoc area_discretisation = declare(field("/capsule/membrane/area_discretisation", F::string, "where the area-dilation term K/2 (J - 1)^2 is evaluated: element (per triangle, the law as written) or node (on each node's patch of triangles, which does not lock a stiff membrane); evans_skalak only")
+                                                 .one_of({"element", "node"}).by_default("element"));
 const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
 const FieldDoc viscosity = declare(field("/capsule/membrane/physical/viscosity_cP", F::number, "suspending-fluid viscosity eta").gt(0).in_unit("cP").mandatory());
 const FieldDoc shear_rate = declare(field("/capsule/membrane/physical/shear_rate_per_s", F::number, "shear rate gamma_dot").gt(0).in_unit("1/s").mandatory());
@@ -163,6 +165,8 @@ GHOSTFLOW_NAMES(sim::ReferenceRadius, {sim::ReferenceRadius::equal_volume, "equa
 GHOSTFLOW_NAMES(sim::MeshType, {sim::MeshType::cubed_sphere, "cubed_sphere"});
 GHOSTFLOW_NAMES(sim::LawType, {sim::LawType::neo_hookean, "neo_hookean"}, {sim::LawType::evans_skalak, "evans_skalak"},
                 {sim::LawType::skalak, "skalak"}, {sim::LawType::quadratic, "quadratic"});
+GHOSTFLOW_NAMES(sim::AreaDiscretisation, {sim::AreaDiscretisation::element, "element"},
+                {sim::AreaDiscretisation::node, "node"});
 GHOSTFLOW_NAMES(sim::Driver, {sim::Driver::force_planes, "force_planes"}, {sim::Driver::imposed, "imposed"});
 GHOSTFLOW_NAMES(sim::Symbols, {sim::Symbols::finite_difference, "finite_difference"}, {sim::Symbols::spectral, "spectral"});
 GHOSTFLOW_NAMES(sim::KernelType, {sim::KernelType::cosine, "cosine"}, {sim::KernelType::peskin4, "peskin4"});
@@ -332,6 +336,7 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
       } else {
         m.beta = r.number(doc::beta).value_or(m.beta);
       }
+      read_enum(r, doc::area_discretisation, m.area_discretisation);
       break;
     case sim::LawType::skalak: m.C = r.number(doc::C).value_or(m.C); break;
     case sim::LawType::quadratic: read_quadratic(r, m); break;
@@ -765,7 +770,11 @@ json capsule_json(const sim::CapsuleSpec& c, const json& original) {
   json membrane = {{"law", name_of(m.law)}, {"G", m.G}};
   switch (m.law) {
     case sim::LawType::neo_hookean: break;
-    case sim::LawType::evans_skalak: membrane["beta"] = m.beta; break;
+    case sim::LawType::evans_skalak:
+      membrane["beta"] = m.beta;
+      if (m.area_discretisation != sim::AreaDiscretisation::element)
+        membrane["area_discretisation"] = name_of(m.area_discretisation);
+      break;
     case sim::LawType::skalak: membrane["C"] = m.C; break;
     case sim::LawType::quadratic: membrane["alpha"] = m.alpha; break;
   }

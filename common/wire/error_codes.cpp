@@ -64,7 +64,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"under_resolved_membrane", S::warning, 0, "element edges grew longer than the grid spacing: the kernel leaks between nodes"},
       {"membrane_wrinkling", S::warning, 0, "neighbouring elements meet at more than 30 degrees: the membrane wrinkles or folds at the mesh scale"},
       {"unresolved_inertia", S::warning, 0, "the cell Reynolds number exceeds 2: the grid does not resolve the flow at this Reynolds number"},
-      {"membrane_area_locking", S::warning, 0, "the area modulus exceeds 1e5 eta gamma_dot a: the triangles' areas lock the membrane's tangential motion"},
+      {"membrane_area_locking", S::warning, 0, "the area modulus exceeds 1e5 eta gamma_dot a (1e6 on node patches): the areas lock the membrane's tangential motion"},
   };
   return table;
 }

@@ -1,5 +1,7 @@
 #include "sim/elastic_fem.hpp"
 
+#include "force_term_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -38,20 +40,7 @@ TEST_CASE("nodal forces equal minus the finite-difference gradient of the discre
   const Positions x = deformed(mesh, 0.03, 3);
   for (auto& [name, law] : laws()) {
     ElasticFem m(mesh, law, 2);
-    std::vector<Vec3> F;
-    F = forces_of(m, x);
-    double worst = 0, scale = 0;
-    for (std::size_t n = 0; n < x.size(); n += 7) {
-      for (int c = 0; c < 3; ++c) {
-        Positions xp = x, xm = x;
-        const double e = 1e-6;
-        xp[n][c] += e;
-        xm[n][c] -= e;
-        const double grad = (m.energy(xp) - m.energy(xm)) / (2 * e);
-        worst = std::max(worst, std::abs(F[n][c] + grad));
-        scale = std::max(scale, std::abs(grad));
-      }
-    }
+    const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(m, x, 7);
     std::cout << name << ": max |F + dE/dX| = " << worst << " (max |dE/dX| " << scale << ")\n";
     CHECK(worst < 1e-6 * scale);
   }

@@ -2,6 +2,8 @@
 // and under rigid motions, and it pulls a stretched membrane back without net force.
 #include "sim/global_area.hpp"
 
+#include "force_term_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -28,19 +30,7 @@ TEST_CASE("global area forces equal minus the finite-difference gradient of its 
   const TriMesh m = make_cubed_sphere(4, 1.0);
   GlobalAreaPenalty term(m, 50.0);
   const Positions x = perturbed(m, 0.05, 3);
-  std::vector<Vec3> f(x.size(), Vec3::Zero());
-  term.add_forces(x, f);
-  const double eps = 1e-6;
-  double worst = 0, scale = 0;
-  for (std::size_t i = 0; i < x.size(); i += 7)
-    for (int c = 0; c < 3; ++c) {
-      Positions xp = x, xm = x;
-      xp[i][c] += eps;
-      xm[i][c] -= eps;
-      const double grad = (term.energy(xp) - term.energy(xm)) / (2 * eps);
-      worst = std::max(worst, std::abs(f[i][c] + grad));
-      scale = std::max(scale, std::abs(grad));
-    }
+  const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(term, x, 7);
   REQUIRE(scale > 0);
   CHECK(worst < 1e-6 * scale);
 }

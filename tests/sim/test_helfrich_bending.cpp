@@ -3,6 +3,8 @@
 // approaches 8 pi kappa as the mesh is refined.
 #include "sim/helfrich_bending.hpp"
 
+#include "force_term_checks.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -39,18 +41,7 @@ TEST_CASE("bending forces equal minus the finite-difference gradient of the disc
   const Positions x = wobbled(mesh, 0.02, 7);
   for (const double c0 : {0.0, 1.5, -2.0}) {
     HelfrichBending b(mesh, {0.7, c0}, 2);
-    const auto F = forces_of(b, x);
-    double worst = 0, scale = 0;
-    for (std::size_t n = 0; n < x.size(); n += 3)
-      for (int c = 0; c < 3; ++c) {
-        Positions xp = x, xm = x;
-        const double e = 1e-6;
-        xp[n][c] += e;
-        xm[n][c] -= e;
-        const double grad = (b.energy(xp) - b.energy(xm)) / (2 * e);
-        worst = std::max(worst, std::abs(F[n][c] + grad));
-        scale = std::max(scale, std::abs(grad));
-      }
+    const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(b, x, 3);
     std::cout << "bending c0 = " << c0 << ": max |F + dE/dX| = " << worst << " (max |dE/dX| " << scale << ")\n";
     CHECK(worst < 1e-6 * scale);
   }

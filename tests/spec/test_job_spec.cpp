@@ -661,3 +661,16 @@ TEST_CASE("outputs.error_estimate: the companion word, the object, and what it r
   job["domain"]["box"] = 8.0;
   CHECK(has_error(job, "/outputs/error_estimate/companion", "incompatible_fields"));
 }
+
+TEST_CASE("area_discretisation: node for Evans-Skalak, echoed, and refused for other laws and unknown values", "[spec]") {
+  json job = minimal_job();
+  job["capsule"]["membrane"] = {{"law", "evans_skalak"}, {"G", 0.03}, {"beta", 1e4}, {"area_discretisation", "node"}};
+  const sim::Scene sc = parse_job(job);
+  CHECK(sc.capsule().membrane.area_discretisation == sim::AreaDiscretisation::node);
+  CHECK(normalised_spec(sc, job)["capsule"]["membrane"]["area_discretisation"] == "node");
+  job["capsule"]["membrane"]["area_discretisation"] = "patch";
+  CHECK(has_error(job, "/capsule/membrane/area_discretisation"));
+  job = minimal_job();
+  job["capsule"]["membrane"]["area_discretisation"] = "node";
+  CHECK(has_error(job, "/capsule/membrane/area_discretisation", "unknown_field"));
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Checks every force term's tests share.
+#include "sim/force_term.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ghostflow::test {
+
+struct GradientMismatch {
+  double worst = 0;  // largest |F + dE/dX| over the coordinates checked
+  double scale = 0;  // largest |dE/dX| there
+};
+
+// The term's forces at x against minus the central difference of its energy (step 1e-6), on every
+// `stride`-th node: forces that are the exact derivative of the discrete energy agree to ~1e-8.
+inline GradientMismatch force_gradient_mismatch(sim::ForceTerm& term, const sim::Positions& x, std::size_t stride) {
+  std::vector<sim::Vec3> f(x.size(), sim::Vec3::Zero());
+  term.add_forces(x, f);
+  GradientMismatch m;
+  const double e = 1e-6;
+  for (std::size_t n = 0; n < x.size(); n += stride)
+    for (int c = 0; c < 3; ++c) {
+      sim::Positions xp = x, xm = x;
+      xp[n][c] += e;
+      xm[n][c] -= e;
+      const double grad = (term.energy(xp) - term.energy(xm)) / (2 * e);
+      m.worst = std::max(m.worst, std::abs(f[n][c] + grad));
+      m.scale = std::max(m.scale, std::abs(grad));
+    }
+  return m;
+}
+
+}  // namespace ghostflow::test

@@ -1,0 +1,118 @@
+// The area-dilation term on node patches: its forces are minus the gradient of its energy, it is
+// zero at rest and under rigid motions, has no net force or torque, and under a uniform dilation
+// it is the per-element term exactly (every element and every patch then has the same J).
+#include "sim/nodal_area.hpp"
+
+#include "force_term_checks.hpp"
+
+#include "sim/elastic_fem.hpp"
+#include "sim/membrane_forces.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
+
+using namespace ghostflow::sim;
+
+namespace {
+
+Positions perturbed(const TriMesh& m, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  Positions x = m.nodes;
+  for (auto& p : x) p = Vec3(1.1 * p.x(), 0.95 * p.y(), p.z()) + Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+
+std::vector<Vec3> forces_of(ForceTerm& t, const Positions& x) {
+  std::vector<Vec3> f(x.size(), Vec3::Zero());
+  t.add_forces(x, f);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("nodal area forces equal minus the finite-difference gradient of its energy", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(4, 1.0);
+  NodalAreaDilation term(m, 30.0);
+  const Positions x = perturbed(m, 0.05, 5);
+  const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(term, x, 5);
+  REQUIRE(scale > 0);
+  CHECK(worst < 1e-6 * scale);
+}
+
+TEST_CASE("nodal area term: zero at rest and under rigid motions, no net force or torque", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(6, 1.0);
+  NodalAreaDilation term(m, 10.0);
+  CHECK(term.energy(m.nodes) == Approx(0).margin(1e-14));
+  Positions moved = m.nodes;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  for (auto& p : moved) p = R * p + Vec3(0.3, -1, 2);
+  CHECK(term.energy(moved) == Approx(0).margin(1e-12));
+  double rigid = 0;
+  for (const Vec3& f : forces_of(term, moved)) rigid = std::max(rigid, f.norm());
+  CHECK(rigid < 1e-10);
+
+  const Positions x = perturbed(m, 0.04, 9);
+  const std::vector<Vec3> f = forces_of(term, x);
+  Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
+  double largest = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    net += f[i];
+    torque += x[i].cross(f[i]);
+    largest = std::max(largest, f[i].norm());
+  }
+  REQUIRE(largest > 0);
+  CHECK(net.norm() < 1e-12 * largest * double(f.size()));
+  CHECK(torque.norm() < 1e-12 * largest * double(f.size()));
+}
+
+TEST_CASE("under a uniform dilation the nodal area term is the per-element one: energy and forces", "[membrane]") {
+  // Evans-Skalak with mu = 0 is K/2 (J - 1)^2 per element; the nodal term with the same K.
+  const TriMesh m = make_cubed_sphere(8, 1.0);
+  const double K = 40.0;
+  ElasticFem elements(m, StrainEnergy(LawType::evans_skalak, 0.0, K), 1);
+  NodalAreaDilation nodes(m, K);
+  Positions x = m.nodes;
+  for (auto& p : x) p *= 1.05;
+  CHECK(nodes.energy(x) == Approx(elements.energy(x)).epsilon(1e-12));
+  const std::vector<Vec3> fe = forces_of(elements, x), fn = forces_of(nodes, x);
+  double worst = 0, scale = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, (fe[i] - fn[i]).norm());
+    scale = std::max(scale, fe[i].norm());
+  }
+  REQUIRE(scale > 0);
+  CHECK(worst < 1e-10 * scale);
+  for (const double j : nodes.node_area_ratios(x)) CHECK(j == Approx(1.05 * 1.05));
+}
+
+TEST_CASE("area_discretisation node moves Evans-Skalak's area term from the elements to the nodes", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(5, 1.0);
+  CapsuleSpec c;
+  c.membrane.law = LawType::evans_skalak;
+  c.membrane.G = 0.1;
+  c.membrane.beta = 50;
+  c.membrane.area_discretisation = AreaDiscretisation::node;
+  MembraneForces both({m}, {c}, 1);
+  // The sum of the shear part per element (beta 0) and K = beta / G on the nodes.
+  ElasticFem shear(m, StrainEnergy(LawType::evans_skalak, 1.0 / 0.1, 0.0), 1);
+  NodalAreaDilation dilation(m, 50 / 0.1);
+  const Positions x = perturbed(m, 0.03, 2);
+  std::vector<Vec3> f;
+  both.forces(x, f);
+  std::vector<Vec3> expected(x.size(), Vec3::Zero());
+  shear.add_forces(x, expected);
+  dilation.add_forces(x, expected);
+  double worst = 0, scale = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, (f[i] - expected[i]).norm());
+    scale = std::max(scale, f[i].norm());
+  }
+  REQUIRE(scale > 0);
+  CHECK(worst < 1e-12 * scale);
+  CHECK(both.energy(x) == Approx(shear.energy(x) + dilation.energy(x)));
+}
