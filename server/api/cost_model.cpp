@@ -3,6 +3,7 @@
 #include "sim/companion_run.hpp"
 #include "sim/fluid_solver.hpp"
 #include "sim/observables.hpp"
+#include "sim/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,6 @@ constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, pla
 // and per element (reference shape, law state), rounded up from the structures in common/sim.
 constexpr long long bytes_per_node = 1024, bytes_per_element = 256;
 constexpr long long double_bytes = sizeof(double);
-constexpr double implicit_iterations = 100;  // GMRES iterations a solve the cost model assumes
 // Outputs held until the end of the run: a sample column costs ~120 bytes in memory (a map entry
 // of the engine's sample, and its text in the result JSON); a histogram bin or a profile point
 // ~50; a VTK snapshot ~120 bytes per node while it is written.
@@ -42,6 +42,20 @@ long long output_bytes(const sim::Scene& sc, long long nodes) {
   bytes += capsules * double(sc.outputs.profile_times.size()) * 4.0 * std::sqrt(double(nodes)) * bytes_per_profile_point;
   if (!sc.outputs.snapshot_times.empty()) bytes += double(nodes) * bytes_per_snapshot_node;
   return (long long)bytes;
+}
+
+// Operator products (each about one velocity evaluation) a solve of an implicit step takes, the
+// first guess's own included. They grow with how far the solve's coefficient c (dt, or gamma dt
+// for ros2's matrix) is past the explicit limit; measured with the extrapolated first guess
+// (README, "Stiff membranes"): 1.7 a solve at 0.8 times the limit, 7.6 at 10x, 12 at 15x, 16-29
+// at 600-800x and 32 at 1,500x (semi_implicit), 30 at 52x (ros2). 1 + 4 ln(1 + c / limit), the
+// limit by the admission's rule of thumb, is within a factor 2 of every one of them.
+double implicit_products_per_solve(const sim::Scene& sc) {
+  const double limit = sim::rule_of_thumb_explicit_limit(sc);
+  const double gamma = sc.numerics.integrator == sim::Integrator::ros2 ? 1 + 1 / std::sqrt(2.0) : 1.0;
+  if (!(limit > 0) || !std::isfinite(limit)) return 1.0;
+  const double products = 1 + 4 * std::log1p(gamma * sc.time.dt / limit);
+  return std::min(products, double(std::max(1, sc.numerics.implicit_max_iterations)));
 }
 
 double planning_solves(sim::FftPlanning p) {
@@ -84,16 +98,13 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   const double speedup = std::pow(double(std::max(1, sc.numerics.threads)), thread_exponent);
   const double fluid_s =
       fluid_s_per_unit * double(N * N * N) * std::log2(double(N)) * (navier_stokes ? navier_stokes_fluid_factor : 1.0);
-  // Velocity evaluations a step. Each GMRES iteration of an implicit step costs about one; how many
-  // a solve takes grows with how far dt is past the explicit limit (README, "Stiff membranes":
-  // ~11 at 7x, ~25 at 100x, ~95 at 600x), which is not known here without a power iteration: the
-  // model takes the stiff cases these steps are for, implicit_iterations a solve.
+  // Velocity evaluations a step; each operator product of an implicit step's solve costs about one.
   double solves_per_step = 1.0;
   switch (sc.numerics.integrator) {
     case sim::Integrator::euler: break;
     case sim::Integrator::rk2: solves_per_step = 2.0; break;
-    case sim::Integrator::semi_implicit: solves_per_step = 1.0 + implicit_iterations; break;
-    case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_iterations); break;
+    case sim::Integrator::semi_implicit: solves_per_step = 1.0 + implicit_products_per_solve(sc); break;
+    case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_products_per_solve(sc)); break;
   }
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
   c.setup_s = planning_solves(sc.numerics.planning) * fluid_s + 10 * node_s * c.nodes;
@@ -118,9 +129,10 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
           {"run_time_s", c.run_time_s},
-          {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2; x(1 + 100) for "
-                    "semi_implicit and x2(1 + 100) for ros2, 100 GMRES iterations a solve] / threads^0.7; expect +-50 % "
-                    "(explicit steps), a factor 3 either way (implicit steps: the iterations depend on the stiffness)"},
+          {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2; x(1 + p) for "
+                    "semi_implicit and x2(1 + p) for ros2, p = 1 + 4 ln(1 + c/limit) GMRES products a solve, c = dt "
+                    "(ros2: 1.71 dt), limit the explicit one by the rule of thumb] / threads^0.7; expect +-50 % "
+                    "(explicit steps), a factor 2-3 either way (implicit steps: the iterations depend on the stiffness)"},
           {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
                          {"node_s", c.constants.node_s},
                          {"source", c.constants.source}}}};

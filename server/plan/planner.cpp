@@ -90,7 +90,7 @@ const std::vector<int>& planned_mesh_ns() {
   return n;
 }
 const std::vector<std::string>& planned_integrators() {
-  static const std::vector<std::string> i = {"euler", "rk2", "semi_implicit"};
+  static const std::vector<std::string> i = {"euler", "rk2", "semi_implicit", "ros2"};
   return i;
 }
 

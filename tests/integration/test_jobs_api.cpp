@@ -191,14 +191,21 @@ TEST_CASE("a dry run returns the normalised spec and estimates without queueing 
   CHECK(ns.at("estimate").at("fluid_bytes").get<long long>() > e.at("fluid_bytes").get<long long>());
   job["flow"]["reynolds"] = 0;
 
-  // An implicit step solves a GMRES system each step: its estimate costs each step as ~100
-  // velocity evaluations and counts the Krylov basis in the memory.
+  // An implicit step solves a GMRES system each step: its estimate costs each step as a velocity
+  // and the solve's products, more the further dt is past the explicit limit, and counts the
+  // Krylov basis in the memory.
   job["numerics"]["integrator"] = "semi_implicit";
   const json si = d.post("/v1/jobs?dry_run=true", job.dump()).json();
   INFO(si.dump());
-  CHECK(si.at("estimate").at("step_s").get<double>() > 50 * e.at("step_s").get<double>());
+  CHECK(si.at("estimate").at("step_s").get<double>() >= 2 * e.at("step_s").get<double>());
   CHECK(si.at("estimate").at("mesh_bytes").get<long long>() >
         e.at("mesh_bytes").get<long long>() + 100LL * 3 * 8 * (6 * 8 * 8 + 2));
+  const double G = job["capsule"]["membrane"]["G"].get<double>();
+  job["capsule"]["membrane"]["G"] = G / 100;  // a 100 times shorter explicit limit at the same dt
+  const json stiff = d.post("/v1/jobs?dry_run=true", job.dump()).json();
+  INFO(stiff.dump());
+  CHECK(stiff.at("estimate").at("step_s").get<double>() > 1.5 * si.at("estimate").at("step_s").get<double>());
+  job["capsule"]["membrane"]["G"] = G;
 
   // An invalid job fails the dry run exactly as it would fail a submission.
   job["capsule"]["membrane"]["G"] = -1;
