@@ -9,6 +9,7 @@
 // does in solid mechanics, and leave the tangential motion free. `capsule.membrane.
 // area_discretisation: "node"` puts the law's area term here (Evans-Skalak's K/2 (J - 1)^2: the
 // elastic term then keeps only the shear part mu (I/(2J) - 1)); K in units of eta gamma_dot a.
+// Its force derivative is exact, for the implicit steps and the stable-dt estimate.
 #include "force_term.hpp"
 #include "mesh.hpp"
 
@@ -23,6 +24,8 @@ class NodalAreaDilation final : public ForceTerm {
   std::string name() const override { return "nodal_area"; }
   void add_forces(const Positions& x, std::vector<Vec3>& force) override;
   double energy(const Positions& x) const override;
+  // Exact: -H v from the triangles' area gradients and their derivatives (nodal_area.cpp).
+  void add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) override;
 
   // A_n / a_n of every node of this capsule, at x.
   std::vector<double> node_area_ratios(const Positions& x) const;
@@ -35,6 +38,7 @@ class NodalAreaDilation final : public ForceTerm {
   double modulus_;
   std::vector<double> a0_;  // rest area of each node's patch
   std::vector<double> A_;   // scratch: current patch areas
+  std::vector<double> t_;   // scratch: the patch areas' change along a direction
 };
 
 }  // namespace ghostflow::sim

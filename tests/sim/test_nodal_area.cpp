@@ -116,3 +116,29 @@ TEST_CASE("area_discretisation node moves Evans-Skalak's area term from the elem
   CHECK(worst < 1e-12 * scale);
   CHECK(both.energy(x) == Approx(shear.energy(x) + dilation.energy(x)));
 }
+
+TEST_CASE("the nodal area term's exact force derivative equals the central difference of its forces and is symmetric",
+          "[membrane]") {
+  const TriMesh m = make_cubed_sphere(5, 1.0);
+  NodalAreaDilation term(m, 40.0);
+  const Positions x = perturbed(m, 0.04, 11);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> u(x.size()), v(x.size());
+  for (auto& e : u) e = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& e : v) e = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  std::vector<Vec3> exact(x.size(), Vec3::Zero()), difference(x.size(), Vec3::Zero()), Hu(x.size(), Vec3::Zero());
+  term.add_force_derivative(x, v, exact);
+  term.ForceTerm::add_force_derivative(x, v, difference);  // the central difference of the forces
+  term.add_force_derivative(x, u, Hu);
+  double worst = 0, scale = 0, uHv = 0, vHu = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, (exact[i] - difference[i]).norm());
+    scale = std::max(scale, exact[i].norm());
+    uHv += u[i].dot(exact[i]);
+    vHu += v[i].dot(Hu[i]);
+  }
+  REQUIRE(scale > 0);
+  CHECK(worst < 1e-6 * scale);
+  CHECK(uHv == Approx(vHu).epsilon(1e-10));
+}
