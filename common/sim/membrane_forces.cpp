@@ -1,7 +1,6 @@
 #include "membrane_forces.hpp"
 
 #include "global_area.hpp"
-#include "nodal_area.hpp"
 
 #include <stdexcept>
 
@@ -24,8 +23,11 @@ MembraneForces::MembraneForces(const std::vector<TriMesh>& meshes, const std::ve
     auto elastic = std::make_unique<ElasticFem>(meshes[c], StrainEnergy::from_spec(element_law), threads, nodes_);
     ct.elastic = elastic.get();
     terms_.push_back(std::move(elastic));
-    if (nodal)
-      terms_.push_back(std::make_unique<NodalAreaDilation>(meshes[c], area_modulus_in_law_units(m) / m.G, nodes_));
+    if (nodal) {
+      auto area = std::make_unique<NodalAreaDilation>(meshes[c], area_modulus_in_law_units(m) / m.G, nodes_);
+      ct.nodal_area = area.get();
+      terms_.push_back(std::move(area));
+    }
     if (m.bending.modulus > 0) {
       auto bending = std::make_unique<HelfrichBending>(meshes[c], bending_in_flow_units(m), threads, nodes_);
       ct.bending = bending.get();

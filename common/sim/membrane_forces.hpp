@@ -6,6 +6,7 @@
 #include "elastic_fem.hpp"
 #include "force_term.hpp"
 #include "helfrich_bending.hpp"
+#include "nodal_area.hpp"
 #include "mesh.hpp"
 #include "scene.hpp"
 
@@ -29,6 +30,8 @@ class MembraneForces {
   // Capsule c's terms; its triangles are in the global numbering.
   const ElasticFem& elastic(std::size_t c = 0) const { return *capsules_[c].elastic; }
   const HelfrichBending* bending(std::size_t c = 0) const { return capsules_[c].bending; }
+  // The law's area term when it is taken on node patches (area_discretisation node), else null.
+  const NodalAreaDilation* nodal_area(std::size_t c = 0) const { return capsules_[c].nodal_area; }
   const std::vector<std::unique_ptr<ForceTerm>>& terms() const { return terms_; }
   std::size_t node_count() const { return nodes_; }
 
@@ -36,6 +39,7 @@ class MembraneForces {
   struct CapsuleTerms {
     const ElasticFem* elastic = nullptr;
     const HelfrichBending* bending = nullptr;
+    const NodalAreaDilation* nodal_area = nullptr;
   };
   std::vector<std::unique_ptr<ForceTerm>> terms_;
   std::vector<CapsuleTerms> capsules_;

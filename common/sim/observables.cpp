@@ -101,7 +101,8 @@ void record_observable(Observable o, const SampleContext& c, Sample& s) {
       break;
     }
     case Observable::energy:
-      s.values["energy"] = c.elastic.energy(c.x);
+      // The law's whole energy: on node patches its area term is a term of its own.
+      s.values["energy"] = c.elastic.energy(c.x) + (c.nodal_area ? c.nodal_area->energy(c.x) : 0.0);
       if (c.bending) s.values["bending_energy"] = c.bending->energy(c.x);
       break;
     case Observable::membrane_phase: s.values["membrane_phase_deg"] = c.membrane_phase_deg; break;

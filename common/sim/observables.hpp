@@ -8,6 +8,7 @@
 // here and its case in record_observable.
 #include "elastic_fem.hpp"
 #include "helfrich_bending.hpp"
+#include "nodal_area.hpp"
 #include "cross_section.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
@@ -62,6 +63,7 @@ struct SampleContext {
   const Positions& x;
   const ElasticFem& elastic;          // triangles, reference areas
   const HelfrichBending* bending;     // null without bending
+  const NodalAreaDilation* nodal_area = nullptr;  // the law's area term on node patches, or null
   double V0 = 0, A0 = 0;              // initial volume and reference area
   const SectionShape* section = nullptr;  // when some requested observable needs it
   std::vector<double>* scratch = nullptr; // element areas

@@ -103,7 +103,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       orientation_.add(t, section->inclination_deg, section->taylor_D);
       phase_->add(t, x);
     }
-    SampleContext context{x, elastic_, membrane_.bending(capsule_), V0_, A0_, section ? &*section : nullptr, &areas_};
+    SampleContext context{x, elastic_, membrane_.bending(capsule_), membrane_.nodal_area(capsule_), V0_, A0_, section ? &*section : nullptr, &areas_};
     if (phase_) context.membrane_phase_deg = phase_->last_deg();
     for (const Observable ob : o.series) record_observable(ob, context, s);
     // The motion block's volume drift, at the last sample only (from the volume series if it has one).

@@ -148,10 +148,14 @@ void warn_of_area_locking(RunSummary& r, const Scene& sc) {
            head + ": the triangles' areas then lock the membrane's tangential motion (a sphere's membrane that "
                   "should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a fifth or less at 2.8e6 on "
                   "32^3), so its motion and inclination are those of a stuck membrane, not of an inextensible one; a "
-                  "finer mesh locks more, a finer grid less. Evaluate the area term on node patches "
-                  "(capsule.membrane.area_discretisation: \"node\", Evans-Skalak), which turns at three quarters of "
-                  "the free rate or more up to K = 2.8e6, or hold the total area with "
-                  "capsule.membrane.global_area_modulus and a local area modulus K <= 1e5 eta gamma_dot a"});
+                  "finer mesh locks more, a finer grid less. " +
+                  std::string(m.law == LawType::evans_skalak
+                                  ? "Evaluate the area term on node patches (capsule.membrane.area_discretisation: "
+                                    "\"node\"), which turns at three quarters of the free rate or more up to K = 2.8e6 "
+                                    "on 32^3 and nearly at it on 64^3, or hold"
+                                  : "Hold") +
+                  " the total area with capsule.membrane.global_area_modulus and a local area modulus K <= 1e5 eta "
+                  "gamma_dot a"});
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ghostflow::sim::detail {
@@ -86,6 +87,13 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   const std::size_t nn = x.size();
   Eigen::VectorXd rhs(Eigen::Index(3 * nn));
   for (std::size_t i = 0; i < nn; ++i) rhs.segment<3>(Eigen::Index(3 * i)) = b[i];
+  LinearSolveReport report;
+  if (!rhs.allFinite()) {  // nothing to iterate on: a failed solve that says why
+    report.residual = std::numeric_limits<double>::quiet_NaN();
+    report.converged = false;
+    return report;
+  }
+  max_iterations = std::max(1, max_iterations);
 
   const detail::StepOperator A(field, x, c);
   Eigen::GMRES<detail::StepOperator, Eigen::IdentityPreconditioner> gmres;
@@ -96,7 +104,6 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
   gmres.set_restart(std::min(max_iterations, 100));
   gmres.compute(A);
   const double bn = rhs.norm();
-  LinearSolveReport report;
   Eigen::VectorXd sol;
   // Warm start: GMRES solves for the guess's correction, A d = b - A g, from zero, to the
   // tolerance rescaled by |b| / |b - A g| (Eigen's stops at tolerance x its first residual), so
@@ -130,7 +137,16 @@ LinearSolveReport solve_stiff_system(VelocityField& field, const Positions& x, d
     report.residual = gmres.error() * r0_norm / bn;
   }
   if (!(bn > 0)) report.residual = 0;
-  report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= tolerance;
+  // Far below the default tolerance GMRES's recurrence can run ahead of the true residual (the
+  // round-off of its basis, and the central-difference derivative of some force terms, which makes
+  // the operator linear to ~1e-10 only): there the residual is recomputed, at one more product.
+  if (tolerance < 1e-8 && bn > 0 && sol.allFinite()) {
+    Eigen::VectorXd Ak;
+    A.apply(sol, Ak);
+    report.residual = (rhs - Ak).norm() / bn;
+  }
+  // The slack: GMRES met tolerance x |b| / |r0|, which times |r0| / |b| may round one ulp above.
+  report.converged = sol.allFinite() && std::isfinite(report.residual) && report.residual <= tolerance * (1 + 1e-9);
   k.resize(nn);
   for (std::size_t i = 0; i < nn; ++i) k[i] = sol.segment<3>(Eigen::Index(3 * i));
   return report;

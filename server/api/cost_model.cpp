@@ -19,8 +19,10 @@ constexpr double thread_exponent = 0.7;
 // FFTW planning, in units of one fluid solve: MEASURE and PATIENT time many candidate plans.
 constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, planning_solves_patient = 400;
 // Membrane state per node (positions, velocities, forces, reference geometry, kernel stencils)
-// and per element (reference shape, law state), rounded up from the structures in common/sim.
-constexpr long long bytes_per_node = 1024, bytes_per_element = 256;
+// and per element (reference shape, law state, and the 176-byte linearisation the force derivative
+// keeps for the implicit steps and dt auto's power iteration), rounded up from the structures in
+// common/sim.
+constexpr long long bytes_per_node = 1024, bytes_per_element = 448;
 constexpr long long double_bytes = sizeof(double);
 // Outputs held until the end of the run: a sample column costs ~120 bytes in memory (a map entry
 // of the engine's sample, and its text in the result JSON); a histogram bin or a profile point

@@ -142,3 +142,39 @@ TEST_CASE("the nodal area term's exact force derivative equals the central diffe
   CHECK(worst < 1e-6 * scale);
   CHECK(uHv == Approx(vHu).epsilon(1e-10));
 }
+
+TEST_CASE("node patches on the second of two capsules act on that capsule's nodes only", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(4, 1.0);
+  CapsuleSpec soft, stiff;
+  soft.membrane.law = stiff.membrane.law = LawType::evans_skalak;
+  soft.membrane.G = stiff.membrane.G = 0.1;
+  soft.membrane.beta = 10;
+  stiff.membrane.beta = 200;
+  stiff.membrane.area_discretisation = AreaDiscretisation::node;
+  MembraneForces pair({m, m}, {soft, stiff}, 1);
+  MembraneForces alone({m}, {stiff}, 1);
+  REQUIRE(pair.node_count() == 2 * m.nodes.size());
+  REQUIRE(pair.nodal_area(0) == nullptr);
+  REQUIRE(pair.nodal_area(1) != nullptr);
+  // The second capsule deformed and moved away; its forces and force derivative are those of the
+  // same capsule alone.
+  const Positions y = perturbed(m, 0.03, 8);
+  Positions x = m.nodes;
+  for (const Vec3& p : y) x.push_back(p + Vec3(5, 0, 0));
+  Positions y_moved = y;
+  for (Vec3& p : y_moved) p += Vec3(5, 0, 0);
+  std::vector<Vec3> f2, f1, v(x.size(), Vec3(0.1, -0.2, 0.3)), d2, d1;
+  pair.forces(x, f2);
+  alone.forces(y_moved, f1);
+  pair.force_derivative(x, v, d2);
+  alone.force_derivative(y_moved, std::vector<Vec3>(v.begin() + long(m.nodes.size()), v.end()), d1);
+  double worst = 0, scale = 0, first = 0;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    first = std::max(first, f2[i].norm());  // the first capsule is at rest
+    worst = std::max({worst, (f2[m.nodes.size() + i] - f1[i]).norm(), (d2[m.nodes.size() + i] - d1[i]).norm()});
+    scale = std::max(scale, f1[i].norm());
+  }
+  REQUIRE(scale > 0);
+  CHECK(first < 1e-10 * scale);
+  CHECK(worst < 1e-10 * scale);
+}

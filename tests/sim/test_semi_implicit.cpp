@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 using namespace ghostflow::sim;
 
@@ -217,4 +218,55 @@ TEST_CASE("the real red-cell area modulus runs semi-implicitly at 100x the expli
     CHECK(std::abs(smp.values.at("volume_ratio") - 1) < 1e-3);
     for (const auto& [name, v] : smp.values) CHECK(std::isfinite(v));
   }
+}
+
+TEST_CASE("the residual a solve reports is the true one, with and without a first guess and across a restart",
+          "[integrator]") {
+  // 300 unknowns whose stiffness spans five decades: GMRES needs more than its 100-vector basis,
+  // so it restarts.
+  const std::size_t n = 100;
+  LinearDecay field(stiffness(n));
+  Positions x(n, Vec3(1, -2, 0.5));
+  std::vector<Vec3> b(n);
+  for (std::size_t i = 0; i < n; ++i) b[i] = Vec3(1.0 + 0.1 * double(i), -1.0, std::sin(double(i)));
+  const double c = 0.01, tol = 2e-8;
+  const auto true_residual = [&](const std::vector<Vec3>& k) {
+    std::vector<Vec3> Jk;
+    field.linear_response(x, k, Jk);
+    double r2 = 0, b2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      r2 += (b[i] - (k[i] - c * Jk[i])).squaredNorm();
+      b2 += b[i].squaredNorm();
+    }
+    return std::sqrt(r2 / b2);
+  };
+  std::vector<Vec3> cold;
+  const LinearSolveReport from_zero = solve_stiff_system(field, x, c, b, tol, 2000, cold);
+  REQUIRE(from_zero.converged);
+  REQUIRE(from_zero.iterations > 100);  // it restarted
+  CHECK(true_residual(cold) == Approx(from_zero.residual).epsilon(0.01));
+  CHECK(true_residual(cold) <= tol * 1.01);
+
+  std::vector<Vec3> warm = cold;
+  for (auto& v : warm) v *= 0.98;  // a guess 2 % off
+  const LinearSolveReport warmed = solve_stiff_system(field, x, c, b, tol, 2000, warm);
+  REQUIRE(warmed.converged);
+  CHECK(true_residual(warm) == Approx(warmed.residual).epsilon(0.01));
+}
+
+TEST_CASE("a solve with a non-finite right-hand side or no iterations to spend does not claim convergence",
+          "[integrator]") {
+  const std::size_t n = 20;
+  LinearDecay field(stiffness(n));
+  Positions x(n, Vec3(1, -2, 0.5));
+  std::vector<Vec3> b(n, Vec3(1, 1, 1)), k;
+  const LinearSolveReport none = solve_stiff_system(field, x, 0.01, b, 1e-8, 0, k);
+  CHECK_FALSE(none.converged);
+  CHECK(none.iterations <= 1);
+  b[3].y() = std::numeric_limits<double>::quiet_NaN();
+  k.clear();
+  const LinearSolveReport nan = solve_stiff_system(field, x, 0.01, b, 1e-4, 100, k);
+  CHECK_FALSE(nan.converged);
+  CHECK(nan.iterations == 0);  // nothing spent on it
+  CHECK(std::isnan(nan.residual));
 }

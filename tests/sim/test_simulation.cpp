@@ -329,10 +329,11 @@ TEST_CASE("a Navier-Stokes run whose grid does not resolve the flow says so", "[
 
 TEST_CASE("an area modulus far above the viscous stress is reported as locking the membrane", "[simulation][warnings]") {
   // The locking warning's message, or "" when there is none.
-  const auto locking_warning = [](double beta) {
+  const auto locking_warning = [](double beta, AreaDiscretisation where = AreaDiscretisation::element) {
     Scene sc = ghostflow::test::sphere_scene(LawType::evans_skalak, 0.3, 16, 0.002, 0.004);
     sc.capsule().mesh.n = 8;
     sc.capsule().membrane.beta = beta;
+    sc.capsule().membrane.area_discretisation = where;
     sc.numerics.integrator = Integrator::semi_implicit;
     MemorySink sink;
     const RunSummary r = run_simulation(sc, sink);
@@ -342,7 +343,11 @@ TEST_CASE("an area modulus far above the viscous stress is reported as locking t
     return std::string();
   };
   CHECK_THAT(locking_warning(1e5), Catch::Contains("K = 3.33e+05 eta gamma_dot a"));  // 1e5 / 0.3
+  CHECK_THAT(locking_warning(1e5), Catch::Contains("area_discretisation"));  // the way out, for this law
   CHECK(locking_warning(100).empty());  // 333: free
+  // On node patches the same modulus does not lock; ten times more does, and says so.
+  CHECK(locking_warning(1e5, AreaDiscretisation::node).empty());
+  CHECK_THAT(locking_warning(1e6, AreaDiscretisation::node), Catch::Contains("node patches"));
 }
 
 TEST_CASE("a failed run keeps its last good state as a VTK snapshot", "[simulation][stability]") {
