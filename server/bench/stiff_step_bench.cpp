@@ -3,7 +3,8 @@
 // run with, for the 2:1 oblate Evans-Skalak ghost at G = 0.03 on 32^3 at a moderate (beta 100) and
 // the red-cell (beta 8.3e4) area modulus. Each integrator runs a few steps in this process, one
 // after the other; the time to gd t = 1 is its measured time per step times the steps it needs.
-// Ratios measured in one run are what compare across noisy machines.
+// Ratios measured in one run are what compare across noisy machines. Each beta also runs the
+// semi-implicit step with the area term on node patches.
 //
 //   ghostflow_stiff_bench [--threads 2] [--n 24] [--steps 6]
 #include "sim/simulation.hpp"
@@ -89,6 +90,14 @@ int main(int argc, char** argv) {
       std::printf("%8.3g %14s %10.3g %10.2f %12.1f %14.1f %11.2fx%s\n", k.beta, name, dt, c.step_ms, c.iterations, s,
                   explicit_s / s, c.ok ? "" : " (failed)");
     }
+    // The same semi-implicit step with the area term on node patches (nodal_area.hpp), which does
+    // not lock the stiff membrane: its cost against the per-element term's.
+    Scene nodal = sc;
+    nodal.capsule().membrane.area_discretisation = AreaDiscretisation::node;
+    const Cost c = run(nodal, Integrator::semi_implicit, k.dt_semi, steps);
+    const double s = c.step_ms * 1e-3 / k.dt_semi;
+    std::printf("%8.3g %14s %10.3g %10.2f %12.1f %14.1f %11.2fx%s\n", k.beta, "semi (nodes)", k.dt_semi, c.step_ms,
+                c.iterations, s, explicit_s / s, c.ok ? "" : " (failed)");
   }
   std::printf("(vs explicit: how many times faster than explicit Euler at 0.8 of its limit)\n");
 }
