@@ -24,7 +24,7 @@ MembraneForces::MembraneForces(const std::vector<TriMesh>& meshes, const std::ve
     ct.elastic = elastic.get();
     terms_.push_back(std::move(elastic));
     if (nodal) {
-      auto area = std::make_unique<NodalAreaDilation>(meshes[c], area_modulus_in_law_units(m) / m.G, nodes_);
+      auto area = std::make_unique<NodalAreaDilation>(meshes[c], area_modulus_in_law_units(m) / m.G, nodes_, threads);
       ct.nodal_area = area.get();
       terms_.push_back(std::move(area));
     }

@@ -13,13 +13,15 @@
 #include "force_term.hpp"
 #include "mesh.hpp"
 
+#include <array>
+
 namespace ghostflow::sim {
 
 class NodalAreaDilation final : public ForceTerm {
  public:
   // `reference`: the capsule's mesh at rest in its own numbering; its node n is the run's global
   // node first_node + n.
-  NodalAreaDilation(const TriMesh& reference, double modulus, std::size_t first_node = 0);
+  NodalAreaDilation(const TriMesh& reference, double modulus, std::size_t first_node = 0, int threads = 1);
 
   std::string name() const override { return "nodal_area"; }
   void add_forces(const Positions& x, std::vector<Vec3>& force) override;
@@ -31,14 +33,24 @@ class NodalAreaDilation final : public ForceTerm {
   std::vector<double> node_area_ratios(const Positions& x) const;
 
  private:
-  void node_areas(const Positions& x, std::vector<double>& A) const;
+  // The patch areas A_n at x (elements in parallel, then a sum per node).
+  void node_areas(const Positions& x, std::vector<double>& A);
+  // per_node[n] = (1/3) sum of per_element over node n's triangles.
+  void patch_sums(const std::vector<double>& per_element, std::vector<double>& per_node) const;
+  // out[node] -= the sum of rows_ over the node's corners: the per-element passes run in parallel
+  // and the nodes gather, without atomics (as the elastic term does).
+  void gather_rows(std::vector<Vec3>& out) const;
 
   std::vector<Triangle> tris_;  // in the capsule's own numbering
   std::size_t first_;
   double modulus_;
+  int threads_;
   std::vector<double> a0_;  // rest area of each node's patch
-  std::vector<double> A_;   // scratch: current patch areas
-  std::vector<double> t_;   // scratch: the patch areas' change along a direction
+  // Node n's corners: node_slot_[node_start_[n] .. node_start_[n + 1]), each 3 e + local vertex.
+  std::vector<int> node_start_, node_slot_;
+  std::vector<double> A_, t_;             // scratch: patch areas, their change along a direction
+  std::vector<double> per_element_;       // scratch: areas or their change, per triangle
+  std::vector<std::array<Vec3, 3>> rows_;  // scratch: each corner's contribution
 };
 
 }  // namespace ghostflow::sim

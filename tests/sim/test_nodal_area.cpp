@@ -178,3 +178,19 @@ TEST_CASE("node patches on the second of two capsules act on that capsule's node
   CHECK(first < 1e-10 * scale);
   CHECK(worst < 1e-10 * scale);
 }
+
+TEST_CASE("the nodal area term on two threads equals it on one, bit for bit", "[membrane]") {
+  const TriMesh m = make_cubed_sphere(6, 1.0);
+  NodalAreaDilation one(m, 25.0, 0, 1), two(m, 25.0, 0, 2);
+  const Positions x = perturbed(m, 0.04, 21);
+  std::vector<Vec3> v(x.size(), Vec3(0.3, 0.1, -0.2));
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] *= std::sin(double(i));
+  std::vector<Vec3> f1(x.size(), Vec3::Zero()), f2 = f1, d1 = f1, d2 = f1;
+  one.add_forces(x, f1);
+  two.add_forces(x, f2);
+  one.add_force_derivative(x, v, d1);
+  two.add_force_derivative(x, v, d2);
+  bool same = true;
+  for (std::size_t i = 0; i < x.size(); ++i) same = same && f1[i] == f2[i] && d1[i] == d2[i];
+  CHECK(same);
+}
