@@ -255,7 +255,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
   std::vector<StabilityWatch> watches;
   for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c) {
     diags.emplace_back(sc, c, membranes, x, steps, r.work);
-    watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size());
+    watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size(), sc.numerics.threads);
   }
   RunSnapshots snapshots(sc, membranes, steps, r.work);
   const auto integrator = make_time_integrator(sc.numerics);

@@ -15,8 +15,9 @@ Vec3 normal_of(const Positions& x, const Triangle& t) {
 }  // namespace
 
 StabilityWatch::StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris, std::size_t first_node,
-                               std::size_t node_count)
-    : tris_(&tris),
+                               std::size_t node_count, int threads)
+    : threads_(std::max(1, threads)),
+      tris_(&tris),
       first_(first_node),
       count_(node_count ? node_count : x0.size()),
       V0_(enclosed_volume(x0, tris)),
@@ -65,12 +66,18 @@ std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
   if (worst >= 0 && (J[worst] < kMinAreaRatio || J[worst] > kMaxAreaRatio))
     return Alarm{"degenerate element (area ratio " + std::to_string(J[worst]) + ")", worst};
   const auto& tris = *tris_;
-  for (std::size_t e = 0; e < tris.size(); ++e) {
-    const Vec3 n = normal_of(x, tris[e]);
-    // An element whose normal turns by more than 90 degrees within one step has folded over.
-    if (n.dot(normals_[e]) < 0) return Alarm{"inverted element (normal flipped)", int(e)};
-    normals_[e] = n;
+  // An element whose normal turns by more than 90 degrees within one step has folded over: the
+  // first such element (in parallel: the smallest index; an alarm ends the run, so the normals
+  // kept after it do not matter).
+  const long ne = long(tris.size());
+  long flipped = ne;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(min : flipped)
+  for (long e = 0; e < ne; ++e) {
+    const Vec3 n = normal_of(x, tris[std::size_t(e)]);
+    if (n.dot(normals_[std::size_t(e)]) < 0) flipped = std::min(flipped, e);
+    normals_[std::size_t(e)] = n;
   }
+  if (flipped < ne) return Alarm{"inverted element (normal flipped)", int(flipped)};
   if (step % 10 == 0) {
     const double V = enclosed_volume(x, tris);
     if (!(std::abs(V / V0_ - 1.0) <= kMaxVolumeDrift))

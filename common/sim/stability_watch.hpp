@@ -24,8 +24,9 @@ struct Alarm {
 // velocity check looks at every node it is given.
 class StabilityWatch {
  public:
+  // `threads`: the job's, for the per-element checks of every step.
   StabilityWatch(const Positions& x0, const std::vector<Triangle>& tris, std::size_t first_node = 0,
-                 std::size_t node_count = 0);
+                 std::size_t node_count = 0, int threads = 1);
 
   // Membrane-induced node velocities of this step (before the update).
   std::optional<Alarm> check_velocity(const std::vector<Vec3>& u_membrane);
@@ -48,6 +49,7 @@ class StabilityWatch {
   void load(StateReader& r);
 
  private:
+  int threads_ = 1;
   const std::vector<Triangle>* tris_;
   std::size_t first_, count_;
   double V0_, A0_;
