@@ -2,7 +2,6 @@
 
 #include <omp.h>
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -162,9 +161,9 @@ void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3
   const std::size_t ne = tris_.size(), nn = node_count();
   // A Krylov solve (or the power iteration) asks for many products at one x: the strain and the
   // law's derivatives there are kept, with a copy of this capsule's nodes to tell when x moved.
-  const bool fresh = lin_x_.size() == nn && std::equal(lin_x_.begin(), lin_x_.end(), x.begin() + long(first_));
+  const bool fresh = linearised_at_.same(x, first_, nn);
   if (!fresh) {
-    lin_x_.assign(x.begin() + long(first_), x.begin() + long(first_ + nn));
+    linearised_at_.remember(x, first_, nn);
     lin_.resize(ne);
   }
 #pragma omp parallel num_threads(threads_)

@@ -9,6 +9,7 @@
 // law's second derivatives), not a difference quotient.
 #include "force_term.hpp"
 #include "mesh.hpp"
+#include "nodes_seen.hpp"
 #include "strain_energy.hpp"
 
 #include <Eigen/Dense>
@@ -81,7 +82,7 @@ class ElasticFem final : public ForceTerm {
   std::vector<double> J_;
   // The linearisation of the last add_force_derivative() call and the nodes it was made at.
   std::vector<ElementLinearisation> lin_;
-  Positions lin_x_;
+  NodesSeen linearised_at_;
 };
 
 }  // namespace ghostflow::sim

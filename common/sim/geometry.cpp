@@ -20,6 +20,17 @@ double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 0.5 * (b - a).cross(c - a).norm();
 }
 
+TriangleAreaGradient triangle_area_gradient(const Vec3& a, const Vec3& b, const Vec3& c) {
+  TriangleAreaGradient g;
+  const Vec3 n = (b - a).cross(c - a);
+  const double norm = n.norm();
+  g.area = 0.5 * norm;
+  if (!(norm > 0)) return g;
+  const Vec3 nh = n / norm;
+  g.grad = {0.5 * nh.cross(c - b), 0.5 * nh.cross(a - c), 0.5 * nh.cross(b - a)};
+  return g;
+}
+
 double surface_area(const Positions& x, const std::vector<Triangle>& tris) {
   double sum = 0;
   for (const Triangle& t : tris) sum += triangle_area(x[t[0]], x[t[1]], x[t[2]]);

@@ -1,5 +1,7 @@
 #include "global_area.hpp"
 
+#include "geometry.hpp"
+
 namespace ghostflow::sim {
 
 GlobalAreaPenalty::GlobalAreaPenalty(const TriMesh& reference, double modulus, std::size_t first_node)
@@ -11,11 +13,7 @@ GlobalAreaPenalty::GlobalAreaPenalty(const TriMesh& reference, double modulus, s
   area0_ = area(x);
 }
 
-double GlobalAreaPenalty::area(const Positions& x) const {
-  double A = 0;
-  for (const auto& t : tris_) A += 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
-  return A;
-}
+double GlobalAreaPenalty::area(const Positions& x) const { return surface_area(x, tris_); }
 
 double GlobalAreaPenalty::energy(const Positions& x) const {
   const double d = area(x) - area0_;
@@ -23,18 +21,14 @@ double GlobalAreaPenalty::energy(const Positions& x) const {
 }
 
 void GlobalAreaPenalty::add_forces(const Positions& x, std::vector<Vec3>& force) {
-  // F_i = -k (A - A0) / A0 dA/dx_i, with a triangle's dA/dx_a = (1/2) n^ x (x_c - x_b) for its
-  // corners (a, b, c) in order (n^ its unit normal): dA and A in one pass over the triangles,
-  // then scaled by the tension they give.
+  // F_i = -k (A - A0) / A0 dA/dx_i: dA and A in one pass over the triangles, then scaled by the
+  // tension they give.
   grad_.assign(x.size(), Vec3::Zero());
   double A = 0;
   for (const auto& t : tris_) {
-    const Vec3 n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-    const double norm = n.norm();
-    A += 0.5 * norm;
-    if (!(norm > 0)) continue;
-    const Vec3 nh = n / norm;
-    for (int k = 0; k < 3; ++k) grad_[t[k]] += 0.5 * nh.cross(x[t[(k + 2) % 3]] - x[t[(k + 1) % 3]]);
+    const TriangleAreaGradient g = triangle_area_gradient(x[t[0]], x[t[1]], x[t[2]]);
+    A += g.area;
+    for (int k = 0; k < 3; ++k) grad_[t[k]] += g.grad[std::size_t(k)];
   }
   const double tension = modulus_ * (A - area0_) / area0_;
   for (std::size_t i = 0; i < x.size(); ++i) force[i] -= tension * grad_[i];

@@ -1,5 +1,7 @@
 #include "nodal_area.hpp"
 
+#include "geometry.hpp"
+
 #include <omp.h>
 
 #include <stdexcept>
@@ -8,8 +10,8 @@ namespace ghostflow::sim {
 
 namespace {
 
-double triangle_area(const Positions& x, const Triangle& t, std::size_t first) {
-  return 0.5 * (x[first + t[1]] - x[first + t[0]]).cross(x[first + t[2]] - x[first + t[0]]).norm();
+double area_of(const Positions& x, const Triangle& t, std::size_t first) {
+  return triangle_area(x[first + t[0]], x[first + t[1]], x[first + t[2]]);
 }
 
 }  // namespace
@@ -20,7 +22,7 @@ NodalAreaDilation::NodalAreaDilation(const TriMesh& reference, double modulus, s
   a0_.assign(nn, 0.0);
   std::vector<std::vector<int>> slots(nn);
   for (std::size_t e = 0; e < ne; ++e) {
-    const double A = triangle_area(reference.nodes, tris_[e], 0);
+    const double A = area_of(reference.nodes, tris_[e], 0);
     for (int v = 0; v < 3; ++v) {
       a0_[std::size_t(tris_[e][v])] += A / 3;
       slots[std::size_t(tris_[e][v])].push_back(int(3 * e + v));
@@ -59,17 +61,19 @@ void NodalAreaDilation::gather_rows(std::vector<Vec3>& out) const {
   }
 }
 
-void NodalAreaDilation::node_areas(const Positions& x, std::vector<double>& A) {
+void NodalAreaDilation::update_patch_areas(const Positions& x) {
+  if (areas_at_.same(x, first_, a0_.size())) return;
   const std::size_t ne = tris_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) per_element_[e] = triangle_area(x, tris_[e], first_);
-  patch_sums(per_element_, A);
+  for (std::size_t e = 0; e < ne; ++e) per_element_[e] = area_of(x, tris_[e], first_);
+  patch_sums(per_element_, A_);
+  areas_at_.remember(x, first_, a0_.size());
 }
 
 std::vector<double> NodalAreaDilation::node_area_ratios(const Positions& x) const {
   std::vector<double> A(a0_.size(), 0.0);
   for (const auto& t : tris_) {
-    const double Ae = triangle_area(x, t, first_);
+    const double Ae = area_of(x, t, first_);
     for (const int v : t) A[std::size_t(v)] += Ae / 3;
   }
   for (std::size_t n = 0; n < A.size(); ++n) A[n] /= a0_[n];
@@ -87,7 +91,7 @@ void NodalAreaDilation::add_forces(const Positions& x, std::vector<Vec3>& force)
   // dE/dX = sum_n K (A_n / a_n - 1) dA_n/dX = sum_e c_e dA_e/dX with c_e = (K/3) sum over the
   // element's nodes of (A_n / a_n - 1), and a triangle's dA/dx_a = (1/2) n^ x (x_c - x_b) for its
   // corners (a, b, c) in order (n^ its unit normal). Elements in parallel, then a gather per node.
-  node_areas(x, A_);
+  update_patch_areas(x);
   const std::size_t ne = tris_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {
@@ -95,17 +99,8 @@ void NodalAreaDilation::add_forces(const Positions& x, std::vector<Vec3>& force)
     double c = 0;
     for (const int v : t) c += A_[std::size_t(v)] / a0_[std::size_t(v)] - 1;
     c *= modulus_ / 3;
-    const Vec3& x0 = x[first_ + t[0]];
-    const Vec3& x1 = x[first_ + t[1]];
-    const Vec3& x2 = x[first_ + t[2]];
-    const Vec3 n = (x1 - x0).cross(x2 - x0);
-    const double norm = n.norm();
-    if (!(norm > 0)) {
-      rows_[e] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-      continue;
-    }
-    const Vec3 nh = n / norm;
-    rows_[e] = {c * 0.5 * nh.cross(x2 - x1), c * 0.5 * nh.cross(x0 - x2), c * 0.5 * nh.cross(x1 - x0)};
+    const TriangleAreaGradient g = triangle_area_gradient(x[first_ + t[0]], x[first_ + t[1]], x[first_ + t[2]]);
+    rows_[e] = {c * g.grad[0], c * g.grad[1], c * g.grad[2]};
   }
   gather_rows(force);
 }
@@ -119,7 +114,7 @@ void NodalAreaDilation::add_force_derivative(const Positions& x, const std::vect
   // For a triangle with N = (x1 - x0) x (x2 - x0) and n^ = N/|N|: grad_a A = (1/2) n^ x (x_c - x_b),
   // dN = (v1 - v0) x (x2 - x0) + (x1 - x0) x (v2 - v0), grad A . v = n^ . dN / 2, and the change
   // of grad_a A along v is (1/2) [dn^ x (x_c - x_b) + n^ x (v_c - v_b)], dn^ = (dN - n^ (n^ . dN)) / |N|.
-  node_areas(x, A_);
+  update_patch_areas(x);
   const std::size_t ne = tris_.size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t e = 0; e < ne; ++e) {

@@ -12,6 +12,7 @@
 // Its force derivative is exact, for the implicit steps and the stable-dt estimate.
 #include "force_term.hpp"
 #include "mesh.hpp"
+#include "nodes_seen.hpp"
 
 #include <array>
 
@@ -33,8 +34,9 @@ class NodalAreaDilation final : public ForceTerm {
   std::vector<double> node_area_ratios(const Positions& x) const;
 
  private:
-  // The patch areas A_n at x (elements in parallel, then a sum per node).
-  void node_areas(const Positions& x, std::vector<double>& A);
+  // The patch areas A_ at x (elements in parallel, then a sum per node), unless they are already
+  // those of x: the step's force evaluation and its solve's products share them.
+  void update_patch_areas(const Positions& x);
   // per_node[n] = (1/3) sum of per_element over node n's triangles.
   void patch_sums(const std::vector<double>& per_element, std::vector<double>& per_node) const;
   // out[node] -= the sum of rows_ over the node's corners: the per-element passes run in parallel
@@ -48,7 +50,8 @@ class NodalAreaDilation final : public ForceTerm {
   std::vector<double> a0_;  // rest area of each node's patch
   // Node n's corners: node_slot_[node_start_[n] .. node_start_[n + 1]), each 3 e + local vertex.
   std::vector<int> node_start_, node_slot_;
-  std::vector<double> A_, t_;             // scratch: patch areas, their change along a direction
+  std::vector<double> A_, t_;             // patch areas (at areas_at_), their change along a direction
+  NodesSeen areas_at_;
   std::vector<double> per_element_;       // scratch: areas or their change, per triangle
   std::vector<std::array<Vec3, 3>> rows_;  // scratch: each corner's contribution
 };
