@@ -83,21 +83,20 @@ int main(int argc, char** argv) {
     const double explicit_s = e.step_ms * 1e-3 / dt_explicit;
     std::printf("%8.3g %14s %10.3g %10.2f %12s %14.1f %12s\n", k.beta, "euler (0.8 lim)", dt_explicit, e.step_ms, "-",
                 explicit_s, "1");
-    for (const auto& [integrator, name, dt] : {std::tuple{Integrator::semi_implicit, "semi_implicit", k.dt_semi},
-                                               std::tuple{Integrator::ros2, "ros2", k.dt_ros2}}) {
-      const Cost c = run(sc, integrator, dt, steps);
+    // The semi-implicit step also with the area term on node patches (nodal_area.hpp), which
+    // does not lock the stiff membrane: its cost against the per-element term's.
+    Scene node_patches = sc;
+    node_patches.capsule().membrane.area_discretisation = AreaDiscretisation::node;
+    const Scene& nodal = node_patches;
+    for (const auto& [scene, integrator, name, dt] :
+         {std::tuple{&sc, Integrator::semi_implicit, "semi_implicit", k.dt_semi},
+          std::tuple{&sc, Integrator::ros2, "ros2", k.dt_ros2},
+          std::tuple{&nodal, Integrator::semi_implicit, "semi (nodes)", k.dt_semi}}) {
+      const Cost c = run(*scene, integrator, dt, steps);
       const double s = c.step_ms * 1e-3 / dt;
       std::printf("%8.3g %14s %10.3g %10.2f %12.1f %14.1f %11.2fx%s\n", k.beta, name, dt, c.step_ms, c.iterations, s,
                   explicit_s / s, c.ok ? "" : " (failed)");
     }
-    // The same semi-implicit step with the area term on node patches (nodal_area.hpp), which does
-    // not lock the stiff membrane: its cost against the per-element term's.
-    Scene nodal = sc;
-    nodal.capsule().membrane.area_discretisation = AreaDiscretisation::node;
-    const Cost c = run(nodal, Integrator::semi_implicit, k.dt_semi, steps);
-    const double s = c.step_ms * 1e-3 / k.dt_semi;
-    std::printf("%8.3g %14s %10.3g %10.2f %12.1f %14.1f %11.2fx%s\n", k.beta, "semi (nodes)", k.dt_semi, c.step_ms,
-                c.iterations, s, explicit_s / s, c.ok ? "" : " (failed)");
   }
   std::printf("(vs explicit: how many times faster than explicit Euler at 0.8 of its limit)\n");
 }

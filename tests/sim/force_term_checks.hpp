@@ -1,11 +1,31 @@
 #pragma once
 // Checks every force term's tests share.
 #include "sim/force_term.hpp"
+#include "sim/mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace ghostflow::test {
+
+// The mesh's nodes stretched by `stretch` (component by component) and each moved by up to
+// `amplitude` in each coordinate: a deformed membrane without symmetries.
+inline sim::Positions jittered(const sim::TriMesh& m, double amplitude, unsigned seed,
+                               const sim::Vec3& stretch = sim::Vec3::Ones()) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  sim::Positions x = m.nodes;
+  for (auto& p : x) p = p.cwiseProduct(stretch) + sim::Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+
+// The term's forces alone (it adds into a vector, which starts at zero here).
+inline std::vector<sim::Vec3> forces_of(sim::ForceTerm& term, const sim::Positions& x) {
+  std::vector<sim::Vec3> f(x.size(), sim::Vec3::Zero());
+  term.add_forces(x, f);
+  return f;
+}
 
 struct GradientMismatch {
   double worst = 0;  // largest |F + dE/dX| over the coordinates checked

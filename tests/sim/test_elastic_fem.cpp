@@ -11,6 +11,7 @@
 #include <random>
 
 using namespace ghostflow::sim;
+using ghostflow::test::forces_of;
 
 namespace {
 std::vector<std::pair<const char*, StrainEnergy>> laws() {
@@ -19,18 +20,8 @@ std::vector<std::pair<const char*, StrainEnergy>> laws() {
           {"skalak", StrainEnergy(LawType::skalak, 1.0, 1.5)},
           {"quadratic", StrainEnergy(LawType::quadratic, 0.0, 2.0, 1.0)}};
 }
-// The term's forces alone (it adds into a vector, which starts at zero here).
-std::vector<Vec3> forces_of(ElasticFem& m, const Positions& x) {
-  std::vector<Vec3> f(x.size(), Vec3::Zero());
-  m.add_forces(x, f);
-  return f;
-}
 Positions deformed(const TriMesh& m, double amp, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amp, amp);
-  Positions x = m.nodes;
-  for (auto& p : x) p = Vec3(1.2 * p.x(), 0.9 * p.y(), p.z()) + Vec3(u(rng), u(rng), u(rng));
-  return x;
+  return ghostflow::test::jittered(m, amp, seed, Vec3(1.2, 0.9, 1.0));
 }
 }  // namespace
 

@@ -9,27 +9,13 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <random>
 
 using namespace ghostflow::sim;
-
-namespace {
-
-// The cubed sphere with every node moved by up to `amplitude` in each coordinate.
-Positions perturbed(const TriMesh& m, double amplitude, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  Positions x = m.nodes;
-  for (auto& p : x) p += Vec3(u(rng), u(rng), u(rng));
-  return x;
-}
-
-}  // namespace
 
 TEST_CASE("global area forces equal minus the finite-difference gradient of its energy", "[membrane]") {
   const TriMesh m = make_cubed_sphere(4, 1.0);
   GlobalAreaPenalty term(m, 50.0);
-  const Positions x = perturbed(m, 0.05, 3);
+  const Positions x = ghostflow::test::jittered(m, 0.05, 3);
   const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(term, x, 7);
   REQUIRE(scale > 0);
   CHECK(worst < 1e-6 * scale);

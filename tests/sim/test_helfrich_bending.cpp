@@ -12,26 +12,16 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
-#include <random>
 
 using namespace ghostflow::sim;
+using ghostflow::test::forces_of;
 
 namespace {
 
 constexpr double pi = std::numbers::pi;
 
 Positions wobbled(const TriMesh& m, double amp, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amp, amp);
-  Positions x = m.nodes;
-  for (auto& p : x) p = Vec3(1.3 * p.x(), 0.8 * p.y(), p.z()) + Vec3(u(rng), u(rng), u(rng));
-  return x;
-}
-
-std::vector<Vec3> forces_of(HelfrichBending& b, const Positions& x) {
-  std::vector<Vec3> f(x.size(), Vec3::Zero());
-  b.add_forces(x, f);
-  return f;
+  return ghostflow::test::jittered(m, amp, seed, Vec3(1.3, 0.8, 1.0));
 }
 
 }  // namespace

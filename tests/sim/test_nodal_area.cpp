@@ -16,29 +16,13 @@
 #include <random>
 
 using namespace ghostflow::sim;
-
-namespace {
-
-Positions perturbed(const TriMesh& m, double amplitude, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  Positions x = m.nodes;
-  for (auto& p : x) p = Vec3(1.1 * p.x(), 0.95 * p.y(), p.z()) + Vec3(u(rng), u(rng), u(rng));
-  return x;
-}
-
-std::vector<Vec3> forces_of(ForceTerm& t, const Positions& x) {
-  std::vector<Vec3> f(x.size(), Vec3::Zero());
-  t.add_forces(x, f);
-  return f;
-}
-
-}  // namespace
+using ghostflow::test::forces_of;
+using ghostflow::test::jittered;
 
 TEST_CASE("nodal area forces equal minus the finite-difference gradient of its energy", "[membrane]") {
   const TriMesh m = make_cubed_sphere(4, 1.0);
   NodalAreaDilation term(m, 30.0);
-  const Positions x = perturbed(m, 0.05, 5);
+  const Positions x = jittered(m, 0.05, 5, Vec3(1.1, 0.95, 1.0));
   const auto [worst, scale] = ghostflow::test::force_gradient_mismatch(term, x, 5);
   REQUIRE(scale > 0);
   CHECK(worst < 1e-6 * scale);
@@ -56,7 +40,7 @@ TEST_CASE("nodal area term: zero at rest and under rigid motions, no net force o
   for (const Vec3& f : forces_of(term, moved)) rigid = std::max(rigid, f.norm());
   CHECK(rigid < 1e-10);
 
-  const Positions x = perturbed(m, 0.04, 9);
+  const Positions x = jittered(m, 0.04, 9, Vec3(1.1, 0.95, 1.0));
   const std::vector<Vec3> f = forces_of(term, x);
   Vec3 net = Vec3::Zero(), torque = Vec3::Zero();
   double largest = 0;
@@ -101,7 +85,7 @@ TEST_CASE("area_discretisation node moves Evans-Skalak's area term from the elem
   // The sum of the shear part per element (beta 0) and K = beta / G on the nodes.
   ElasticFem shear(m, StrainEnergy(LawType::evans_skalak, 1.0 / 0.1, 0.0), 1);
   NodalAreaDilation dilation(m, 50 / 0.1);
-  const Positions x = perturbed(m, 0.03, 2);
+  const Positions x = jittered(m, 0.03, 2, Vec3(1.1, 0.95, 1.0));
   std::vector<Vec3> f;
   both.forces(x, f);
   std::vector<Vec3> expected(x.size(), Vec3::Zero());
@@ -121,7 +105,7 @@ TEST_CASE("the nodal area term's exact force derivative equals the central diffe
           "[membrane]") {
   const TriMesh m = make_cubed_sphere(5, 1.0);
   NodalAreaDilation term(m, 40.0);
-  const Positions x = perturbed(m, 0.04, 11);
+  const Positions x = jittered(m, 0.04, 11, Vec3(1.1, 0.95, 1.0));
   std::mt19937 rng(4);
   std::normal_distribution<double> gauss;
   std::vector<Vec3> u(x.size()), v(x.size());
@@ -158,7 +142,7 @@ TEST_CASE("node patches on the second of two capsules act on that capsule's node
   REQUIRE(pair.nodal_area(1) != nullptr);
   // The second capsule deformed and moved away; its forces and force derivative are those of the
   // same capsule alone.
-  const Positions y = perturbed(m, 0.03, 8);
+  const Positions y = jittered(m, 0.03, 8, Vec3(1.1, 0.95, 1.0));
   Positions x = m.nodes;
   for (const Vec3& p : y) x.push_back(p + Vec3(5, 0, 0));
   Positions y_moved = y;
@@ -182,7 +166,7 @@ TEST_CASE("node patches on the second of two capsules act on that capsule's node
 TEST_CASE("the nodal area term on two threads equals it on one, bit for bit", "[membrane]") {
   const TriMesh m = make_cubed_sphere(6, 1.0);
   NodalAreaDilation one(m, 25.0, 0, 1), two(m, 25.0, 0, 2);
-  const Positions x = perturbed(m, 0.04, 21);
+  const Positions x = jittered(m, 0.04, 21, Vec3(1.1, 0.95, 1.0));
   std::vector<Vec3> v(x.size(), Vec3(0.3, 0.1, -0.2));
   for (std::size_t i = 0; i < v.size(); ++i) v[i] *= std::sin(double(i));
   std::vector<Vec3> f1(x.size(), Vec3::Zero()), f2 = f1, d1 = f1, d2 = f1;
