@@ -25,7 +25,7 @@ ElementStrain strain_of(const Positions& x, const Triangle& t, const Eigen::Matr
   s.F = Ds * Dm_inv;
   s.C = s.F.transpose() * s.F;
   s.I = s.C.trace();
-  s.J = std::sqrt(std::max(s.C.determinant(), 0.0));
+  s.J = std::sqrt(std::abs(s.C.determinant()));  // det C >= 0 but for round-off; abs has no branch
   return s;
 }
 
@@ -35,24 +35,79 @@ Eigen::Matrix2d adjugate(const Eigen::Matrix2d& C) {
   return a;
 }
 
-// Nodal gradient rows of an element from dE/dDs = A0 P Dm^-T: vertices 1 and 2 get the columns,
-// vertex 0 minus their sum.
-void store_rows(std::array<Vec3, 3>& rows, const Mat32& dE_dDs) {
-  rows[1] = dE_dDs.col(0);
-  rows[2] = dE_dDs.col(1);
-  rows[0] = -(rows[1] + rows[2]);
+// The energy gradient rows of elements [begin, end) under law L, written out entry by entry so
+// that the loop vectorises across elements (one element per lane). With Q = 2 W_I I + c adj(C),
+// c = W_J / J, the first Piola stress is P = F Q, and the rows of vertices 1 and 2 are the
+// columns of A0 P Dm^-T = F M with the 2x2 M = A0 Q Dm^-T; vertex 0's row is minus their sum.
+// `x` is the run's node coordinates (3 per node), o0..o2 the offsets 3 node of each element's
+// vertices; rows go to g{x,y,z}[v * np + e].
+template <LawType L>
+[[gnu::always_inline]] inline void gradient_rows(std::size_t begin, std::size_t end, const ElasticFem::Frames& f,
+                                                 const double* law, const double* __restrict x,
+                                                 double* __restrict gx, double* __restrict gy,
+                                                 double* __restrict gz, double* __restrict J_out) {
+  const int *__restrict o0 = f.o0.data(), *__restrict o1 = f.o1.data(), *__restrict o2 = f.o2.data();
+  const double *__restrict d00 = f.d00.data(), *__restrict d01 = f.d01.data();
+  const double *__restrict d10 = f.d10.data(), *__restrict d11 = f.d11.data(), *__restrict A0 = f.A0.data();
+  const std::size_t np = f.count;
+#pragma omp simd
+  for (std::size_t e = begin; e < end; ++e) {
+    // Indexed loads x[offset + k] (offset = 3 node): what a gather instruction takes.
+    const int i0 = o0[e], i1 = o1[e], i2 = o2[e];
+    const double ax = x[i1] - x[i0], ay = x[i1 + 1] - x[i0 + 1], az = x[i1 + 2] - x[i0 + 2];  // edge 0 -> 1
+    const double bx = x[i2] - x[i0], by = x[i2 + 1] - x[i0 + 1], bz = x[i2 + 2] - x[i0 + 2];  // edge 0 -> 2
+    // F = Ds Dm^-1, by column.
+    const double f0x = ax * d00[e] + bx * d10[e], f0y = ay * d00[e] + by * d10[e], f0z = az * d00[e] + bz * d10[e];
+    const double f1x = ax * d01[e] + bx * d11[e], f1y = ay * d01[e] + by * d11[e], f1z = az * d01[e] + bz * d11[e];
+    const double C00 = f0x * f0x + f0y * f0y + f0z * f0z;
+    const double C01 = f0x * f1x + f0y * f1y + f0z * f1z;
+    const double C11 = f1x * f1x + f1y * f1y + f1z * f1z;
+    const double I = C00 + C11;
+    const double J = std::sqrt(std::abs(C00 * C11 - C01 * C01));  // as in strain_of
+    const FirstDerivatives w = first_derivatives<L>(law, I, J);
+    const double a = 2.0 * w.W_I, c = w.W_J / J;
+    const double q00 = a + c * C11, q01 = -c * C01, q11 = a + c * C00;
+    const double m00 = A0[e] * (q00 * d00[e] + q01 * d01[e]), m01 = A0[e] * (q00 * d10[e] + q01 * d11[e]);
+    const double m10 = A0[e] * (q01 * d00[e] + q11 * d01[e]), m11 = A0[e] * (q01 * d10[e] + q11 * d11[e]);
+    const double r1x = f0x * m00 + f1x * m10, r1y = f0y * m00 + f1y * m10, r1z = f0z * m00 + f1z * m10;
+    const double r2x = f0x * m01 + f1x * m11, r2y = f0y * m01 + f1y * m11, r2z = f0z * m01 + f1z * m11;
+    gx[e] = -(r1x + r2x), gy[e] = -(r1y + r2y), gz[e] = -(r1z + r2z);
+    gx[np + e] = r1x, gy[np + e] = r1y, gz[np + e] = r1z;
+    gx[2 * np + e] = r2x, gy[2 * np + e] = r2y, gz[2 * np + e] = r2z;
+    J_out[e] = J;
+  }
 }
 
 }  // namespace
 
+Eigen::Matrix2d ElasticFem::Frames::dm_inv(std::size_t e) const {
+  Eigen::Matrix2d m;
+  m << d00[e], d01[e], d10[e], d11[e];
+  return m;
+}
+
+void ElasticFem::store_rows(std::size_t e, const Mat32& dE_dDs) {
+  const std::size_t np = frames_.count;
+  for (int k = 0; k < 3; ++k) {
+    double* g = k == 0 ? grad_x_.data() : k == 1 ? grad_y_.data() : grad_z_.data();
+    g[np + e] = dE_dDs(k, 0);
+    g[2 * np + e] = dE_dDs(k, 1);
+    g[e] = -(dE_dDs(k, 0) + dE_dDs(k, 1));
+  }
+}
+
 ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads, std::size_t first_node)
     : law_(law), threads_(threads), first_(first_node) {
   const std::size_t ne = ref.tris.size();
+  const std::size_t np = (ne + kLanes - 1) / kLanes * kLanes;
   tris_.resize(ne);
-  Dm_inv_.resize(ne);
   A0_.resize(ne);
-  elem_grad_.resize(ne);
-  J_.assign(ne, 1.0);
+  Frames& f = frames_;
+  f.count = np;
+  for (auto* v : {&f.o0, &f.o1, &f.o2}) v->resize(np);
+  for (auto* v : {&f.d00, &f.d01, &f.d10, &f.d11, &f.A0}) v->assign(np, 0.0);
+  for (auto* g : {&grad_x_, &grad_y_, &grad_z_}) g->assign(3 * np, 0.0);
+  J_.assign(np, 1.0);
   std::vector<std::vector<int>> slots(ref.nodes.size());
   for (std::size_t e = 0; e < ne; ++e) {
     const Triangle& t = ref.tris[e];
@@ -64,13 +119,21 @@ ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads,
     const Vec3 b = n.normalized().cross(a);
     Eigen::Matrix2d Dm;
     Dm << e1.dot(a), e2.dot(a), e1.dot(b), e2.dot(b);
-    Dm_inv_[e] = Dm.inverse();
+    const Eigen::Matrix2d Dm_inv = Dm.inverse();
     A0_[e] = 0.5 * std::abs(Dm.determinant());
     total_A0_ += A0_[e];
     for (int v = 0; v < 3; ++v) {
-      slots[t[v]].push_back(int(3 * e + v));
+      slots[t[v]].push_back(int(v * np + e));
       tris_[e][v] = int(first_ + t[v]);
     }
+    f.o0[e] = 3 * tris_[e][0], f.o1[e] = 3 * tris_[e][1], f.o2[e] = 3 * tris_[e][2];
+    f.d00[e] = Dm_inv(0, 0), f.d01[e] = Dm_inv(0, 1), f.d10[e] = Dm_inv(1, 0), f.d11[e] = Dm_inv(1, 1);
+    f.A0[e] = A0_[e];
+  }
+  // The padding repeats the last element's nodes and frame with zero area: finite, and zero rows.
+  for (std::size_t e = ne; e < np && ne > 0; ++e) {
+    f.o0[e] = f.o0[ne - 1], f.o1[e] = f.o1[ne - 1], f.o2[e] = f.o2[ne - 1];
+    f.d00[e] = f.d00[ne - 1], f.d01[e] = f.d01[ne - 1], f.d10[e] = f.d10[ne - 1], f.d11[e] = f.d11[ne - 1];
   }
   node_start_.assign(1, 0);
   for (const auto& s : slots) {
@@ -80,29 +143,33 @@ ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads,
 }
 
 void ElasticFem::add_forces(const Positions& x, std::vector<Vec3>& force) {
-  const std::size_t ne = tris_.size();
-  // One contiguous range of elements per thread, as a static schedule would give.
+  const std::size_t vectors = frames_.count / kLanes;
+  // One contiguous range of whole vectors per thread, as a static schedule would give.
 #pragma omp parallel num_threads(threads_)
   {
     const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
-    element_gradients(ne * me / threads, ne * (me + 1) / threads, x);
+    element_gradients(kLanes * (vectors * me / threads), kLanes * (vectors * (me + 1) / threads), x);
   }
   gather(force);
 }
 
 void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Positions& x) {
-  for (std::size_t e = begin; e < end; ++e) {
-    const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
-    const EnergyDensity w = law_.evaluate(s.I, s.J);
-    // dI/dF = 2F; dJ/dF = J F C^-1 = F adj(C) / J.
-    const Mat32 P = 2.0 * w.W_I * s.F + (w.W_J / s.J) * (s.F * adjugate(s.C));
-    store_rows(elem_grad_[e], A0_[e] * P * Dm_inv_[e].transpose());
-    J_[e] = s.J;
+  const Frames& f = frames_;
+  const double* xs = x.front().data();  // Vec3 is three packed doubles
+  const double* p = law_.parameters();
+  double *gx = grad_x_.data(), *gy = grad_y_.data(), *gz = grad_z_.data(), *J = J_.data();
+  // An explicit switch, not law_.visit() with a lambda: the loop must be inlined into this
+  // (cloned) function to get its instruction set.
+  switch (law_.law()) {
+    case LawType::neo_hookean: gradient_rows<LawType::neo_hookean>(begin, end, f, p, xs, gx, gy, gz, J); break;
+    case LawType::evans_skalak: gradient_rows<LawType::evans_skalak>(begin, end, f, p, xs, gx, gy, gz, J); break;
+    case LawType::skalak: gradient_rows<LawType::skalak>(begin, end, f, p, xs, gx, gy, gz, J); break;
+    case LawType::quadratic: gradient_rows<LawType::quadratic>(begin, end, f, p, xs, gx, gy, gz, J); break;
   }
 }
 
 ElasticFem::ElementLinearisation ElasticFem::linearise(const Positions& x, std::size_t e) const {
-  const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
+  const ElementStrain s = strain_of(x, tris_[e], frames_.dm_inv(e));
   const EnergyDensity w = law_.evaluate(s.I, s.J);
   ElementLinearisation L;
   L.F = s.F;
@@ -149,7 +216,10 @@ void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vect
         dDs(c, 0) = d0;
         dDs(c, 1) = d1;
         std::array<Vec3, 3> rows;
-        store_rows(rows, gradient_derivative(L, Dm_inv_[e], A0_[e], dDs));
+        const Mat32 d = gradient_derivative(L, frames_.dm_inv(e), A0_[e], dDs);
+        rows[1] = d.col(0);
+        rows[2] = d.col(1);
+        rows[0] = -(rows[1] + rows[2]);
         for (int r = 0; r < 3; ++r)
           for (int k = 0; k < 3; ++k)
             entries.emplace_back(3 * t[r] + k, 3 * t[v] + c, scale * rows[r][k]);
@@ -182,25 +252,28 @@ void ElasticFem::element_gradient_derivatives(std::size_t begin, std::size_t end
     Mat32 dDs;
     dDs.col(0) = v[t[1]] - v[t[0]];
     dDs.col(1) = v[t[2]] - v[t[0]];
-    store_rows(elem_grad_[e], gradient_derivative(lin_[e], Dm_inv_[e], A0_[e], dDs));
+    store_rows(e, gradient_derivative(lin_[e], frames_.dm_inv(e), A0_[e], dDs));
   }
 }
 
 void ElasticFem::gather(std::vector<Vec3>& out) const {
   const std::size_t nn = node_count();
-  const Vec3* rows = elem_grad_.front().data();  // 3 rows per element, contiguous
+  const double *gx = grad_x_.data(), *gy = grad_y_.data(), *gz = grad_z_.data();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t n = 0; n < nn; ++n) {
-    Vec3 g = Vec3::Zero();
-    for (int k = node_start_[n]; k < node_start_[n + 1]; ++k) g += rows[node_slot_[k]];
-    out[first_ + n] -= g;  // the force is minus the energy gradient
+    double sx = 0, sy = 0, sz = 0;
+    for (int k = node_start_[n]; k < node_start_[n + 1]; ++k) {
+      const int r = node_slot_[k];
+      sx += gx[r], sy += gy[r], sz += gz[r];
+    }
+    out[first_ + n] -= Vec3(sx, sy, sz);  // the force is minus the energy gradient
   }
 }
 
 double ElasticFem::energy(const Positions& x) const {
   double E = 0;
   for (std::size_t e = 0; e < tris_.size(); ++e) {
-    const ElementStrain s = strain_of(x, tris_[e], Dm_inv_[e]);
+    const ElementStrain s = strain_of(x, tris_[e], frames_.dm_inv(e));
     E += A0_[e] * law_.evaluate(s.I, s.J).W;
   }
   return E;

@@ -15,6 +15,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include <span>
+
 namespace ghostflow::sim {
 
 class ElasticFem final : public ForceTerm {
@@ -36,7 +38,7 @@ class ElasticFem final : public ForceTerm {
   void add_hessian_entries(const Positions& x, double scale, std::vector<Eigen::Triplet<double>>& entries) const;
 
   // Area ratio J = E/E0 of every element from the last add_forces() call.
-  const std::vector<double>& area_ratio() const { return J_; }
+  std::span<const double> area_ratio() const { return {J_.data(), tris_.size()}; }
   const std::vector<double>& reference_areas() const { return A0_; }
   // Triangles in the run's global node numbering.
   const std::vector<Triangle>& triangles() const { return tris_; }
@@ -53,33 +55,49 @@ class ElasticFem final : public ForceTerm {
     double invJ, W_I, W_II, W_IJ, W_JJ, c;
   };
 
+  // The reference frames in structure-of-arrays form, padded to whole vectors of kLanes elements
+  // with copies of the last element of zero area (their rows are never gathered): the element
+  // loop then runs across elements, kLanes at a time, without a scalar remainder, so its result
+  // does not depend on how the elements are split between threads.
+  static constexpr std::size_t kLanes = 4;
+  struct Frames {
+    std::size_t count = 0;  // elements, padding included
+    std::vector<int> o0, o1, o2;  // 3 x the run's node index of each vertex: coordinate offsets
+    std::vector<double> d00, d01, d10, d11, A0;  // Dm^-1 by entry; A0 = 0 in the padding
+    Eigen::Matrix2d dm_inv(std::size_t e) const;
+  };
+
  private:
   ElementLinearisation linearise(const Positions& x, std::size_t e) const;
   // The derivative rows of elements [begin, end) along v, re-linearising them at x first when
   // asked: the implicit steps' hot loop, compiled twice like element_gradients.
   [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradient_derivatives(
       std::size_t begin, std::size_t end, const Positions& x, const std::vector<Vec3>& v, bool relinearise);
+  // Stores element e's three nodal rows given those of vertices 1 and 2 (dE/dDs by column):
+  // vertex 0's row is minus their sum.
+  void store_rows(std::size_t e, const Eigen::Matrix<double, 3, 2>& dE_dDs);
   // Adds minus the per-element gradient rows into out, node by node (gather, no atomics).
   void gather(std::vector<Vec3>& out) const;
-  // The energy gradient rows of elements [begin, end), and their area ratios: the hot loop,
-  // compiled twice (target_clones) for the project's baseline and for x86-64-v3 (AVX2, FMA).
+  // The energy gradient rows of elements [begin, end) (whole vectors), and their area ratios:
+  // the hot loop, vectorised across elements and compiled twice (target_clones) for the
+  // project's baseline and for x86-64-v3 (AVX2, FMA).
   [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradients(std::size_t begin, std::size_t end,
                                                                            const Positions& x);
 
   std::vector<Triangle> tris_;
-  std::vector<Eigen::Matrix2d> Dm_inv_;
+  Frames frames_;
   std::vector<double> A0_;
   double total_A0_ = 0;
   StrainEnergy law_;
   int threads_;
   std::size_t first_ = 0;
   // Per-element nodal energy gradients (or their derivative along a direction), gathered per node
-  // so that the element loop and the node loop both run in parallel without atomics. The gather
-  // list is flat (CSR): node n's entries are node_slot_[node_start_[n] .. node_start_[n + 1]),
-  // each the index of one row of elem_grad_ (3 e + local vertex).
-  std::vector<std::array<Vec3, 3>> elem_grad_;
+  // so that the element loop and the node loop both run in parallel without atomics. One array
+  // per component; vertex v of element e is entry v * frames_.count + e. The gather list is flat
+  // (CSR): node n's entries are node_slot_[node_start_[n] .. node_start_[n + 1]).
+  std::vector<double> grad_x_, grad_y_, grad_z_;
   std::vector<int> node_start_, node_slot_;
-  std::vector<double> J_;
+  std::vector<double> J_;  // padded like the frames
   // The linearisation of the last add_force_derivative() call and the nodes it was made at.
   std::vector<ElementLinearisation> lin_;
   NodesSeen linearised_at_;

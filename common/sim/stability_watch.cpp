@@ -47,7 +47,7 @@ std::optional<Alarm> StabilityWatch::check_velocity(const std::vector<Vec3>& u) 
 }
 
 std::optional<Alarm> StabilityWatch::check_positions(const Positions& x,
-                                                     const std::vector<double>& J, long step) {
+                                                     std::span<const double> J, long step) {
   for (std::size_t n = first_; n < first_ + count_; ++n) {
     const Vec3& p = x[n];
     if (!p.allFinite()) return Alarm{"non-finite node position", -1};

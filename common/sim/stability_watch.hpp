@@ -8,6 +8,7 @@
 #include "types.hpp"
 
 #include <optional>
+#include <span>
 #include <string>
 
 namespace ghostflow::sim {
@@ -31,7 +32,7 @@ class StabilityWatch {
   // Membrane-induced node velocities of this step (before the update).
   std::optional<Alarm> check_velocity(const std::vector<Vec3>& u_membrane);
   // Positions after the update, with the element area ratios of the last force evaluation.
-  std::optional<Alarm> check_positions(const Positions& x, const std::vector<double>& area_ratio,
+  std::optional<Alarm> check_positions(const Positions& x, std::span<const double> area_ratio,
                                        long step);
 
   // Thresholds, chosen far outside what a physical run of this model reaches.

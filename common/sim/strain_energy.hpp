@@ -8,7 +8,30 @@
 //  quadratic (eq 15):         W = a1 A + (a1 + a2) A^2/2 + a3 (I/2 - A - 1), A = ln J
 #include "scene.hpp"
 
+#include <cmath>
+#include <type_traits>
+
 namespace ghostflow::sim {
+
+// dW/dI and dW/dJ of one law at (I, J), for parameters p = (p0, p1, p2) as StrainEnergy keeps
+// them. Inline and branch-free per law, so that the elastic element loop, instantiated once per
+// law, vectorises across elements; evaluate() uses the same expressions.
+struct FirstDerivatives {
+  double W_I, W_J;
+};
+
+template <LawType L>
+inline FirstDerivatives first_derivatives(const double* p, double I, double J) {
+  if constexpr (L == LawType::neo_hookean) {
+    return {p[0] / 6.0, -p[0] / 3.0 / (J * J * J)};
+  } else if constexpr (L == LawType::evans_skalak) {
+    return {p[0] / (2.0 * J), p[1] * (J - 1.0) - p[0] * I / (2.0 * J * J)};
+  } else if constexpr (L == LawType::skalak) {
+    return {0.5 * p[0] * ((I - 2.0) + 1.0), p[0] * J * (p[1] * (J * J - 1.0) - 1.0)};
+  } else {
+    return {0.5 * p[2], (p[0] + (p[0] + p[1]) * std::log(J) - p[2]) / J};
+  }
+}
 
 struct EnergyDensity {
   double W = 0;    // energy per reference area
@@ -27,15 +50,28 @@ class StrainEnergy {
 
   EnergyDensity evaluate(double I, double J) const;
   LawType law() const { return law_; }
+  // (p0, p1, p2) as first_derivatives() takes them.
+  const double* parameters() const { return p_; }
+  // Calls f(std::integral_constant<LawType, law()>{}): a loop instantiated once per law.
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    switch (law_) {
+      case LawType::neo_hookean: return f(std::integral_constant<LawType, LawType::neo_hookean>{});
+      case LawType::evans_skalak: return f(std::integral_constant<LawType, LawType::evans_skalak>{});
+      case LawType::skalak: return f(std::integral_constant<LawType, LawType::skalak>{});
+      case LawType::quadratic: break;
+    }
+    return f(std::integral_constant<LawType, LawType::quadratic>{});
+  }
   // Small-strain surface shear and area-dilation moduli (dimensionless).
   double shear_modulus() const;
   double area_modulus() const;
   // Pre-stress coefficient alpha1 of eq 15 (non-zero only for a quadratic law that sets it).
-  double alpha1() const { return law_ == LawType::quadratic ? p0_ : 0.0; }
+  double alpha1() const { return law_ == LawType::quadratic ? p_[0] : 0.0; }
 
  private:
   LawType law_;
-  double p0_, p1_, p2_;  // NH: Eh | ES: mu, K | Skalak: Gs, C | quadratic: a1, a2, a3
+  double p_[3];  // NH: Eh | ES: mu, K | Skalak: Gs, C | quadratic: a1, a2, a3
 };
 
 }  // namespace ghostflow::sim
