@@ -3,9 +3,11 @@ file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(ghostflow_sim STATIC ${SIM_SOURCES})
 target_include_directories(ghostflow_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostflow_sim PUBLIC Eigen3::Eigen PkgConfig::FFTW3 ${FFTW3_OMP_LIB} OpenMP::OpenMP_CXX)
-# -fno-math-errno: the engine never reads errno after a math call, and without it sqrt keeps a
-# scalar errno branch that stops loops (the elastic element loop) from vectorising.
-target_compile_options(ghostflow_sim PRIVATE -O3 -march=x86-64-v2 -fno-math-errno)
+# The engine never reads errno after a math call nor the floating-point exception flags: without
+# -fno-math-errno sqrt keeps a scalar errno branch, and without -fno-trapping-math floor is not
+# vectorised, which stops the elastic element loop and the kernel weights from vectorising.
+# Neither changes a computed value.
+target_compile_options(ghostflow_sim PRIVATE -O3 -march=x86-64-v2 -fno-math-errno -fno-trapping-math)
 
 # The job-spec layer: JSON -> validated Scene.
 file(GLOB SPEC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp)

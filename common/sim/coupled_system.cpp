@@ -65,6 +65,7 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   // weights (exactly what interpolating the grid field would give), or the exact imposed shear.
   const bool planes = sc_.flow.driver == Driver::force_planes;
   if (planes) ib_.interpolate_profile_y(driver_.profile(), u_bg_);
+#pragma omp parallel for num_threads(sc_.numerics.threads) schedule(static)
   for (std::size_t n = 0; n < u.size(); ++n) {
     const double ub = planes ? u_bg_[n] : driver_.velocity_at(x[n]);
     if (navier_stokes()) {

@@ -4,6 +4,7 @@
 // weights; the same weights serve spreading and interpolation, which makes the two exact adjoints.
 #include "scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ghostflow::sim {
@@ -34,7 +35,9 @@ inline double peskin4_phi(double r) {
 // (libm's sincos is ~110 instructions); these are ~25 and vectorise.
 inline void quarter_turn_sincos(double f, double& sn, double& cs) {
   const bool upper = f > 0.5;
-  const double a = (upper ? 1.0 - f : f) * (M_PI * 0.5);  // in [0, pi/4]
+  // min(f, 1 - f) is the reflection without a branch (a branch here stops loops over nodes
+  // from vectorising).
+  const double a = std::min(f, 1.0 - f) * (M_PI * 0.5);  // in [0, pi/4]
   const double z = a * a;
   const double s_a = a + a * z *
                              ((((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +

@@ -2,12 +2,16 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
 namespace ghostflow::sim {
 
 IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
     : grid_(g), kernel_(kernel), threads_(threads) {
   const int nslab = std::max(1, g.n / 4);
-  slabs_.resize(nslab);
+  slab_begin_.assign(nslab + 1, 0);
   if (nslab < 2) {
     colours_ = {{0}};
   } else {
@@ -22,42 +26,108 @@ IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
 
 void IbCoupling::locate(const Positions& x) {
   const PeriodicGrid& g = grid_;
-  st_.resize(x.size());
+  const std::size_t nn = x.size();
   const double inv_h = 1.0 / g.h;
+  base_.resize(nn);
+  // The first cell of each node's stencil per axis, as kernel_weights() finds it: one modulo per
+  // axis (positions are unwrapped and may lie far outside the box).
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t n = 0; n < x.size(); ++n) {
-    Stencil& s = st_[n];
-    const Weights1D wx = kernel_weights(kernel_, x[n].x() * inv_h);
-    const Weights1D wy = kernel_weights(kernel_, x[n].y() * inv_h);
-    const Weights1D wz = kernel_weights(kernel_, x[n].z() * inv_h);
-    // One modulo per axis (positions are unwrapped and may lie far outside the box), then the
-    // four consecutive indices wrap at most once.
-    const int bx = g.wrap(wx.i0), by = g.wrap(wy.i0), bz = g.wrap(wz.i0);
-    for (int m = 0; m < 4; ++m) {
-      s.ix[m] = bx + m < g.n ? bx + m : bx + m - g.n;
-      s.iy[m] = by + m < g.n ? by + m : by + m - g.n;
-      s.iz[m] = bz + m < g.n ? bz + m : bz + m - g.n;
-      s.wx[m] = wx.w[m];
-      s.wy[m] = wy.w[m];
-      s.wz[m] = wz.w[m];
+  for (std::size_t n = 0; n < nn; ++n)
+    for (int d = 0; d < 3; ++d) base_[n][d] = g.wrap(int(std::floor(x[n][d] * inv_h)) - 1);
+  // Counting sort of the nodes by x-slab, and the touched index sets (from each node's first
+  // cell: index i is touched when one of i-3..i is a first cell).
+  const int nslab = int(slab_begin_.size()) - 1;
+  std::fill(slab_begin_.begin(), slab_begin_.end(), 0);
+  std::vector<char> first_x(g.n, 0), first_y(g.n, 0), first_z(g.n, 0);
+  for (const auto& b : base_) {
+    ++slab_begin_[std::min(b[0] / 4, nslab - 1) + 1];
+    first_x[b[0]] = first_y[b[1]] = first_z[b[2]] = 1;
+  }
+  for (int s = 0; s < nslab; ++s) slab_begin_[s + 1] += slab_begin_[s];
+  order_.resize(nn);
+  std::vector<int> fill(slab_begin_.begin(), slab_begin_.end() - 1);
+  for (std::size_t n = 0; n < nn; ++n) order_[fill[std::min(base_[n][0] / 4, nslab - 1)]++] = int(n);
+  auto touched = [&](const std::vector<char>& first, std::vector<int>& out) {
+    out.clear();
+    for (int i = 0; i < g.n; ++i) {
+      bool t = false;
+      for (int m = 0; m < 4; ++m) t = t || first[(i - m + g.n) % g.n];
+      if (t) out.push_back(i);
+    }
+  };
+  touched(first_x, touched_x_);
+  touched(first_y, touched_y_);
+  touched(first_z, touched_z_);
+  st_.resize(nn);
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
+    fill_stencils(nn * me / threads, nn * (me + 1) / threads, x);
+  }
+}
+
+namespace {
+
+// The four 1D weights of coordinate s (in cells), for first cell floor(s) - 1: the
+// cosine kernel branch-free (quarter_turn_sincos), so that the stencil loop vectorises across
+// nodes; Peskin's kernel as kernel_weights() computes it.
+template <KernelType K>
+[[gnu::always_inline]] inline void weights_of(double s, double& w0, double& w1, double& w2, double& w3) {
+  if constexpr (K == KernelType::cosine) {
+    const double f = s - std::floor(s);
+    double sn, c;
+    quarter_turn_sincos(f, sn, c);
+    w0 = 0.25 * (1.0 - sn);
+    w1 = 0.25 * (1.0 + c);
+    w2 = 0.25 * (1.0 + sn);
+    w3 = 0.25 * (1.0 - c);
+  } else {
+    const Weights1D k = kernel_weights(K, s);
+    w0 = k.w[0], w1 = k.w[1], w2 = k.w[2], w3 = k.w[3];
+  }
+}
+
+// The stencils of slots [begin, end) in blocks: the scaled coordinates gathered into a small
+// array, the weights computed across the block's nodes (a loop that vectorises), then written
+// into the stencils.
+template <KernelType K, class Stencil>
+[[gnu::always_inline]] inline void fill_range(std::size_t begin, std::size_t end, const int* __restrict order,
+                                              const std::array<int, 3>* __restrict base, const Vec3* __restrict x,
+                                              double inv_h, Stencil* __restrict st) {
+  constexpr std::size_t B = 32;
+  alignas(32) double c[3][B], w[3][4][B];
+  for (std::size_t k0 = begin; k0 < end; k0 += B) {
+    const std::size_t m = std::min(B, end - k0);
+    for (std::size_t j = 0; j < m; ++j)
+      for (int d = 0; d < 3; ++d) c[d][j] = x[order[k0 + j]][d] * inv_h;
+#pragma omp simd
+    for (std::size_t j = 0; j < B; ++j) {
+      weights_of<K>(c[0][j], w[0][0][j], w[0][1][j], w[0][2][j], w[0][3][j]);
+      weights_of<K>(c[1][j], w[1][0][j], w[1][1][j], w[1][2][j], w[1][3][j]);
+      weights_of<K>(c[2][j], w[2][0][j], w[2][1][j], w[2][2][j], w[2][3][j]);
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      Stencil& s = st[k0 + j];
+      const int node = order[k0 + j];
+      s.node = node;
+      for (int d = 0; d < 3; ++d) s.first[d] = base[node][d];
+      for (int q = 0; q < 4; ++q) {
+        s.wx[q] = w[0][q][j];
+        s.wy[q] = w[1][q][j];
+        s.wz[q] = w[2][q][j];
+      }
     }
   }
-  for (auto& s : slabs_) s.clear();
-  const int nslab = int(slabs_.size());
-  std::vector<char> mx(g.n, 0), my(g.n, 0), mz(g.n, 0);
-  for (std::size_t n = 0; n < x.size(); ++n) {
-    const Stencil& s = st_[n];
-    slabs_[std::min(s.ix[0] / 4, nslab - 1)].push_back(int(n));
-    for (int m = 0; m < 4; ++m) mx[s.ix[m]] = my[s.iy[m]] = mz[s.iz[m]] = 1;
-  }
-  auto indices = [](const std::vector<char>& mask, std::vector<int>& out) {
-    out.clear();
-    for (int i = 0; i < int(mask.size()); ++i)
-      if (mask[i]) out.push_back(i);
-  };
-  indices(mx, touched_x_);
-  indices(my, touched_y_);
-  indices(mz, touched_z_);
+}
+
+}  // namespace
+
+void IbCoupling::fill_stencils(std::size_t begin, std::size_t end, const Positions& x) {
+  const PeriodicGrid& g = grid_;
+  if (kernel_ == KernelType::cosine)
+    fill_range<KernelType::cosine>(begin, end, order_.data(), base_.data(), x.data(), 1.0 / g.h, st_.data());
+  else
+    fill_range<KernelType::peskin4>(begin, end, order_.data(), base_.data(), x.data(), 1.0 / g.h, st_.data());
 }
 
 void IbCoupling::zero_touched(double* fx, double* fy, double* fz) const {
@@ -73,10 +143,12 @@ void IbCoupling::zero_touched(double* fx, double* fy, double* fz) const {
 void IbCoupling::interpolate_profile_y(const std::vector<double>& profile,
                                        std::vector<double>& out) const {
   out.resize(st_.size());
-  for (std::size_t n = 0; n < st_.size(); ++n) {
-    const Stencil& s = st_[n];
-    out[n] = s.wy[0] * profile[s.iy[0]] + s.wy[1] * profile[s.iy[1]] + s.wy[2] * profile[s.iy[2]] +
-             s.wy[3] * profile[s.iy[3]];
+  const int n = grid_.n;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (const Stencil& s : st_) {
+    double v = 0;
+    for (int b = 0; b < 4; ++b) v += s.wy[b] * profile[s.first[1] + b < n ? s.first[1] + b : s.first[1] + b - n];
+    out[s.node] = v;
   }
 }
 
@@ -90,49 +162,80 @@ void IbCoupling::spread(const std::vector<Vec3>& force, double* __restrict fx,
   for (const auto& colour : colours_) {
 #pragma omp parallel for num_threads(threads_) schedule(dynamic)
     for (std::size_t c = 0; c < colour.size(); ++c) {
-      const auto& slab = slabs_[colour[c]];
-      spread_nodes(slab.data(), slab.size(), st_.data(), force.data(), inv_h3, grid_, fx, fy, fz);
+      const int s = colour[c];
+      spread_nodes(st_.data() + slab_begin_[s], st_.data() + slab_begin_[s + 1], layout(), force.data(), inv_h3, fx, fy,
+                   fz);
     }
   }
 }
 
-void IbCoupling::spread_nodes(const int* nodes, std::size_t count, const Stencil* stencils, const Vec3* force,
-                              double inv_h3, const PeriodicGrid& g, double* __restrict fx, double* __restrict fy,
-                              double* __restrict fz) {
-  for (std::size_t i = 0; i < count; ++i) {
-    const int n = nodes[i];
-    const Stencil& s = stencils[n];
-    // The z weights times the force, shared by all 16 (x, y) rows of the stencil.
-    double gx[4], gy[4], gz[4];
-    for (int k = 0; k < 4; ++k) {
-      const double w = s.wz[k] * inv_h3;
-      gx[k] = w * force[n].x();
-      gy[k] = w * force[n].y();
-      gz[k] = w * force[n].z();
-    }
-    // Most stencils do not wrap in z: their four z-cells are consecutive, and the 4-wide
-    // updates of each (x, y) row vectorise. The others take the indexed path.
-    const bool contiguous = s.iz[3] == s.iz[0] + 3;
+namespace {
+
+// Four doubles, one z-row of a stencil: an AVX2 register in the x86-64-v3 clones, two SSE
+// registers in the baseline ones (GCC's vector extension lowers it to what the target has).
+// These helpers are always inlined, so the ABI of passing such a vector (what -Wpsabi warns of
+// at every use in the baseline clones) never applies: the warning is off from here to the end.
+using Row4 = double __attribute__((vector_size(32)));
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+[[gnu::always_inline]] inline Row4 load_row(const double* p) {
+  Row4 v;
+  std::memcpy(&v, p, sizeof v);  // unaligned
+  return v;
+}
+
+[[gnu::always_inline]] inline void store_row(double* p, Row4 v) { std::memcpy(p, &v, sizeof v); }
+
+// A stencil's wrapped x-plane and y-row offsets and z-indices.
+struct StencilIndices {
+  int ox[4], oy[4], iz[4];
+  bool contiguous;  // the four z-cells are consecutive (the stencil does not wrap in z)
+};
+
+template <class Stencil, class Layout>
+[[gnu::always_inline]] inline StencilIndices indices_of(const Stencil& s, Layout g) {
+  StencilIndices i;
+  for (int q = 0; q < 4; ++q) {
+    const int x = s.first[0] + q, y = s.first[1] + q, z = s.first[2] + q;
+    i.ox[q] = (x < g.n ? x : x - g.n) * g.sx;
+    i.oy[q] = (y < g.n ? y : y - g.n) * g.sy;
+    i.iz[q] = z < g.n ? z : z - g.n;
+  }
+  i.contiguous = s.first[2] + 3 < g.n;
+  return i;
+}
+
+}  // namespace
+
+void IbCoupling::spread_nodes(const Stencil* begin, const Stencil* end, Layout grid, const Vec3* force, double inv_h3,
+                              double* __restrict fx, double* __restrict fy, double* __restrict fz) {
+  for (const Stencil* sp = begin; sp != end; ++sp) {
+    const Stencil& s = *sp;
+    const Vec3& F = force[s.node];
+    // The z weights times the force, shared by all 16 (x, y) rows of the stencil, then the
+    // tensor product one axis at a time.
+    const Row4 wz = load_row(s.wz) * inv_h3;
+    const Row4 gx = wz * F.x(), gy = wz * F.y(), gz = wz * F.z();
+    // Most stencils do not wrap in z: their four z-cells are consecutive, one 4-wide update per
+    // (x, y) row and component. The others take the indexed path.
+    const StencilIndices ix = indices_of(s, grid);
     for (int a = 0; a < 4; ++a) {
+      const Row4 ax = s.wx[a] * gx, ay = s.wx[a] * gy, az = s.wx[a] * gz;
       for (int b = 0; b < 4; ++b) {
-        const double wab = s.wx[a] * s.wy[b];
-        const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-        if (contiguous) {
-          double* __restrict px = fx + row + s.iz[0];
-          double* __restrict py = fy + row + s.iz[0];
-          double* __restrict pz = fz + row + s.iz[0];
-#pragma omp simd
-          for (int k = 0; k < 4; ++k) {
-            px[k] += wab * gx[k];
-            py[k] += wab * gy[k];
-            pz[k] += wab * gz[k];
-          }
+        const Row4 rx = s.wy[b] * ax, ry = s.wy[b] * ay, rz = s.wy[b] * az;
+        const std::size_t row = std::size_t(ix.ox[a] + ix.oy[b]);
+        if (ix.contiguous) {
+          double *px = fx + row + ix.iz[0], *py = fy + row + ix.iz[0], *pz = fz + row + ix.iz[0];
+          store_row(px, load_row(px) + rx);
+          store_row(py, load_row(py) + ry);
+          store_row(pz, load_row(pz) + rz);
         } else {
           for (int k = 0; k < 4; ++k) {
-            const std::size_t j = row + s.iz[k];
-            fx[j] += wab * gx[k];
-            fy[j] += wab * gy[k];
-            fz[j] += wab * gz[k];
+            const std::size_t j = row + ix.iz[k];
+            fx[j] += rx[k];
+            fy[j] += ry[k];
+            fz[j] += rz[k];
           }
         }
       }
@@ -148,54 +251,53 @@ void IbCoupling::interpolate(const double* __restrict ux, const double* __restri
                              const double* __restrict uz, std::vector<Vec3>& u) const {
   u.resize(st_.size());
   const std::size_t n = st_.size();
-  // One contiguous range of nodes per thread, as a static schedule would give.
+  // One contiguous range of stencils per thread, as a static schedule would give.
 #pragma omp parallel num_threads(threads_)
   {
     const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
-    const std::size_t begin = n * me / threads, end = n * (me + 1) / threads;
-    interpolate_nodes(begin, end, st_.data(), grid_, ux, uy, uz, u.data());
+    interpolate_nodes(st_.data() + n * me / threads, st_.data() + n * (me + 1) / threads, layout(), ux, uy, uz,
+                      u.data());
   }
 }
 
-void IbCoupling::interpolate_nodes(std::size_t begin, std::size_t end, const Stencil* stencils, const PeriodicGrid& g,
-                                   const double* __restrict ux, const double* __restrict uy,
-                                   const double* __restrict uz, Vec3* u) {
-  for (std::size_t n = begin; n < end; ++n) {
-    const Stencil& s = stencils[n];
-    // Sum over z first (per (x, y) row), then weigh the 16 rows: 4-wide loads where the z-cells
-    // are consecutive, as in spread.
-    const bool contiguous = s.iz[3] == s.iz[0] + 3;
-    double vx = 0, vy = 0, vz = 0;
+void IbCoupling::interpolate_nodes(const Stencil* begin, const Stencil* end, Layout grid, const double* __restrict ux,
+                                   const double* __restrict uy, const double* __restrict uz, Vec3* u) {
+  for (const Stencil* sp = begin; sp != end; ++sp) {
+    const Stencil& s = *sp;
+    // The tensor product contracted one axis at a time on 4-wide z-rows: y within each x-plane,
+    // then x, then z once (one horizontal sum per component per node). Independent sums per
+    // x-plane keep the chains of dependent multiply-adds short.
+    const StencilIndices ix = indices_of(s, grid);
+    Row4 vx = {0, 0, 0, 0}, vy = {0, 0, 0, 0}, vz = {0, 0, 0, 0};
     for (int a = 0; a < 4; ++a) {
+      Row4 px = {0, 0, 0, 0}, py = {0, 0, 0, 0}, pz = {0, 0, 0, 0};
       for (int b = 0; b < 4; ++b) {
-        const std::size_t row = g.at(s.ix[a], s.iy[b], 0);
-        double rx = 0, ry = 0, rz = 0;
-        if (contiguous) {
-          const double* __restrict px = ux + row + s.iz[0];
-          const double* __restrict py = uy + row + s.iz[0];
-          const double* __restrict pz = uz + row + s.iz[0];
-#pragma omp simd reduction(+ : rx, ry, rz)
-          for (int c = 0; c < 4; ++c) {
-            rx += s.wz[c] * px[c];
-            ry += s.wz[c] * py[c];
-            rz += s.wz[c] * pz[c];
-          }
+        const std::size_t row = std::size_t(ix.ox[a] + ix.oy[b]);
+        Row4 rx, ry, rz;
+        if (ix.contiguous) {
+          rx = load_row(ux + row + ix.iz[0]);
+          ry = load_row(uy + row + ix.iz[0]);
+          rz = load_row(uz + row + ix.iz[0]);
         } else {
           for (int c = 0; c < 4; ++c) {
-            const std::size_t i = row + s.iz[c];
-            rx += s.wz[c] * ux[i];
-            ry += s.wz[c] * uy[i];
-            rz += s.wz[c] * uz[i];
+            const std::size_t i = row + ix.iz[c];
+            rx[c] = ux[i], ry[c] = uy[i], rz[c] = uz[i];
           }
         }
-        const double wab = s.wx[a] * s.wy[b];
-        vx += wab * rx;
-        vy += wab * ry;
-        vz += wab * rz;
+        px += s.wy[b] * rx;
+        py += s.wy[b] * ry;
+        pz += s.wy[b] * rz;
       }
+      vx += s.wx[a] * px;
+      vy += s.wx[a] * py;
+      vz += s.wx[a] * pz;
     }
-    u[n] = Vec3(vx, vy, vz);
+    const Row4 wz = load_row(s.wz), tx = vx * wz, ty = vy * wz, tz = vz * wz;
+    u[s.node] = Vec3((tx[0] + tx[1]) + (tx[2] + tx[3]), (ty[0] + ty[1]) + (ty[2] + ty[3]),
+                     (tz[0] + tz[1]) + (tz[2] + tz[3]));
   }
 }
 
 }  // namespace ghostflow::sim
+
+#pragma GCC diagnostic pop

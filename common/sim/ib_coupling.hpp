@@ -8,6 +8,7 @@
 #include "fluid_solver.hpp"
 #include "types.hpp"
 
+#include <array>
 #include <vector>
 
 namespace ghostflow::sim {
@@ -36,28 +37,45 @@ class IbCoupling {
   KernelType kernel() const { return kernel_; }
   const PeriodicGrid& grid() const { return grid_; }
 
- private:
+ public:
+  // One node's stencil: its first grid cell per axis (wrapped; the other three follow, wrapping
+  // at most once) and the 1D kernel weights. 112 bytes: the kernels derive the indices rather
+  // than read them, as the stencils of a whole mesh do not stay in cache between two uses.
   struct Stencil {
-    int ix[4], iy[4], iz[4];
+    int node;
+    int first[3];
     double wx[4], wy[4], wz[4];
   };
+  // The grid's index arithmetic as the kernels need it: side n, and the strides of x and y.
+  struct Layout {
+    int n, sx, sy;
+  };
+
+ private:
   // The per-node kernels of spread and interpolate, compiled twice (target_clones): for the
   // baseline the project builds for, and for x86-64-v3 (AVX2, FMA), chosen once at load time by
   // what the CPU supports. The z-rows of a stencil are 4 doubles: one AVX2 register.
   [[gnu::target_clones("arch=x86-64-v3", "default")]] static void spread_nodes(
-      const int* nodes, std::size_t count, const Stencil* stencils, const Vec3* force, double inv_h3,
-      const PeriodicGrid& g, double* fx, double* fy, double* fz);
+      const Stencil* begin, const Stencil* end, Layout grid, const Vec3* force, double inv_h3, double* fx, double* fy,
+      double* fz);
   [[gnu::target_clones("arch=x86-64-v3", "default")]] static void interpolate_nodes(
-      std::size_t begin, std::size_t end, const Stencil* stencils, const PeriodicGrid& g, const double* ux,
-      const double* uy, const double* uz, Vec3* u);
+      const Stencil* begin, const Stencil* end, Layout grid, const double* ux, const double* uy, const double* uz,
+      Vec3* u);
+  Layout layout() const { return {grid_.n, grid_.n * grid_.nz_pad, grid_.nz_pad}; }
+  // The weights of the nodes in stencil slots [begin, end) (slot k holds node order_[k]),
+  // vectorised across nodes and compiled twice like the kernels.
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void fill_stencils(std::size_t begin, std::size_t end, const Positions& x);
+
   PeriodicGrid grid_;
   KernelType kernel_;
   int threads_;
+  // Stencils in slab order: nodes grouped by x-slab of 4 cells, so that spreading walks memory
+  // in order and slabs of the same colour never touch the same grid node (each colour is spread
+  // in parallel without atomics). Slab s holds slots [slab_begin_[s], slab_begin_[s + 1]).
   std::vector<Stencil> st_;
+  std::vector<int> order_, slab_begin_;
+  std::vector<std::array<int, 3>> base_;  // each node's first stencil cell per axis, wrapped
   std::vector<int> touched_x_, touched_y_, touched_z_;  // grid indices some stencil covers
-  // Nodes grouped by x-slab of 4 cells: slabs of the same colour never touch the same grid node,
-  // so each colour is spread in parallel without atomics.
-  std::vector<std::vector<int>> slabs_;
   std::vector<std::vector<int>> colours_;  // slab ids per colour
 };
 

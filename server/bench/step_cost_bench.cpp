@@ -1,7 +1,8 @@
 // Step-cost benchmark: time per step of a Stokes capsule job split into its phases, next to the
 // bare FFTW floor measured in the same run (the transforms one Stokes step needs: 3 forward and
 // 3 inverse real 3D transforms of N^3, same threads, same plan flags), and the peak memory of
-// whole jobs. Ratios, not absolute times, are what compare across noisy machines.
+// whole jobs. Ratios, not absolute times, are what compare across noisy machines; every figure
+// is a median over steps or repetitions, which a preempted step does not move.
 //
 //   ghostflow_bench [--threads 2] [--grids 32,64,128] [--n 36] [--steps 40]
 #include "sim/coupled_system.hpp"
@@ -13,6 +14,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -46,7 +48,15 @@ Scene bench_scene(int grid, int n, int threads, int steps) {
   return sc;
 }
 
-// Median-free but warm: one untimed repetition, then the mean of `reps`.
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Warm: one untimed repetition, then the median of `reps` (a preempted repetition on a shared
+// machine moves a mean, not a median).
 double fftw_floor_ms(int grid, int threads, int reps) {
   const PeriodicGrid g(grid, 4.0);
   FftwBuffer a(g.real_size()), b(g.real_size()), c(g.real_size());
@@ -56,9 +66,13 @@ double fftw_floor_ms(int grid, int threads, int reps) {
     for (auto* p : {&a, &b, &c}) fft.inverse(p->data());
   };
   once();
-  const auto t0 = Clock::now();
-  for (int r = 0; r < reps; ++r) once();
-  return ms_since(t0) / reps;
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    once();
+    t.push_back(ms_since(t0));
+  }
+  return median(t);
 }
 
 struct Phases {
@@ -70,7 +84,9 @@ struct Phases {
 };
 
 // Times the engine's own step (CoupledSystem::velocity + the Euler update + the diagnostics of a
-// taylor/area/volume job sampled every 10th step), averaged over `steps` after two warm-up steps.
+// taylor/area/volume job sampled every 10th step) over `steps` after two warm-up steps: each
+// phase's median over the steps (the diagnostics' over the sampled steps, divided by 10), so that
+// a step preempted by a neighbour on a shared machine does not move the figures.
 Phases step_phases_ms(int grid, int n, int threads, int steps) {
   const Scene sc = bench_scene(grid, n, threads, steps);
   const auto meshes = build_capsule_meshes(sc);
@@ -79,27 +95,32 @@ Phases step_phases_ms(int grid, int n, int threads, int steps) {
   CoupledSystem sys(sc, meshes, work);
   Positions x = mesh.nodes;
   std::vector<Vec3> u, u_mem;
-  Phases p, warm;
+  std::vector<double> forces, spread, fluid, interp, move, diag;
   const int stride = 10;  // outputs.every / dt
   for (int s = -2; s < steps; ++s) {
-    Phases& acc = s < 0 ? warm : p;
-    sys.velocity(x, u, u_mem, &acc.coupled);
-    auto t = Clock::now();
+    PhaseTimes t{};
+    sys.velocity(x, u, u_mem, &t);
+    auto t0 = Clock::now();
     for (std::size_t i = 0; i < x.size(); ++i) x[i] += sc.time.dt * u[i];
-    acc.move += ms_since(t);
-    t = Clock::now();
+    const double moved = ms_since(t0);
+    double sampled = -1;
     if (s % stride == 0) {
+      t0 = Clock::now();
       const double zc = volume_centroid(x, mesh.tris).z();
       volatile double d = section_shape(cut_section(x, mesh.tris, zc)).taylor_D;
       volatile double a = surface_area(x, mesh.tris);
       volatile double v = enclosed_volume(x, mesh.tris);
       (void)d, (void)a, (void)v;
+      sampled = ms_since(t0);
     }
-    acc.diag += ms_since(t);
+    if (s < 0) continue;
+    forces.push_back(t.forces), spread.push_back(t.spread), fluid.push_back(t.fluid);
+    interp.push_back(t.interpolate), move.push_back(moved);
+    if (sampled >= 0) diag.push_back(sampled);
   }
-  for (double* v : {&p.coupled.forces, &p.coupled.spread, &p.coupled.fluid, &p.coupled.interpolate,
-                    &p.move, &p.diag})
-    *v /= steps;
+  Phases p;
+  p.coupled.forces = median(forces), p.coupled.spread = median(spread), p.coupled.fluid = median(fluid);
+  p.coupled.interpolate = median(interp), p.move = median(move), p.diag = median(diag) / stride;
   return p;
 }
 
@@ -159,7 +180,8 @@ int main(int argc, char** argv) {
                 p.coupled.forces, p.coupled.spread, p.coupled.fluid, p.coupled.interpolate, p.diag,
                 p.move, p.total(), floor, p.total() / floor);
   }
-  std::printf("(ms per step; diag amortised over an output every 10 steps; ratio = step/floor)\n");
+  std::printf("(ms per step, medians over the steps; diag amortised over an output every 10 steps; "
+              "step = sum of the phases; ratio = step/floor)\n");
   for (int grid : grids)
     if (grid >= 64)
       std::printf("peak memory of a %d^3 job: %.1f MiB\n", grid, job_peak_mib(grid, n, threads));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <thread>
 
 namespace ghostflow::test {
 
@@ -54,6 +55,17 @@ long stored_samples(const Daemon& d, const std::string& id) {
 bool wait_until_running(const Daemon& d, const std::string& id, long samples, std::chrono::milliseconds timeout) {
   return wait_until([&] { return job_status(d, id).at("status") == "running" && stored_samples(d, id) >= samples; },
                     timeout);
+}
+
+bool wait_for_checkpoint(const Daemon& d, const std::string& id, long step, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const nlohmann::json s = job_status(d, id);
+    if (s.at("status") != "running" && s.at("status") != "queued") return false;
+    if (s.contains("checkpoint") && s.at("checkpoint").at("step").get<long>() >= step) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
 }
 
 double parse_iso8601(const std::string& s) {

@@ -27,6 +27,9 @@ bool wait_for_status(const Daemon& d, const std::string& id, const std::string& 
 // Until the job is running and has stored at least `samples` samples.
 bool wait_until_running(const Daemon& d, const std::string& id, long samples, std::chrono::milliseconds timeout);
 long stored_samples(const Daemon& d, const std::string& id);
+// Polls the job until it reports a checkpoint at or past `step` (true), it stops running, or the
+// timeout passes.
+bool wait_for_checkpoint(const Daemon& d, const std::string& id, long step, std::chrono::milliseconds timeout);
 
 // "2025-03-01T12:00:00.123456Z" -> Unix seconds.
 double parse_iso8601(const std::string& s);

@@ -13,18 +13,6 @@ using json = nlohmann::json;
 
 namespace {
 
-// Polls the job until it reports a checkpoint at or past `step` (true) or the timeout passes.
-bool wait_for_checkpoint(const Daemon& d, const std::string& id, long step, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const json s = job_status(d, id);
-    if (s.at("status") != "running" && s.at("status") != "queued") return false;
-    if (s.contains("checkpoint") && s.at("checkpoint").at("step").get<long>() >= step) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
-
 json series(const Daemon& d, const std::string& id) {
   return d.get("/v1/jobs/" + id + "/series?fields=taylor_D,inclination_deg").json();
 }

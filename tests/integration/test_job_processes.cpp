@@ -46,6 +46,8 @@ TEST_CASE("a job process killed with SIGKILL costs its job one attempt, while th
   const int pid = wait_for_process(d, victim, 1, 60s);
   REQUIRE(pid > 0);
   REQUIRE(wait_until_running(d, victim, 200, 60s));
+  // Killed only once it has a checkpoint to resume from: however fast the job runs.
+  REQUIRE(wait_for_checkpoint(d, victim, 1, 60s));
   REQUIRE(::kill(pid, SIGKILL) == 0);
 
   // The daemon is unharmed: it answers, and runs a job beside the one it lost.

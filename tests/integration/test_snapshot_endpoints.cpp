@@ -92,7 +92,7 @@ TEST_CASE("a snapshot name outside the listing is refused, however it is spelled
   const std::string base = "/v1/jobs/" + id + "/snapshots/";
   // A file that exists beside the snapshots' folder, and one inside it under another name.
   std::ofstream(dir.path() / "snapshots" / id / "notes.txt") << "not a snapshot";
-  for (const std::string name : std::vector<std::string>{"..%2F..%2Fghostflow.db", "%2E%2E", "notes.txt", "snap_t0.5.vtk",
+  for (const std::string& name : std::vector<std::string>{"..%2F..%2Fghostflow.db", "%2E%2E", "notes.txt", "snap_t0.5.vtk",
                                                          "snap_t0.02.vtk%00", "..%2F" + id + "%2Fsnap_t0.02.vtk"}) {
     INFO(name);
     const auto r = d.get(base + name);
