@@ -29,12 +29,6 @@ ElementStrain strain_of(const Positions& x, const Triangle& t, const Eigen::Matr
   return s;
 }
 
-Eigen::Matrix2d adjugate(const Eigen::Matrix2d& C) {
-  Eigen::Matrix2d a;
-  a << C(1, 1), -C(0, 1), -C(1, 0), C(0, 0);
-  return a;
-}
-
 // The energy gradient rows of elements [begin, end) under law L, written out entry by entry so
 // that the loop vectorises across elements (one element per lane). With Q = 2 W_I I + c adj(C),
 // c = W_J / J, the first Piola stress is P = F Q, and the rows of vertices 1 and 2 are the
@@ -84,16 +78,6 @@ Eigen::Matrix2d ElasticFem::Frames::dm_inv(std::size_t e) const {
   Eigen::Matrix2d m;
   m << d00[e], d01[e], d10[e], d11[e];
   return m;
-}
-
-void ElasticFem::store_rows(std::size_t e, const Mat32& dE_dDs) {
-  const std::size_t np = frames_.count;
-  for (int k = 0; k < 3; ++k) {
-    double* g = k == 0 ? grad_x_.data() : k == 1 ? grad_y_.data() : grad_z_.data();
-    g[np + e] = dE_dDs(k, 0);
-    g[2 * np + e] = dE_dDs(k, 1);
-    g[e] = -(dE_dDs(k, 0) + dE_dDs(k, 1));
-  }
 }
 
 ElasticFem::ElasticFem(const TriMesh& ref, const StrainEnergy& law, int threads, std::size_t first_node)
@@ -168,13 +152,12 @@ void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Pos
   }
 }
 
-ElasticFem::ElementLinearisation ElasticFem::linearise(const Positions& x, std::size_t e) const {
+ElasticFem::ElementState ElasticFem::state_of(const Positions& x, std::size_t e) const {
   const ElementStrain s = strain_of(x, tris_[e], frames_.dm_inv(e));
   const EnergyDensity w = law_.evaluate(s.I, s.J);
-  ElementLinearisation L;
-  L.F = s.F;
-  L.adjC = adjugate(s.C);
-  L.FadjC = s.F * L.adjC;
+  ElementState L;
+  for (int k = 0; k < 3; ++k) L.f0[k] = s.F(k, 0), L.f1[k] = s.F(k, 1);
+  L.C00 = s.C(0, 0), L.C01 = s.C(0, 1), L.C11 = s.C(1, 1);
   L.invJ = 1 / s.J;
   L.W_I = w.W_I;
   L.W_II = w.W_II;
@@ -184,75 +167,129 @@ ElasticFem::ElementLinearisation ElasticFem::linearise(const Positions& x, std::
   return L;
 }
 
+void ElasticFem::Linearisation::resize(std::size_t n) {
+  for (auto* v : {&f0x, &f0y, &f0z, &f1x, &f1y, &f1z, &C00, &C01, &C11, &invJ, &W_I, &W_II, &W_IJ, &W_JJ, &c})
+    v->resize(n);
+}
+
+void ElasticFem::Linearisation::set(std::size_t e, const ElementState& s) {
+  f0x[e] = s.f0[0], f0y[e] = s.f0[1], f0z[e] = s.f0[2], f1x[e] = s.f1[0], f1y[e] = s.f1[1], f1z[e] = s.f1[2];
+  C00[e] = s.C00, C01[e] = s.C01, C11[e] = s.C11, invJ[e] = s.invJ;
+  W_I[e] = s.W_I, W_II[e] = s.W_II, W_IJ[e] = s.W_IJ, W_JJ[e] = s.W_JJ, c[e] = s.c;
+}
+
 namespace {
 
-// The derivative of an element's energy gradient rows along the edge-matrix change dDs (the
-// directional derivative of P = 2 W_I F + c F adj(C), c = W_J / J, then A0 dP Dm^-T).
-Mat32 gradient_derivative(const ElasticFem::ElementLinearisation& L, const Eigen::Matrix2d& Dm_inv, double A0,
-                          const Mat32& dDs) {
-  const Mat32 dF = dDs * Dm_inv;
-  const Eigen::Matrix2d dC = dF.transpose() * L.F + L.F.transpose() * dF;
-  const double dI = 2.0 * (L.F.array() * dF.array()).sum();
-  const double dJ = (L.FadjC.array() * dF.array()).sum() * L.invJ;  // dJ/dF = F adj(C) / J
+// Three doubles by value, for the element loops: unlike arrays, a struct of scalars stays in
+// registers (one lane each) when a loop over elements vectorises.
+struct D3 {
+  double x, y, z;
+};
+inline D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline D3 operator*(double s, D3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// The derivative of an element's energy gradient columns g1, g2 (the rows of vertices 1 and 2)
+// along the edge-matrix change dDs = [a, b]: the directional derivative of P = 2 W_I F + c F adj(C),
+// c = W_J / J, then A0 dP Dm^-T, by column, so that the derivative loop vectorises across
+// elements; the Hessian's entries use it too. F = [f0, f1], adj(C) = [[C11, -C01], [-C01, C00]].
+[[gnu::always_inline]] inline void derivative_columns(const ElasticFem::ElementState& L, double d00, double d01,
+                                                      double d10, double d11, double A0, D3 a, D3 b, D3& g1,
+                                                      D3& g2) {
+  const D3 f0{L.f0[0], L.f0[1], L.f0[2]}, f1{L.f1[0], L.f1[1], L.f1[2]};
+  const D3 dF0 = d00 * a + d10 * b, dF1 = d01 * a + d11 * b;  // dF = dDs Dm^-1
+  const D3 FadjC0 = L.C11 * f0 - L.C01 * f1, FadjC1 = L.C00 * f1 - L.C01 * f0;
+  const double dI = 2.0 * (dot(f0, dF0) + dot(f1, dF1));
+  const double dJ = (dot(FadjC0, dF0) + dot(FadjC1, dF1)) * L.invJ;  // dJ/dF = F adj(C) / J
+  const double dC00 = 2.0 * dot(f0, dF0), dC01 = dot(dF0, f1) + dot(f0, dF1), dC11 = 2.0 * dot(f1, dF1);
   const double dW_I = L.W_II * dI + L.W_IJ * dJ;
   const double dW_J = L.W_IJ * dI + L.W_JJ * dJ;
   const double dc = (dW_J - L.c * dJ) * L.invJ;
-  const Mat32 dP = 2.0 * dW_I * L.F + 2.0 * L.W_I * dF + dc * L.FadjC + L.c * (dF * L.adjC + L.F * adjugate(dC));
-  return A0 * dP * Dm_inv.transpose();
+  // dP = 2 dW_I F + 2 W_I dF + dc F adj(C) + c (dF adj(C) + F adj(dC)), by column.
+  const D3 dP0 = (2.0 * dW_I) * f0 + (2.0 * L.W_I) * dF0 + dc * FadjC0 +
+                 L.c * ((L.C11 * dF0 - L.C01 * dF1) + (dC11 * f0 - dC01 * f1));
+  const D3 dP1 = (2.0 * dW_I) * f1 + (2.0 * L.W_I) * dF1 + dc * FadjC1 +
+                 L.c * ((L.C00 * dF1 - L.C01 * dF0) + (dC00 * f1 - dC01 * f0));
+  g1 = A0 * (d00 * dP0 + d01 * dP1);
+  g2 = A0 * (d10 * dP0 + d11 * dP1);
 }
 
 }  // namespace
 
 void ElasticFem::add_hessian_entries(const Positions& x, double scale, std::vector<Eigen::Triplet<double>>& entries) const {
   entries.reserve(entries.size() + 81 * tris_.size());
+  const Frames& f = frames_;
   for (std::size_t e = 0; e < tris_.size(); ++e) {
     const Triangle& t = tris_[e];
-    const ElementLinearisation L = linearise(x, e);
+    const ElementState L = state_of(x, e);
     for (int v = 0; v < 3; ++v)
       for (int c = 0; c < 3; ++c) {
         // A unit move of vertex v along axis c changes the edge matrix Ds = [x1 - x0, x2 - x0].
-        Mat32 dDs = Mat32::Zero();
-        const double d0 = v == 1 ? 1.0 : v == 0 ? -1.0 : 0.0, d1 = v == 2 ? 1.0 : v == 0 ? -1.0 : 0.0;
-        dDs(c, 0) = d0;
-        dDs(c, 1) = d1;
-        std::array<Vec3, 3> rows;
-        const Mat32 d = gradient_derivative(L, frames_.dm_inv(e), A0_[e], dDs);
-        rows[1] = d.col(0);
-        rows[2] = d.col(1);
-        rows[0] = -(rows[1] + rows[2]);
-        for (int r = 0; r < 3; ++r)
-          for (int k = 0; k < 3; ++k)
-            entries.emplace_back(3 * t[r] + k, 3 * t[v] + c, scale * rows[r][k]);
+        const double da = v == 1 ? 1.0 : v == 0 ? -1.0 : 0.0, db = v == 2 ? 1.0 : v == 0 ? -1.0 : 0.0;
+        const D3 a{c == 0 ? da : 0.0, c == 1 ? da : 0.0, c == 2 ? da : 0.0};
+        const D3 b{c == 0 ? db : 0.0, c == 1 ? db : 0.0, c == 2 ? db : 0.0};
+        D3 rows[3];
+        derivative_columns(L, f.d00[e], f.d01[e], f.d10[e], f.d11[e], f.A0[e], a, b, rows[1], rows[2]);
+        rows[0] = -1.0 * (rows[1] + rows[2]);
+        for (int r = 0; r < 3; ++r) {
+          const double row[3] = {rows[r].x, rows[r].y, rows[r].z};
+          for (int k = 0; k < 3; ++k) entries.emplace_back(3 * t[r] + k, 3 * t[v] + c, scale * row[k]);
+        }
       }
   }
 }
 
 void ElasticFem::add_force_derivative(const Positions& x, const std::vector<Vec3>& v, std::vector<Vec3>& out) {
-  const std::size_t ne = tris_.size(), nn = node_count();
+  const std::size_t ne = tris_.size(), np = frames_.count, nn = node_count();
   // A Krylov solve (or the power iteration) asks for many products at one x: the strain and the
   // law's derivatives there are kept, with a copy of this capsule's nodes to tell when x moved.
   const bool fresh = linearised_at_.same(x, first_, nn);
   if (!fresh) {
     linearised_at_.remember(x, first_, nn);
-    lin_.resize(ne);
+    lin_.resize(np);
   }
+  const std::size_t vectors = np / kLanes;
 #pragma omp parallel num_threads(threads_)
   {
     const std::size_t threads = std::size_t(omp_get_num_threads()), me = std::size_t(omp_get_thread_num());
-    element_gradient_derivatives(ne * me / threads, ne * (me + 1) / threads, x, v, !fresh);
+    const std::size_t begin = kLanes * (vectors * me / threads), end = kLanes * (vectors * (me + 1) / threads);
+    // The padding's states are those of the last element (its rows have zero area).
+    if (!fresh)
+      for (std::size_t e = begin; e < end; ++e) lin_.set(e, state_of(x, std::min(e, ne - 1)));
+    element_gradient_derivatives(begin, end, v);
   }
   gather(out);
 }
 
-void ElasticFem::element_gradient_derivatives(std::size_t begin, std::size_t end, const Positions& x,
-                                              const std::vector<Vec3>& v, bool relinearise) {
+void ElasticFem::element_gradient_derivatives(std::size_t begin, std::size_t end, const std::vector<Vec3>& v) {
+  const Frames& f = frames_;
+  const double* __restrict vs = v.front().data();  // Vec3 is three packed doubles
+  // Raw pointers: the loop's loads must be seen as plain strided arrays to vectorise.
+  const double *__restrict f0x = lin_.f0x.data(), *__restrict f0y = lin_.f0y.data(), *__restrict f0z = lin_.f0z.data();
+  const double *__restrict f1x = lin_.f1x.data(), *__restrict f1y = lin_.f1y.data(), *__restrict f1z = lin_.f1z.data();
+  const double *__restrict C00 = lin_.C00.data(), *__restrict C01 = lin_.C01.data(), *__restrict C11 = lin_.C11.data();
+  const double *__restrict invJ = lin_.invJ.data(), *__restrict W_I = lin_.W_I.data(), *__restrict W_II = lin_.W_II.data();
+  const double *__restrict W_IJ = lin_.W_IJ.data(), *__restrict W_JJ = lin_.W_JJ.data(), *__restrict c = lin_.c.data();
+  const double *__restrict d00 = f.d00.data(), *__restrict d01 = f.d01.data(), *__restrict d10 = f.d10.data();
+  const double *__restrict d11 = f.d11.data(), *__restrict A0 = f.A0.data();
+  const int *__restrict o0 = f.o0.data(), *__restrict o1 = f.o1.data(), *__restrict o2 = f.o2.data();
+  double *__restrict gx = grad_x_.data(), *__restrict gy = grad_y_.data(), *__restrict gz = grad_z_.data();
+  const std::size_t np = f.count;
+  // `ivdep` (the elements' rows never overlap the inputs), not `omp simd`: that would give every
+  // local aggregate (D3) a per-lane array in memory before inlining.
+#pragma GCC ivdep
   for (std::size_t e = begin; e < end; ++e) {
-    if (relinearise) lin_[e] = linearise(x, e);
-    const Triangle& t = tris_[e];
-    Mat32 dDs;
-    dDs.col(0) = v[t[1]] - v[t[0]];
-    dDs.col(1) = v[t[2]] - v[t[0]];
-    store_rows(e, gradient_derivative(lin_[e], frames_.dm_inv(e), A0_[e], dDs));
+    const ElementState s{{f0x[e], f0y[e], f0z[e]}, {f1x[e], f1y[e], f1z[e]}, C00[e], C01[e], C11[e], invJ[e],
+                         W_I[e], W_II[e], W_IJ[e], W_JJ[e], c[e]};
+    const int i0 = o0[e], i1 = o1[e], i2 = o2[e];
+    const D3 v0{vs[i0], vs[i0 + 1], vs[i0 + 2]};
+    const D3 a = D3{vs[i1], vs[i1 + 1], vs[i1 + 2]} - v0, b = D3{vs[i2], vs[i2 + 1], vs[i2 + 2]} - v0;
+    D3 g1, g2;
+    derivative_columns(s, d00[e], d01[e], d10[e], d11[e], A0[e], a, b, g1, g2);
+    gx[e] = -(g1.x + g2.x), gy[e] = -(g1.y + g2.y), gz[e] = -(g1.z + g2.z);
+    gx[np + e] = g1.x, gy[np + e] = g1.y, gz[np + e] = g1.z;
+    gx[2 * np + e] = g2.x, gy[2 * np + e] = g2.y, gz[2 * np + e] = g2.z;
   }
 }
 

@@ -48,11 +48,16 @@ class ElasticFem final : public ForceTerm {
   const StrainEnergy& law() const { return law_; }
 
   // What the force derivative of one element needs of its state at x (P = 2 W_I F + c F adj(C),
-  // c = W_J / J): the same for every direction, so computed once per x.
-  struct ElementLinearisation {
-    Eigen::Matrix<double, 3, 2> F, FadjC;
-    Eigen::Matrix2d adjC;
-    double invJ, W_I, W_II, W_IJ, W_JJ, c;
+  // c = W_J / J): the same for every direction, so computed once per x. F by column, C = F^T F.
+  struct ElementState {
+    double f0[3], f1[3], C00, C01, C11, invJ, W_I, W_II, W_IJ, W_JJ, c;
+  };
+  // The states of all elements, by entry (structure of arrays, padded like the frames), so that
+  // the derivative loop vectorises across elements as the force loop does.
+  struct Linearisation {
+    std::vector<double> f0x, f0y, f0z, f1x, f1y, f1z, C00, C01, C11, invJ, W_I, W_II, W_IJ, W_JJ, c;
+    void resize(std::size_t n);
+    void set(std::size_t e, const ElementState& s);
   };
 
   // The reference frames in structure-of-arrays form, padded to whole vectors of kLanes elements
@@ -68,14 +73,13 @@ class ElasticFem final : public ForceTerm {
   };
 
  private:
-  ElementLinearisation linearise(const Positions& x, std::size_t e) const;
-  // The derivative rows of elements [begin, end) along v, re-linearising them at x first when
-  // asked: the implicit steps' hot loop, compiled twice like element_gradients.
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradient_derivatives(
-      std::size_t begin, std::size_t end, const Positions& x, const std::vector<Vec3>& v, bool relinearise);
-  // Stores element e's three nodal rows given those of vertices 1 and 2 (dE/dDs by column):
-  // vertex 0's row is minus their sum.
-  void store_rows(std::size_t e, const Eigen::Matrix<double, 3, 2>& dE_dDs);
+  ElementState state_of(const Positions& x, std::size_t e) const;
+  // The derivative rows of elements [begin, end) (whole vectors) along v, from the kept
+  // linearisation: the implicit steps' hot loop, vectorised across elements and compiled twice
+  // like element_gradients.
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradient_derivatives(std::size_t begin,
+                                                                                       std::size_t end,
+                                                                                       const std::vector<Vec3>& v);
   // Adds minus the per-element gradient rows into out, node by node (gather, no atomics).
   void gather(std::vector<Vec3>& out) const;
   // The energy gradient rows of elements [begin, end) (whole vectors), and their area ratios:
@@ -99,7 +103,7 @@ class ElasticFem final : public ForceTerm {
   std::vector<int> node_start_, node_slot_;
   std::vector<double> J_;  // padded like the frames
   // The linearisation of the last add_force_derivative() call and the nodes it was made at.
-  std::vector<ElementLinearisation> lin_;
+  Linearisation lin_;
   NodesSeen linearised_at_;
 };
 

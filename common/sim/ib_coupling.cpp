@@ -95,7 +95,7 @@ template <KernelType K, class Stencil>
                                               const std::array<int, 3>* __restrict base, const Vec3* __restrict x,
                                               double inv_h, Stencil* __restrict st) {
   constexpr std::size_t B = 32;
-  alignas(32) double c[3][B], w[3][4][B];
+  alignas(32) double c[3][B] = {}, w[3][4][B];  // initialised: a short last block computes lanes it discards
   for (std::size_t k0 = begin; k0 < end; k0 += B) {
     const std::size_t m = std::min(B, end - k0);
     for (std::size_t j = 0; j < m; ++j)
