@@ -5,12 +5,10 @@
 #include "fluid_solver.hpp"
 #include "navier_stokes_solver.hpp"
 
-#include <complex>
+#include <vector>
 
 namespace ghostflow::sim {
 namespace {
-
-using cplx = std::complex<double>;
 
 class StokesSolver final : public FluidSolver {
  public:
@@ -44,40 +42,63 @@ class StokesSolver final : public FluidSolver {
   }
 
  private:
+  // u = (f - s (s.f)/|s|^2) / lap per mode, one (x, y) row of modes at a time: first the row's
+  // two factors per mode (green = 1/lap; q = 1/(lap |s|^2), or 0 where the discrete gradient s
+  // vanishes and pressure cannot act; both 0 for the modes the solver zeroes), then the update
+  // of the three components, u = green f - s (s.f) q; both loops are branch-free and vectorise
+  // (compiled twice, as the membrane's kernels are: baseline and x86-64-v3).
   void apply_green() {
     const PeriodicGrid& g = grid_;
     const int n = g.n, nzc = g.nz_complex;
     const double norm = 1.0 / (double(n) * n * n);  // FFTW transforms are unnormalised
-    cplx* fx = reinterpret_cast<cplx*>(vel_[0].data());
-    cplx* fy = reinterpret_cast<cplx*>(vel_[1].data());
-    cplx* fz = reinterpret_cast<cplx*>(vel_[2].data());
-#pragma omp parallel for num_threads(threads_) schedule(static)
-    for (int kx = 0; kx < n; ++kx) {
-      for (int ky = 0; ky < n; ++ky) {
-        const double ax = sx_.d[kx], ay = sx_.d[ky];
-        const double lxy = sx_.lap[kx] + sx_.lap[ky];
-        const double sxy = ax * ax + ay * ay;
-        const bool keep_xy = sx_.keep[kx] && sx_.keep[ky];
-        const std::size_t row = g.mode(kx, ky, 0);
-        for (int kz = 0; kz < nzc; ++kz) {
-          const std::size_t m = row + kz;
-          const double az = sz_.d[kz];
-          const double lap = lxy + sz_.lap[kz];
-          if (!(keep_xy && sz_.keep[kz]) || lap == 0.0) {
-            fx[m] = fy[m] = fz[m] = 0.0;
-            continue;
-          }
-          const double s2 = sxy + az * az;
-          const cplx sdotf = ax * fx[m] + ay * fy[m] + az * fz[m];
-          // u = (f - s (s.f)/|s|^2) / lap, with one division per mode. Where the discrete
-          // gradient vanishes (FD Nyquist combinations) pressure cannot act.
-          const double inv = norm / (lap * (s2 > 0.0 ? s2 : 1.0));
-          const double green = s2 > 0.0 ? s2 * inv : inv;
-          const cplx q = s2 > 0.0 ? sdotf * inv : cplx(0.0);
-          fx[m] = fx[m] * green - ax * q;
-          fy[m] = fy[m] * green - ay * q;
-          fz[m] = fz[m] * green - az * q;
+    double* fx = vel_[0].data();  // complex coefficients as (re, im) pairs
+    double* fy = vel_[1].data();
+    double* fz = vel_[2].data();
+#pragma omp parallel num_threads(threads_)
+    {
+      std::vector<double> green(nzc), q(nzc);
+#pragma omp for schedule(static)
+      for (int kx = 0; kx < n; ++kx) {
+        for (int ky = 0; ky < n; ++ky) {
+          const double ax = sx_.d[kx], ay = sx_.d[ky];
+          const double lxy = sx_.lap[kx] + sx_.lap[ky];
+          const double sxy = ax * ax + ay * ay;
+          const double keep_xy = sx_.keep[kx] && sx_.keep[ky] ? 1.0 : 0.0;
+          row_factors(nzc, lxy, sxy, keep_xy, norm, green.data(), q.data());
+          const std::size_t row = 2 * g.mode(kx, ky, 0);
+          update_row(nzc, ax, ay, sz_.d.data(), green.data(), q.data(), fx + row, fy + row, fz + row);
         }
+      }
+    }
+  }
+
+  // Selects of constants written as arithmetic on 0/1 flags: GCC turns `s2 > 0 ? s2 : 1` into
+  // branches around the divisions, which stops the loop from vectorising.
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void row_factors(int nzc, double lxy, double sxy, double keep_xy, double norm, double* __restrict green,
+                   double* __restrict q) const {
+    const double *__restrict dz = sz_.d.data(), *__restrict lz = sz_.lap.data();
+    const char* __restrict kz = sz_.keep.data();
+    for (int k = 0; k < nzc; ++k) {
+      const double lap = lxy + lz[k], s2 = sxy + dz[k] * dz[k];
+      const double no_lap = double(lap == 0.0), no_s = double(!(s2 > 0.0));  // 1 where it vanishes
+      const double keep = keep_xy * double(kz[k] != 0) * (1.0 - no_lap);
+      const double inv_lap = norm / (lap + no_lap);
+      green[k] = keep * inv_lap;
+      q[k] = keep * (1.0 - no_s) * inv_lap / (s2 + no_s);
+    }
+  }
+
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void update_row(int nzc, double ax, double ay, const double* __restrict dz, const double* __restrict green,
+                         const double* __restrict q, double* __restrict fx, double* __restrict fy,
+                         double* __restrict fz) {
+    for (int k = 0; k < nzc; ++k) {
+      const double az = dz[k];
+      for (int p = 0; p < 2; ++p) {  // real and imaginary parts
+        const double x = fx[2 * k + p], y = fy[2 * k + p], z = fz[2 * k + p];
+        const double sq = (ax * x + ay * y + az * z) * q[k];
+        fx[2 * k + p] = x * green[k] - ax * sq;
+        fy[2 * k + p] = y * green[k] - ay * sq;
+        fz[2 * k + p] = z * green[k] - az * sq;
       }
     }
   }
