@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -10,6 +11,9 @@ namespace ghostflow::sim {
 
 IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
     : grid_(g), kernel_(kernel), threads_(threads) {
+  while ((g.n + (1 << block_shift_) - 1) >> block_shift_ > 64) ++block_shift_;
+  located_blocks_.assign(std::size_t(g.n) * g.n, 0);
+  earlier_blocks_.assign(std::size_t(g.n) * g.n, 0);
   const int nslab = std::max(1, g.n / 4);
   slab_begin_.assign(nslab + 1, 0);
   if (nslab < 2) {
@@ -34,30 +38,24 @@ void IbCoupling::locate(const Positions& x) {
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t n = 0; n < nn; ++n)
     for (int d = 0; d < 3; ++d) base_[n][d] = g.wrap(int(std::floor(x[n][d] * inv_h)) - 1);
-  // Counting sort of the nodes by x-slab, and the touched index sets (from each node's first
-  // cell: index i is touched when one of i-3..i is a first cell).
+  // Counting sort of the nodes by x-slab, and the z-blocks each node's first row will be written
+  // in (those of its first and last z-cell: the same block, consecutive ones, or across the seam).
   const int nslab = int(slab_begin_.size()) - 1;
   std::fill(slab_begin_.begin(), slab_begin_.end(), 0);
-  std::vector<char> first_x(g.n, 0), first_y(g.n, 0), first_z(g.n, 0);
+  for (std::size_t r = 0; r < located_blocks_.size(); ++r) {
+    earlier_blocks_[r] |= located_blocks_[r];
+    located_blocks_[r] = 0;
+  }
   for (const auto& b : base_) {
     ++slab_begin_[std::min(b[0] / 4, nslab - 1) + 1];
-    first_x[b[0]] = first_y[b[1]] = first_z[b[2]] = 1;
+    const int last_z = b[2] + 3 < g.n ? b[2] + 3 : b[2] + 3 - g.n;
+    located_blocks_[std::size_t(b[0]) * g.n + b[1]] |=
+        (std::uint64_t(1) << (b[2] >> block_shift_)) | (std::uint64_t(1) << (last_z >> block_shift_));
   }
   for (int s = 0; s < nslab; ++s) slab_begin_[s + 1] += slab_begin_[s];
   order_.resize(nn);
   std::vector<int> fill(slab_begin_.begin(), slab_begin_.end() - 1);
   for (std::size_t n = 0; n < nn; ++n) order_[fill[std::min(base_[n][0] / 4, nslab - 1)]++] = int(n);
-  auto touched = [&](const std::vector<char>& first, std::vector<int>& out) {
-    out.clear();
-    for (int i = 0; i < g.n; ++i) {
-      bool t = false;
-      for (int m = 0; m < 4; ++m) t = t || first[(i - m + g.n) % g.n];
-      if (t) out.push_back(i);
-    }
-  };
-  touched(first_x, touched_x_);
-  touched(first_y, touched_y_);
-  touched(first_z, touched_z_);
   st_.resize(nn);
 #pragma omp parallel num_threads(threads_)
   {
@@ -130,14 +128,35 @@ void IbCoupling::fill_stencils(std::size_t begin, std::size_t end, const Positio
     fill_range<KernelType::peskin4>(begin, end, order_.data(), base_.data(), x.data(), 1.0 / g.h, st_.data());
 }
 
-void IbCoupling::zero_touched(double* fx, double* fy, double* fz) const {
+void IbCoupling::zero_touched(double* fx, double* fy, double* fz) {
   const PeriodicGrid& g = grid_;
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t a = 0; a < touched_x_.size(); ++a)
-    for (int iy : touched_y_) {
-      const std::size_t row = g.at(touched_x_[a], iy, 0);
-      for (int iz : touched_z_) fx[row + iz] = fy[row + iz] = fz[row + iz] = 0.0;
-    }
+  const int n = g.n, block = 1 << block_shift_;
+#pragma omp parallel num_threads(threads_)
+  {
+    // Row (ix, iy) is covered by the stencils whose first row is one of the 4 x 4 rows at or
+    // before it (periodically).
+#pragma omp for schedule(static)
+    for (int ix = 0; ix < n; ++ix)
+      for (int iy = 0; iy < n; ++iy) {
+        std::uint64_t marks = 0;
+        for (int a = 0; a < 4; ++a)
+          for (int b = 0; b < 4; ++b) {
+            const std::size_t r = std::size_t((ix - a + n) % n) * n + (iy - b + n) % n;
+            marks |= located_blocks_[r] | earlier_blocks_[r];
+          }
+        const std::size_t row = g.at(ix, iy, 0);
+        for (std::uint64_t m = marks; m != 0; m &= m - 1) {
+          const int z0 = std::countr_zero(m) * block, z1 = std::min(z0 + block, n);
+          std::fill(fx + row + z0, fx + row + z1, 0.0);
+          std::fill(fy + row + z0, fy + row + z1, 0.0);
+          std::fill(fz + row + z0, fz + row + z1, 0.0);
+        }
+      }
+    // Every row has read the marks (the barrier of the loop above): the earlier stencils' writes
+    // are gone; the current ones may spread again.
+#pragma omp for schedule(static)
+    for (std::size_t r = 0; r < earlier_blocks_.size(); ++r) earlier_blocks_[r] = 0;
+  }
 }
 
 void IbCoupling::interpolate_profile_y(const std::vector<double>& profile,

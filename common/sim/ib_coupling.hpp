@@ -9,6 +9,7 @@
 #include "types.hpp"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace ghostflow::sim {
@@ -23,10 +24,11 @@ class IbCoupling {
   // Adds the spread node forces to the solver's force arrays.
   void spread(const std::vector<Vec3>& force, FluidSolver& fluid) const;
   void spread(const std::vector<Vec3>& force, double* fx, double* fy, double* fz) const;
-  // Zeroes every grid value the located stencils can have written (the product of the touched
-  // x, y and z index sets): after a spread, this returns the force arrays to zero at a fraction
-  // of the cost of clearing the whole grid.
-  void zero_touched(double* fx, double* fy, double* fz) const;
+  // Zeroes every grid value that the current stencils, and those located before them since the
+  // last call, can have written (the z-blocks of the (x, y) rows they cover): after a spread, this
+  // returns the force arrays to zero at a fraction of the cost of clearing the whole grid, or the
+  // bounding box of the membrane.
+  void zero_touched(double* fx, double* fy, double* fz);
   void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
   void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
 
@@ -75,7 +77,14 @@ class IbCoupling {
   std::vector<Stencil> st_;
   std::vector<int> order_, slab_begin_;
   std::vector<std::array<int, 3>> base_;  // each node's first stencil cell per axis, wrapped
-  std::vector<int> touched_x_, touched_y_, touched_z_;  // grid indices some stencil covers
+  // Per (x, y) row, the z-blocks of the stencils whose first cell lies in that row, one bit per
+  // block (cells b << block_shift_ .. ((b + 1) << block_shift_) - 1): blocks of 4 cells, or more
+  // where N/4 would exceed a word's 64 bits. A stencil covers the 4 x 4 rows from its first one,
+  // which zero_touched() expands. `located_blocks_`: the current stencils (they may spread again
+  // after a clear: an implicit step's products); `earlier_blocks_`: stencils located before
+  // them whose writes have not been cleared yet.
+  std::vector<std::uint64_t> located_blocks_, earlier_blocks_;
+  int block_shift_ = 2;
   std::vector<std::vector<int>> colours_;  // slab ids per colour
 };
 

@@ -115,3 +115,42 @@ TEST_CASE("zero_touched clears every value a spread wrote", "[ib]") {
     CHECK(fz[i] == 0.0);
   }
 }
+
+TEST_CASE("zero_touched clears what every spread since the last call wrote, wherever the nodes were located", "[ib]") {
+  Fixture f;
+  IbCoupling ib(f.g, KernelType::cosine, 2);
+  std::vector<double> fx(f.g.real_size()), fy(f.g.real_size()), fz(f.g.real_size());
+  // Two spreads from two placements (the second moved across the periodic seams), then one clear.
+  Positions moved = f.nodes;
+  for (auto& p : moved) p += Vec3(1.7, -2.3, 3.1);
+  ib.locate(f.nodes);
+  ib.spread(f.forces, fx.data(), fy.data(), fz.data());
+  ib.locate(moved);
+  ib.spread(f.forces, fx.data(), fy.data(), fz.data());
+  ib.zero_touched(fx.data(), fy.data(), fz.data());
+  std::size_t left = 0;
+  for (std::size_t i = 0; i < fx.size(); ++i) left += fx[i] != 0.0 || fy[i] != 0.0 || fz[i] != 0.0;
+  CHECK(left == 0);
+  // The current stencils spread again after the clear (an implicit step's products): the next
+  // clear still finds what they wrote.
+  ib.spread(f.forces, fx.data(), fy.data(), fz.data());
+  ib.zero_touched(fx.data(), fy.data(), fz.data());
+  left = 0;
+  for (std::size_t i = 0; i < fx.size(); ++i) left += fx[i] != 0.0 || fy[i] != 0.0 || fz[i] != 0.0;
+  CHECK(left == 0);
+}
+
+TEST_CASE("zero_touched leaves alone what no located stencil covers", "[ib]") {
+  Fixture f;
+  Positions cluster(f.nodes.begin(), f.nodes.begin() + 20);
+  for (auto& p : cluster) p = Vec3(1.0, 1.0, 1.0) + 0.2 * p.normalized();
+  IbCoupling ib(f.g, KernelType::cosine, 2);
+  ib.locate(cluster);
+  std::vector<double> fx(f.g.real_size(), 1.0), fy(f.g.real_size(), 1.0), fz(f.g.real_size(), 1.0);
+  ib.zero_touched(fx.data(), fy.data(), fz.data());
+  // Far from the cluster (cells near x = y = z = 3 of a box of 4): untouched.
+  CHECK(fx[f.g.at(12, 12, 12)] == 1.0);
+  CHECK(fz[f.g.at(12, 12, 12)] == 1.0);
+  // At the cluster: cleared.
+  CHECK(fx[f.g.at(4, 4, 4)] == 0.0);
+}
