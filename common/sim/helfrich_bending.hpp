@@ -60,14 +60,22 @@ class HelfrichBending final : public ForceTerm {
 
  private:
   void measure(const Positions& x, Geometry& g) const;
+  // The per-triangle loops of measure() and add_forces() over triangles [begin, end): compiled
+  // twice (target_clones), for the project's baseline and for x86-64-v3 (AVX2, FMA).
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void measure_triangles(std::size_t begin, std::size_t end,
+                                                                           const Positions& x, Geometry& g) const;
+  [[gnu::target_clones("arch=x86-64-v3", "default")]] void triangle_gradients(std::size_t begin, std::size_t end,
+                                                                            const Positions& x, const Geometry& g);
 
   BendingModulus modulus_;
   int threads_;
   std::size_t first_;
   std::size_t nodes_;
   std::vector<Triangle> tris_;  // global numbering
-  // Node -> (triangle, corner): the gather that lets every loop run in parallel without atomics.
-  std::vector<std::vector<std::pair<int, int>>> node_tri_slots_;
+  // Node -> its (triangle, corner) slots, 3 t + corner, as a flat list (CSR): node n's are
+  // slot_[slot_start_[n] .. slot_start_[n + 1]). The gather that lets every loop run in parallel
+  // without atomics.
+  std::vector<int> slot_start_, slot_;
   // Scratch, kept between calls so that a step allocates nothing (energy() is logically const).
   mutable Geometry geom_;
   std::vector<std::array<Vec3, 3>> tri_grad_;

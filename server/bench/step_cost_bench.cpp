@@ -4,7 +4,10 @@
 // whole jobs. Ratios, not absolute times, are what compare across noisy machines; every figure
 // is a median over steps or repetitions, which a preempted step does not move.
 //
-//   ghostflow_bench [--threads 2] [--grids 32,64,128] [--n 36] [--steps 40]
+//   ghostflow_bench [--threads 2] [--grids 32,64,128] [--n 36] [--steps 40] [--bending KB]
+//
+// --bending KB adds Helfrich bending of modulus kb = KB (c0 = 0) to the membrane: the forces
+// column then holds the elastic and the bending term.
 #include "sim/coupled_system.hpp"
 #include "sim/cross_section.hpp"
 #include "sim/fft_pair.hpp"
@@ -32,12 +35,15 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+double bending_kb = 0;  // --bending
+
 Scene bench_scene(int grid, int n, int threads, int steps) {
   Scene sc;
   sc.name = "bench";
   sc.capsule().membrane.law = LawType::neo_hookean;
   sc.capsule().membrane.G = 0.0125;
   sc.capsule().mesh.n = n;
+  sc.capsule().membrane.bending.modulus = bending_kb;
   sc.domain.grid = grid;
   sc.time.dt = 0.001;
   sc.time.end = steps * sc.time.dt;
@@ -166,11 +172,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--n")) n = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--peak-child")) child_grid = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--bending")) bending_kb = std::atof(argv[i + 1]);
   }
   if (child_grid > 0) return peak_child(child_grid, n, threads);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("ghostflow step cost: cubed sphere n=%d (%d nodes), %d threads, FFTW_MEASURE, "
-              "%d steps\n", n, 6 * n * n + 2, threads, steps);
+              "%d steps%s\n", n, 6 * n * n + 2, threads, steps, bending_kb > 0 ? ", with bending" : "");
   std::printf("%6s %9s %9s %9s %9s %9s %9s %9s %9s %7s\n", "grid", "forces", "spread", "fluid",
               "interp", "diag", "move", "step", "floor", "ratio");
   for (int grid : grids) {
