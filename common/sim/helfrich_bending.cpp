@@ -24,7 +24,7 @@ struct Cot {
   Vec3 d_m, d_j, d_k;
 };
 
-Cot cot_with_gradient(const Vec3& xm, const Vec3& xj, const Vec3& xk, double inv_S) {
+[[gnu::always_inline]] inline Cot cot_with_gradient(const Vec3& xm, const Vec3& xj, const Vec3& xk, double inv_S) {
   const Vec3 u = xj - xm, w = xk - xm;
   const double C = u.dot(w), uu = u.squaredNorm(), ww = w.squaredNorm();
   const double C_S3 = C * inv_S * inv_S * inv_S;
