@@ -1,5 +1,7 @@
 #include "elastic_fem.hpp"
 
+#include "lane_triple.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -180,15 +182,7 @@ void ElasticFem::Linearisation::set(std::size_t e, const ElementState& s) {
 
 namespace {
 
-// Three doubles by value, for the element loops: unlike arrays, a struct of scalars stays in
-// registers (one lane each) when a loop over elements vectorises.
-struct D3 {
-  double x, y, z;
-};
-inline D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline D3 operator*(double s, D3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+using namespace lanes;
 
 // The derivative of an element's energy gradient columns g1, g2 (the rows of vertices 1 and 2)
 // along the edge-matrix change dDs = [a, b]: the directional derivative of P = 2 W_I F + c F adj(C),

@@ -1,5 +1,7 @@
 #include "helfrich_bending.hpp"
 
+#include "lane_triple.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -13,30 +15,6 @@ BendingModulus bending_in_flow_units(const MembraneSpec& m) {
   // kb / G in units of eta*gamma_dot*a^3; c0 is already in units of 1/a.
   return {m.bending.modulus / m.G, m.bending.spontaneous_curvature};
 }
-
-namespace {
-
-// cot of the angle at x_m between the edges to x_j and x_k, and its gradient with respect to the
-// three points (u = x_j - x_m, w = x_k - x_m, cot = u.w / |u x w|). |u x w| is twice the
-// triangle's area whichever corner m is: the caller passes its inverse, shared by the three.
-struct Cot {
-  double value;
-  Vec3 d_m, d_j, d_k;
-};
-
-[[gnu::always_inline]] inline Cot cot_with_gradient(const Vec3& xm, const Vec3& xj, const Vec3& xk, double inv_S) {
-  const Vec3 u = xj - xm, w = xk - xm;
-  const double C = u.dot(w), uu = u.squaredNorm(), ww = w.squaredNorm();
-  const double C_S3 = C * inv_S * inv_S * inv_S;
-  Cot c;
-  c.value = C * inv_S;
-  c.d_j = inv_S * w - C_S3 * (u * ww - C * w);
-  c.d_k = inv_S * u - C_S3 * (w * uu - C * u);
-  c.d_m = -(c.d_j + c.d_k);
-  return c;
-}
-
-}  // namespace
 
 HelfrichBending::HelfrichBending(const TriMesh& ref, const BendingModulus& modulus, int threads, std::size_t first_node)
     : modulus_(modulus), threads_(threads), first_(first_node), nodes_(ref.nodes.size()) {
@@ -60,33 +38,90 @@ HelfrichBending::HelfrichBending(const TriMesh& ref, const BendingModulus& modul
     slot_.insert(slot_.end(), node.begin(), node.end());
     slot_start_.push_back(int(slot_.size()));
   }
-  tri_grad_.resize(tris_.size());
+  const std::size_t nt = tris_.size();
+  corner_offset_.resize(3 * nt);
+  corner_local_.resize(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int v = 0; v < 3; ++v) {
+      corner_offset_[v * nt + t] = 3 * tris_[t][v];
+      corner_local_[v * nt + t] = ref.tris[t][v];
+    }
+  for (auto* g : {&grad_x_, &grad_y_, &grad_z_}) g->assign(3 * nt, 0.0);
+  grad_slot_.resize(slot_.size());
+  for (std::size_t k = 0; k < slot_.size(); ++k) grad_slot_[k] = (slot_[k] % 3) * int(nt) + slot_[k] / 3;
 }
 
+namespace {
+
+using namespace lanes;
+
+// What the angle at corner m (opposite the edge (j, k)) adds to the three corners' gradients:
+// its cot (u = x_j - x_m, w = x_k - x_m, cot = u.w / |u x w|, inv_S = 1 / |u x w|) weighs
+//   (1/2) (p_j - p_k) . (x_j - x_k)          from L_j and L_k
+//   (1/8) |x_j - x_k|^2 (c_j + c_k)          from the Voronoi areas of j and k (voronoi = 1)
+// and the edge vectors in L and in the Voronoi areas add their explicit terms to j and k.
+[[gnu::always_inline]] inline void corner_terms(D3 xm, D3 xj, D3 xk, D3 pj, D3 pk, double cjk, double voronoi,
+                                                double inv_S, D3& gm, D3& gj, D3& gk) {
+  const D3 e = xj - xk, dp = pj - pk;
+  const double weight = 0.5 * dot(dp, e) + voronoi * (0.125 * dot(e, e) * cjk);
+  const D3 u = xj - xm, w = xk - xm;
+  const double C = dot(u, w), uu = dot(u, u), ww = dot(w, w);
+  const double C_S3 = C * inv_S * inv_S * inv_S, cot = C * inv_S;
+  const D3 d_j = inv_S * w - C_S3 * (ww * u - C * w);
+  const D3 d_k = inv_S * u - C_S3 * (uu * w - C * u);
+  gm = gm - weight * (d_j + d_k);
+  gj = gj + weight * d_j;
+  gk = gk + weight * d_k;
+  const D3 direct = (0.5 * cot) * dp + voronoi * ((0.25 * cot * cjk) * e);
+  gj = gj + direct;
+  gk = gk - direct;
+}
+
+}  // namespace
+
 void HelfrichBending::measure_triangles(std::size_t begin, std::size_t end, const Positions& x, Geometry& g) const {
+  const std::size_t nt = tris_.size();
+  const double* xs = x.front().data();  // Vec3 is three packed doubles
+  const int *o0 = corner_offset_.data(), *o1 = o0 + nt, *o2 = o1 + nt;
+  double* normal = g.normal.front().data();
+  double* cots = g.cot.front().data();
+  double* L_part = g.L_part.front().front().data();  // 3 corners x 3 components per triangle
+  double* area_part = g.area_part.front().data();
+  double* share = g.corner_share.front().data();
+  double* voronoi = g.voronoi.data();
+  signed char* obtuse_corner = g.obtuse.data();
+  // Branch-free (which corner is obtuse, if any, selects by flags), so that it vectorises;
+  // `ivdep`: a triangle's outputs never overlap the positions.
+#pragma GCC ivdep
   for (std::size_t t = begin; t < end; ++t) {
-    const Vec3 &a = x[tris_[t][0]], &b = x[tris_[t][1]], &c = x[tris_[t][2]];
-    const Vec3 n = (b - a).cross(c - a);
-    g.normal[t] = n;
-    const double n_norm = n.norm(), inv_n = 1.0 / n_norm;  // |u x w| at every corner
-    auto& cot = g.cot[t];
-    cot = {(b - a).dot(c - a) * inv_n, (c - b).dot(a - b) * inv_n, (a - c).dot(b - c) * inv_n};
-    signed char obtuse = -1;
-    for (int v = 0; v < 3; ++v)
-      if (cot[v] < 0) obtuse = static_cast<signed char>(v);
-    g.obtuse[t] = obtuse;
+    const D3 a = load3(xs, o0[t]), b = load3(xs, o1[t]), c = load3(xs, o2[t]);
+    const D3 n = cross(b - a, c - a);
+    const double n_norm = std::sqrt(dot(n, n)), inv_n = 1.0 / n_norm;  // |u x w| at every corner
+    const double cot0 = dot(b - a, c - a) * inv_n, cot1 = dot(c - b, a - b) * inv_n, cot2 = dot(a - c, b - c) * inv_n;
+    // At most one angle of a triangle is obtuse (cot < 0).
+    const double ob0 = cot0 < 0 ? 1.0 : 0.0, ob1 = cot1 < 0 ? 1.0 : 0.0, ob2 = cot2 < 0 ? 1.0 : 0.0;
+    const double vor = 1.0 - (ob0 + ob1 + ob2);
     // L_a = (cot_c (x_a - x_b) + cot_b (x_a - x_c)) / 2, cyclic.
-    g.L_part[t] = {0.5 * (cot[2] * (a - b) + cot[1] * (a - c)), 0.5 * (cot[0] * (b - c) + cot[2] * (b - a)),
-                   0.5 * (cot[1] * (c - a) + cot[0] * (c - b))};
+    const D3 La = 0.5 * (cot2 * (a - b) + cot1 * (a - c));
+    const D3 Lb = 0.5 * (cot0 * (b - c) + cot2 * (b - a));
+    const D3 Lc = 0.5 * (cot1 * (c - a) + cot0 * (c - b));
+    // Voronoi cell: corner v gets (|e_vj|^2 cot_k + |e_vk|^2 cot_j) / 8; an obtuse triangle A_t/2
+    // at the obtuse corner and A_t/4 at the others.
+    const double ab = dot(b - a, b - a), bc = dot(c - b, c - b), ca = dot(a - c, a - c);
     const double At = 0.5 * n_norm;
-    if (obtuse < 0) {
-      // Voronoi cell: corner v gets (|e_vj|^2 cot_k + |e_vk|^2 cot_j) / 8.
-      const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-      g.area_part[t] = {(ab * cot[2] + ca * cot[1]) / 8, (bc * cot[0] + ab * cot[2]) / 8,
-                        (ca * cot[1] + bc * cot[0]) / 8};
-    } else {
-      for (int v = 0; v < 3; ++v) g.area_part[t][v] = v == obtuse ? At / 2 : At / 4;
-    }
+    const double s0 = (1.0 - vor) * (0.25 + 0.25 * ob0), s1 = (1.0 - vor) * (0.25 + 0.25 * ob1),
+                 s2 = (1.0 - vor) * (0.25 + 0.25 * ob2);
+    const double area0 = vor * ((ab * cot2 + ca * cot1) / 8) + s0 * At;
+    const double area1 = vor * ((bc * cot0 + ab * cot2) / 8) + s1 * At;
+    const double area2 = vor * ((ca * cot1 + bc * cot0) / 8) + s2 * At;
+    normal[3 * t] = n.x, normal[3 * t + 1] = n.y, normal[3 * t + 2] = n.z;
+    cots[3 * t] = cot0, cots[3 * t + 1] = cot1, cots[3 * t + 2] = cot2;
+    double* L = L_part + 9 * t;
+    L[0] = La.x, L[1] = La.y, L[2] = La.z, L[3] = Lb.x, L[4] = Lb.y, L[5] = Lb.z, L[6] = Lc.x, L[7] = Lc.y, L[8] = Lc.z;
+    area_part[3 * t] = area0, area_part[3 * t + 1] = area1, area_part[3 * t + 2] = area2;
+    share[3 * t] = s0, share[3 * t + 1] = s1, share[3 * t + 2] = s2;
+    voronoi[t] = vor;
+    obtuse_corner[t] = static_cast<signed char>(ob0 > 0 ? 0 : ob1 > 0 ? 1 : ob2 > 0 ? 2 : -1);
   }
 }
 
@@ -97,6 +132,8 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
   g.L_part.resize(nt);
   g.normal.resize(nt);
   g.obtuse.resize(nt);
+  g.voronoi.resize(nt);
+  g.corner_share.resize(nt);
   g.L.resize(nodes_);
   g.nu.resize(nodes_);
   g.area.resize(nodes_);
@@ -113,11 +150,13 @@ void HelfrichBending::measure(const Positions& x, Geometry& g) const {
     for (std::size_t n = 0; n < nodes_; ++n) {
       Vec3 L = Vec3::Zero(), N = Vec3::Zero();
       double A = 0;
+      const Vec3* L_part = g.L_part.front().data();     // corner slot 3 t + v
+      const double* area_part = g.area_part.front().data();
       for (int k = slot_start_[n]; k < slot_start_[n + 1]; ++k) {
-        const int t = slot_[k] / 3, v = slot_[k] % 3;
-        L += g.L_part[t][v];
-        N += g.normal[t];
-        A += g.area_part[t][v];
+        const int slot = slot_[k];
+        L += L_part[slot];
+        N += g.normal[slot / 3];
+        A += area_part[slot];
       }
       g.L[n] = L;
       g.area[n] = A;
@@ -144,49 +183,47 @@ std::vector<double> HelfrichBending::mean_curvature_2H(const Positions& x) const
   return geom_.twoH;
 }
 
+
 void HelfrichBending::triangle_gradients(std::size_t begin, std::size_t end, const Positions& x, const Geometry& g) {
-  const auto &p = p_, &q = q_;
-  const auto& c = c_;
+  const std::size_t nt = tris_.size();
+  const double* xs = x.front().data();  // Vec3 is three packed doubles
+  const double *ps = p_.front().data(), *qs = q_.front().data(), *cs = c_.data();
+  const double* ns = g.normal.front().data();
+  const double* share = g.corner_share.front().data();
+  const double* voronoi = g.voronoi.data();
+  const int *o0 = corner_offset_.data(), *o1 = o0 + nt, *o2 = o1 + nt;
+  const int *l0 = corner_local_.data(), *l1 = l0 + nt, *l2 = l1 + nt;
+  double *gx = grad_x_.data(), *gy = grad_y_.data(), *gz = grad_z_.data();
+  // Branch-free (an obtuse triangle's terms are weighed by its flags), so that it vectorises;
+  // `ivdep`: a triangle's rows never overlap its inputs.
+#pragma GCC ivdep
   for (std::size_t t = begin; t < end; ++t) {
-    const Triangle& tri = tris_[t];
-    const Vec3 X[3] = {x[tri[0]], x[tri[1]], x[tri[2]]};
-    const int local[3] = {int(tri[0] - first_), int(tri[1] - first_), int(tri[2] - first_)};
-    std::array<Vec3, 3> grad = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-    const bool voronoi = g.obtuse[t] < 0;
-    const double inv_S = 1.0 / g.normal[t].norm();
-    // The angle at corner m is opposite the edge (j, k): its cot weighs
-    //   (1/2) (p_j - p_k) . (x_j - x_k)          from L_j and L_k
-    //   (1/8) |x_j - x_k|^2 (c_j + c_k)          from the Voronoi areas of j and k
-    for (int m = 0; m < 3; ++m) {
-      const int j = (m + 1) % 3, k = (m + 2) % 3;
-      const Vec3 e = X[j] - X[k];
-      const Vec3 dp = p[local[j]] - p[local[k]];
-      const double cjk = c[local[j]] + c[local[k]];
-      double weight = 0.5 * dp.dot(e);
-      if (voronoi) weight += 0.125 * e.squaredNorm() * cjk;
-      const Cot ct = cot_with_gradient(X[m], X[j], X[k], inv_S);
-      grad[m] += weight * ct.d_m;
-      grad[j] += weight * ct.d_j;
-      grad[k] += weight * ct.d_k;
-      // The explicit edge vectors in L and in the Voronoi areas.
-      Vec3 direct = 0.5 * ct.value * dp;
-      if (voronoi) direct += 0.25 * ct.value * cjk * e;
-      grad[j] += direct;
-      grad[k] -= direct;
-    }
+    const D3 X0 = load3(xs, o0[t]), X1 = load3(xs, o1[t]), X2 = load3(xs, o2[t]);
+    const int a = l0[t], b = l1[t], c = l2[t];
+    const D3 p0 = load3(ps, 3 * a), p1 = load3(ps, 3 * b), p2 = load3(ps, 3 * c);
+    const double c0 = cs[a], c1 = cs[b], c2 = cs[c], vor = voronoi[t];
+    const D3 n = load3(ns, 3 * int(t));
+    const double inv_S = 1.0 / std::sqrt(dot(n, n));
+    D3 g0{0, 0, 0}, g1{0, 0, 0}, g2{0, 0, 0};
+    corner_terms(X0, X1, X2, p1, p2, c1 + c2, vor, inv_S, g0, g1, g2);
+    corner_terms(X1, X2, X0, p2, p0, c2 + c0, vor, inv_S, g1, g2, g0);
+    corner_terms(X2, X0, X1, p0, p1, c0 + c1, vor, inv_S, g2, g0, g1);
     // Normals: N_i holds n_t for each corner i, so Q = q_a + q_b + q_c meets d n_t, with
     // d(Q . n_t)/dx_a = (x_b - x_c) x Q, cyclic.
-    const Vec3 Q = q[local[0]] + q[local[1]] + q[local[2]];
-    for (int v = 0; v < 3; ++v) grad[v] += (X[(v + 1) % 3] - X[(v + 2) % 3]).cross(Q);
-    // An obtuse triangle gives fixed fractions of its area A_t; dA_t/dx_a = nhat x (x_c - x_b) / 2.
-    if (!voronoi) {
-      const int o = g.obtuse[t];
-      double share = 0;
-      for (int v = 0; v < 3; ++v) share += c[local[v]] * (v == o ? 0.5 : 0.25);
-      const Vec3 nhat = inv_S * g.normal[t];
-      for (int v = 0; v < 3; ++v) grad[v] += share * 0.5 * nhat.cross(X[(v + 2) % 3] - X[(v + 1) % 3]);
-    }
-    tri_grad_[t] = grad;
+    const D3 Q = load3(qs, 3 * a) + load3(qs, 3 * b) + load3(qs, 3 * c);
+    g0 = g0 + cross(X1 - X2, Q);
+    g1 = g1 + cross(X2 - X0, Q);
+    g2 = g2 + cross(X0 - X1, Q);
+    // An obtuse triangle gives fixed fractions of its area A_t (corner_share, 0 for the others);
+    // dA_t/dx_a = nhat x (x_c - x_b) / 2.
+    const double half_share = (c0 * share[3 * t] + c1 * share[3 * t + 1] + c2 * share[3 * t + 2]) * 0.5;
+    const D3 nhat = inv_S * n;
+    g0 = g0 + half_share * cross(nhat, X2 - X1);
+    g1 = g1 + half_share * cross(nhat, X0 - X2);
+    g2 = g2 + half_share * cross(nhat, X1 - X0);
+    gx[t] = g0.x, gy[t] = g0.y, gz[t] = g0.z;
+    gx[nt + t] = g1.x, gy[nt + t] = g1.y, gz[nt + t] = g1.z;
+    gx[2 * nt + t] = g2.x, gy[2 * nt + t] = g2.y, gz[2 * nt + t] = g2.z;
   }
 }
 
@@ -223,10 +260,12 @@ void HelfrichBending::add_forces(const Positions& x, std::vector<Vec3>& force) {
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::size_t n = 0; n < nodes_; ++n) {
-      Vec3 grad = Vec3::Zero();
-      const Vec3* rows = tri_grad_.front().data();  // 3 rows per triangle, contiguous
-      for (int k = slot_start_[n]; k < slot_start_[n + 1]; ++k) grad += rows[slot_[k]];
-      force[first_ + n] -= grad;
+      double sx = 0, sy = 0, sz = 0;
+      for (int k = slot_start_[n]; k < slot_start_[n + 1]; ++k) {
+        const int r = grad_slot_[k];
+        sx += grad_x_[r], sy += grad_y_[r], sz += grad_z_[r];
+      }
+      force[first_ + n] -= Vec3(sx, sy, sz);
     }
   }
 }

@@ -54,6 +54,8 @@ class HelfrichBending final : public ForceTerm {
     std::vector<std::array<Vec3, 3>> L_part;       // each corner's share of L_i
     std::vector<Vec3> normal;                      // (x_b - x_a) x (x_c - x_a), twice the area
     std::vector<signed char> obtuse;               // -1: none, else the obtuse corner
+    std::vector<double> voronoi;                   // 1 where no corner is obtuse, else 0
+    std::vector<std::array<double, 3>> corner_share;  // of an obtuse triangle's area (1/2, 1/4), else 0
     std::vector<Vec3> L, nu;                       // per node: L_i and the unit normal
     std::vector<double> area, normal_norm, twoH;   // per node: A_i, |N_i|, 2 H_i
   };
@@ -76,9 +78,14 @@ class HelfrichBending final : public ForceTerm {
   // slot_[slot_start_[n] .. slot_start_[n + 1]). The gather that lets every loop run in parallel
   // without atomics.
   std::vector<int> slot_start_, slot_;
+  std::vector<int> grad_slot_;  // the same slots as entries of grad_x_ (v * triangles + t)
+  // Per corner v of triangle t, entry v * triangles + t: the coordinate offset 3 node of its
+  // node in the run's positions, and its node's index in this capsule (for p, q, c).
+  std::vector<int> corner_offset_, corner_local_;
   // Scratch, kept between calls so that a step allocates nothing (energy() is logically const).
   mutable Geometry geom_;
-  std::vector<std::array<Vec3, 3>> tri_grad_;
+  // Each triangle's energy gradient at its corners by component, entry v * triangles + t.
+  std::vector<double> grad_x_, grad_y_, grad_z_;
   std::vector<Vec3> p_, q_;
   std::vector<double> c_;
 };
