@@ -144,8 +144,8 @@ void ElasticFem::element_gradients(std::size_t begin, std::size_t end, const Pos
   const double* xs = x.front().data();  // Vec3 is three packed doubles
   const double* p = law_.parameters();
   double *gx = grad_x_.data(), *gy = grad_y_.data(), *gz = grad_z_.data(), *J = J_.data();
-  // An explicit switch, not law_.visit() with a lambda: the loop must be inlined into this
-  // (cloned) function to get its instruction set.
+  // A switch with the loop written out in each case: it must be inlined into this (cloned)
+  // function to get its instruction set.
   switch (law_.law()) {
     case LawType::neo_hookean: gradient_rows<LawType::neo_hookean>(begin, end, f, p, xs, gx, gy, gz, J); break;
     case LawType::evans_skalak: gradient_rows<LawType::evans_skalak>(begin, end, f, p, xs, gx, gy, gz, J); break;

@@ -84,12 +84,10 @@ void HelfrichBending::measure_triangles(std::size_t begin, std::size_t end, cons
   const double* xs = x.front().data();  // Vec3 is three packed doubles
   const int *o0 = corner_offset_.data(), *o1 = o0 + nt, *o2 = o1 + nt;
   double* normal = g.normal.front().data();
-  double* cots = g.cot.front().data();
   double* L_part = g.L_part.front().front().data();  // 3 corners x 3 components per triangle
   double* area_part = g.area_part.front().data();
   double* share = g.corner_share.front().data();
   double* voronoi = g.voronoi.data();
-  signed char* obtuse_corner = g.obtuse.data();
   // Branch-free (which corner is obtuse, if any, selects by flags), so that it vectorises;
   // `ivdep`: a triangle's outputs never overlap the positions.
 #pragma GCC ivdep
@@ -115,23 +113,19 @@ void HelfrichBending::measure_triangles(std::size_t begin, std::size_t end, cons
     const double area1 = vor * ((bc * cot0 + ab * cot2) / 8) + s1 * At;
     const double area2 = vor * ((ca * cot1 + bc * cot0) / 8) + s2 * At;
     normal[3 * t] = n.x, normal[3 * t + 1] = n.y, normal[3 * t + 2] = n.z;
-    cots[3 * t] = cot0, cots[3 * t + 1] = cot1, cots[3 * t + 2] = cot2;
     double* L = L_part + 9 * t;
     L[0] = La.x, L[1] = La.y, L[2] = La.z, L[3] = Lb.x, L[4] = Lb.y, L[5] = Lb.z, L[6] = Lc.x, L[7] = Lc.y, L[8] = Lc.z;
     area_part[3 * t] = area0, area_part[3 * t + 1] = area1, area_part[3 * t + 2] = area2;
     share[3 * t] = s0, share[3 * t + 1] = s1, share[3 * t + 2] = s2;
     voronoi[t] = vor;
-    obtuse_corner[t] = static_cast<signed char>(ob0 > 0 ? 0 : ob1 > 0 ? 1 : ob2 > 0 ? 2 : -1);
   }
 }
 
 void HelfrichBending::measure(const Positions& x, Geometry& g) const {
   const std::size_t nt = tris_.size();
-  g.cot.resize(nt);
   g.area_part.resize(nt);
   g.L_part.resize(nt);
   g.normal.resize(nt);
-  g.obtuse.resize(nt);
   g.voronoi.resize(nt);
   g.corner_share.resize(nt);
   g.L.resize(nodes_);

@@ -49,11 +49,9 @@ class HelfrichBending final : public ForceTerm {
   // Per-triangle and per-node quantities of one configuration (public for the implementation's
   // helpers; not an interface).
   struct Geometry {
-    std::vector<std::array<double, 3>> cot;        // cotangent of the angle at each corner
     std::vector<std::array<double, 3>> area_part;  // each corner's share of the mixed area
     std::vector<std::array<Vec3, 3>> L_part;       // each corner's share of L_i
     std::vector<Vec3> normal;                      // (x_b - x_a) x (x_c - x_a), twice the area
-    std::vector<signed char> obtuse;               // -1: none, else the obtuse corner
     std::vector<double> voronoi;                   // 1 where no corner is obtuse, else 0
     std::vector<std::array<double, 3>> corner_share;  // of an obtuse triangle's area (1/2, 1/4), else 0
     std::vector<Vec3> L, nu;                       // per node: L_i and the unit normal

@@ -54,8 +54,8 @@ void IbCoupling::locate(const Positions& x) {
   }
   for (int s = 0; s < nslab; ++s) slab_begin_[s + 1] += slab_begin_[s];
   order_.resize(nn);
-  std::vector<int> fill(slab_begin_.begin(), slab_begin_.end() - 1);
-  for (std::size_t n = 0; n < nn; ++n) order_[fill[std::min(base_[n][0] / 4, nslab - 1)]++] = int(n);
+  slab_fill_.assign(slab_begin_.begin(), slab_begin_.end() - 1);
+  for (std::size_t n = 0; n < nn; ++n) order_[slab_fill_[std::min(base_[n][0] / 4, nslab - 1)]++] = int(n);
   st_.resize(nn);
 #pragma omp parallel num_threads(threads_)
   {

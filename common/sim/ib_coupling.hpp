@@ -75,7 +75,7 @@ class IbCoupling {
   // in order and slabs of the same colour never touch the same grid node (each colour is spread
   // in parallel without atomics). Slab s holds slots [slab_begin_[s], slab_begin_[s + 1]).
   std::vector<Stencil> st_;
-  std::vector<int> order_, slab_begin_;
+  std::vector<int> order_, slab_begin_, slab_fill_;  // slab_fill_: the counting sort's cursors
   std::vector<std::array<int, 3>> base_;  // each node's first stencil cell per axis, wrapped
   // Per (x, y) row, the z-blocks of the stencils whose first cell lies in that row, one bit per
   // block (cells b << block_shift_ .. ((b + 1) << block_shift_) - 1): blocks of 4 cells, or more

@@ -5,6 +5,9 @@
 #include "fluid_solver.hpp"
 #include "navier_stokes_solver.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <vector>
 
 namespace ghostflow::sim {
@@ -19,7 +22,8 @@ class StokesSolver final : public FluidSolver {
         fft_(g, frc_[0].data(), vel_[0].data(), o.planning, o.threads),
         sx_(axis_symbols(o.symbols, g.n, g.h, g.n)),
         sz_(axis_symbols(o.symbols, g.n, g.h, g.nz_complex)),
-        threads_(o.threads) {}
+        threads_(o.threads),
+        row_factors_(std::size_t(std::max(1, o.threads)) * 2 * g.nz_complex) {}
 
   double* force(int c) override { return frc_[c].data(); }
   const double* velocity(int c) const override { return vel_[c].data(); }
@@ -56,7 +60,8 @@ class StokesSolver final : public FluidSolver {
     double* fz = vel_[2].data();
 #pragma omp parallel num_threads(threads_)
     {
-      std::vector<double> green(nzc), q(nzc);
+      double* green = row_factors_.data() + std::size_t(omp_get_thread_num()) * 2 * nzc;
+      double* q = green + nzc;
 #pragma omp for schedule(static)
       for (int kx = 0; kx < n; ++kx) {
         for (int ky = 0; ky < n; ++ky) {
@@ -64,9 +69,9 @@ class StokesSolver final : public FluidSolver {
           const double lxy = sx_.lap[kx] + sx_.lap[ky];
           const double sxy = ax * ax + ay * ay;
           const double keep_xy = sx_.keep[kx] && sx_.keep[ky] ? 1.0 : 0.0;
-          row_factors(nzc, lxy, sxy, keep_xy, norm, green.data(), q.data());
+          row_factors(nzc, lxy, sxy, keep_xy, norm, green, q);
           const std::size_t row = 2 * g.mode(kx, ky, 0);
-          update_row(nzc, ax, ay, sz_.d.data(), green.data(), q.data(), fx + row, fy + row, fz + row);
+          update_row(nzc, ax, ay, sz_.d.data(), green, q, fx + row, fy + row, fz + row);
         }
       }
     }
@@ -109,6 +114,7 @@ class StokesSolver final : public FluidSolver {
   AxisSymbols sx_;  // x and y share the full-length table
   AxisSymbols sz_;  // half-length r2c axis
   int threads_;
+  std::vector<double> row_factors_;  // per thread: one row's green and q (apply_green)
 };
 
 }  // namespace

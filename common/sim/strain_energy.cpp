@@ -22,7 +22,13 @@ StrainEnergy::StrainEnergy(LawType law, double p0, double p1, double p2) : law_(
 
 EnergyDensity StrainEnergy::evaluate(double I, double J) const {
   EnergyDensity e;
-  const FirstDerivatives d = visit([&](auto law) { return first_derivatives<decltype(law)::value>(p_, I, J); });
+  FirstDerivatives d{};
+  switch (law_) {
+    case LawType::neo_hookean: d = first_derivatives<LawType::neo_hookean>(p_, I, J); break;
+    case LawType::evans_skalak: d = first_derivatives<LawType::evans_skalak>(p_, I, J); break;
+    case LawType::skalak: d = first_derivatives<LawType::skalak>(p_, I, J); break;
+    case LawType::quadratic: d = first_derivatives<LawType::quadratic>(p_, I, J); break;
+  }
   e.W_I = d.W_I;
   e.W_J = d.W_J;
   switch (law_) {

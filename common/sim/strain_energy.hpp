@@ -9,7 +9,6 @@
 #include "scene.hpp"
 
 #include <cmath>
-#include <type_traits>
 
 namespace ghostflow::sim {
 
@@ -52,17 +51,6 @@ class StrainEnergy {
   LawType law() const { return law_; }
   // (p0, p1, p2) as first_derivatives() takes them.
   const double* parameters() const { return p_; }
-  // Calls f(std::integral_constant<LawType, law()>{}): a loop instantiated once per law.
-  template <class F>
-  decltype(auto) visit(F&& f) const {
-    switch (law_) {
-      case LawType::neo_hookean: return f(std::integral_constant<LawType, LawType::neo_hookean>{});
-      case LawType::evans_skalak: return f(std::integral_constant<LawType, LawType::evans_skalak>{});
-      case LawType::skalak: return f(std::integral_constant<LawType, LawType::skalak>{});
-      case LawType::quadratic: break;
-    }
-    return f(std::integral_constant<LawType, LawType::quadratic>{});
-  }
   // Small-strain surface shear and area-dilation moduli (dimensionless).
   double shear_modulus() const;
   double area_modulus() const;

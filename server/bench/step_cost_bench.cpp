@@ -35,9 +35,8 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-double bending_kb = 0;  // --bending
-
-Scene bench_scene(int grid, int n, int threads, int steps) {
+// `bending_kb`: Helfrich bending modulus kb of the membrane (0: none).
+Scene bench_scene(int grid, int n, int threads, int steps, double bending_kb = 0) {
   Scene sc;
   sc.name = "bench";
   sc.capsule().membrane.law = LawType::neo_hookean;
@@ -93,8 +92,8 @@ struct Phases {
 // taylor/area/volume job sampled every 10th step) over `steps` after two warm-up steps: each
 // phase's median over the steps (the diagnostics' over the sampled steps, divided by 10), so that
 // a step preempted by a neighbour on a shared machine does not move the figures.
-Phases step_phases_ms(int grid, int n, int threads, int steps) {
-  const Scene sc = bench_scene(grid, n, threads, steps);
+Phases step_phases_ms(int grid, int n, int threads, int steps, double bending_kb) {
+  const Scene sc = bench_scene(grid, n, threads, steps, bending_kb);
   const auto meshes = build_capsule_meshes(sc);
   const TriMesh mesh = concatenate(meshes);
   WorkCounters work;
@@ -165,6 +164,7 @@ std::vector<int> parse_list(const char* s) {
 
 int main(int argc, char** argv) {
   int threads = 2, n = 36, steps = 40, child_grid = 0;
+  double bending_kb = 0;
   std::vector<int> grids{32, 64, 128};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   std::printf("%6s %9s %9s %9s %9s %9s %9s %9s %9s %7s\n", "grid", "forces", "spread", "fluid",
               "interp", "diag", "move", "step", "floor", "ratio");
   for (int grid : grids) {
-    const Phases p = step_phases_ms(grid, n, threads, steps);
+    const Phases p = step_phases_ms(grid, n, threads, steps, bending_kb);
     const double floor = fftw_floor_ms(grid, threads, std::max(5, steps / 2));
     std::printf("%4d^3 %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f\n", grid,
                 p.coupled.forces, p.coupled.spread, p.coupled.fluid, p.coupled.interpolate, p.diag,

@@ -3,6 +3,8 @@
 #include "sim/force_term.hpp"
 #include "sim/mesh.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -25,6 +27,30 @@ inline std::vector<sim::Vec3> forces_of(sim::ForceTerm& term, const sim::Positio
   std::vector<sim::Vec3> f(x.size(), sim::Vec3::Zero());
   term.add_forces(x, f);
   return f;
+}
+
+// The mesh's nodes turned by 0.7 rad about (1, 2, 3) and translated: a rigid motion without
+// symmetries, under which a membrane's energy does not change.
+inline sim::Positions rigidly_moved(const sim::Positions& nodes) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, sim::Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  sim::Positions moved = nodes;
+  for (auto& p : moved) p = R * p + sim::Vec3(0.3, -1, 2);
+  return moved;
+}
+
+struct Difference {
+  double worst = 0;  // largest |a_n - b_n|
+  double scale = 0;  // largest |a_n|
+};
+
+// How far two node fields (forces) are apart, against the size of the first.
+inline Difference largest_difference(const std::vector<sim::Vec3>& a, const std::vector<sim::Vec3>& b) {
+  Difference d;
+  for (std::size_t n = 0; n < a.size(); ++n) {
+    d.worst = std::max(d.worst, (a[n] - b[n]).norm());
+    d.scale = std::max(d.scale, a[n].norm());
+  }
+  return d;
 }
 
 struct GradientMismatch {

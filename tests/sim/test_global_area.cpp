@@ -6,8 +6,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 
 using namespace ghostflow::sim;
@@ -26,9 +24,7 @@ TEST_CASE("global area penalty: zero at rest and under rigid motions, no net for
   const TriMesh m = make_cubed_sphere(6, 1.0);
   GlobalAreaPenalty term(m, 10.0);
   CHECK(term.energy(m.nodes) == Approx(0).margin(1e-14));
-  Positions moved = m.nodes;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  for (auto& p : moved) p = R * p + Vec3(0.3, -1, 2);
+  const Positions moved = ghostflow::test::rigidly_moved(m.nodes);
   CHECK(term.energy(moved) == Approx(0).margin(1e-12));
 
   Positions stretched = m.nodes;

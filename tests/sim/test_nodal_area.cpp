@@ -10,8 +10,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 #include <random>
 
@@ -32,9 +30,7 @@ TEST_CASE("nodal area term: zero at rest and under rigid motions, no net force o
   const TriMesh m = make_cubed_sphere(6, 1.0);
   NodalAreaDilation term(m, 10.0);
   CHECK(term.energy(m.nodes) == Approx(0).margin(1e-14));
-  Positions moved = m.nodes;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  for (auto& p : moved) p = R * p + Vec3(0.3, -1, 2);
+  const Positions moved = ghostflow::test::rigidly_moved(m.nodes);
   CHECK(term.energy(moved) == Approx(0).margin(1e-12));
   double rigid = 0;
   for (const Vec3& f : forces_of(term, moved)) rigid = std::max(rigid, f.norm());
@@ -63,12 +59,7 @@ TEST_CASE("under a uniform dilation the nodal area term is the per-element one: 
   Positions x = m.nodes;
   for (auto& p : x) p *= 1.05;
   CHECK(nodes.energy(x) == Approx(elements.energy(x)).epsilon(1e-12));
-  const std::vector<Vec3> fe = forces_of(elements, x), fn = forces_of(nodes, x);
-  double worst = 0, scale = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    worst = std::max(worst, (fe[i] - fn[i]).norm());
-    scale = std::max(scale, fe[i].norm());
-  }
+  const auto [worst, scale] = ghostflow::test::largest_difference(forces_of(elements, x), forces_of(nodes, x));
   REQUIRE(scale > 0);
   CHECK(worst < 1e-10 * scale);
   for (const double j : nodes.node_area_ratios(x)) CHECK(j == Approx(1.05 * 1.05));
@@ -91,11 +82,7 @@ TEST_CASE("area_discretisation node moves Evans-Skalak's area term from the elem
   std::vector<Vec3> expected(x.size(), Vec3::Zero());
   shear.add_forces(x, expected);
   dilation.add_forces(x, expected);
-  double worst = 0, scale = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    worst = std::max(worst, (f[i] - expected[i]).norm());
-    scale = std::max(scale, f[i].norm());
-  }
+  const auto [worst, scale] = ghostflow::test::largest_difference(f, expected);
   REQUIRE(scale > 0);
   CHECK(worst < 1e-12 * scale);
   CHECK(both.energy(x) == Approx(shear.energy(x) + dilation.energy(x)));
