@@ -12,6 +12,7 @@
 #include "http/http_server.hpp"
 #include "jobs/crash_recovery.hpp"
 #include "jobs/retention.hpp"
+#include "jobs/slurm_executor.hpp"
 #include "jobs/wisdom_file.hpp"
 #include "jobs/worker_pool.hpp"
 #include "listen_address.hpp"
@@ -47,14 +48,21 @@ void configure_logging(const std::string& level) {
 }
 
 // Jobs that the database says are running cannot be: this daemon has just started and holds the
-// data directory's lock. A crash (or SIGKILL) left them; they run again from the start, up to
-// --max-attempts such stops (crash_recovery.hpp).
-void recover(JobStore& store, int max_attempts) {
-  const RecoveryReport r = recover_running_jobs(store, max_attempts);
+// data directory's lock. A crash (or SIGKILL) left them; they run again from their last
+// checkpoint, up to --max-attempts such stops (crash_recovery.hpp), except those whose Slurm job
+// went on without the daemon: those are followed again (slurm_executor.hpp).
+void recover(JobStore& store, const ServeOptions& o) {
+  std::function<bool(long long)> outlived;
+  if (o.executor == "slurm" && !o.slurm_dir.empty())
+    outlived = [dir = std::filesystem::absolute(o.slurm_dir)](long long id) { return slurm_job_outlived_daemon(dir, id); };
+  const RecoveryReport r = recover_running_jobs(store, o.max_attempts, outlived);
+  for (const long long id : r.to_reattach)
+    spdlog::warn("store.reattaching id={} (its Slurm job went on while the daemon was away; followed again)", id);
   for (const long long id : r.requeued) spdlog::warn("store.recovered id={} (was running when the daemon stopped; queued again)", id);
   for (const long long id : r.failed)
-    spdlog::error("store.gave_up id={} (was running at {} unclean stops; failed with worker_crashed)", id, max_attempts);
-  spdlog::info("store.ready queued={} requeued={} failed={}", store.count(JobStatus::queued), r.requeued.size(), r.failed.size());
+    spdlog::error("store.gave_up id={} (was running at {} unclean stops; failed with worker_crashed)", id, o.max_attempts);
+  spdlog::info("store.ready queued={} requeued={} reattaching={} failed={}", store.count(JobStatus::queued), r.requeued.size(),
+               r.to_reattach.size(), r.failed.size());
 }
 
 // A daemon reachable from other machines serves only token holders; say so at start, when there is
@@ -92,7 +100,7 @@ int serve_command(const ServeOptions& o) {
       spdlog::info("store.open file={} schema_version={}", data.database().string(), migrate(db));
     }
     JobStore store(data.database());  // the HTTP thread's connection (this thread)
-    recover(store, o.max_attempts);
+    recover(store, o);
     purge_expired_jobs(store, data.snapshots(), o.retain_days, unix_now());
     load_wisdom(data.wisdom());
 

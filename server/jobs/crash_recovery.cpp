@@ -30,10 +30,15 @@ bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, co
   return false;
 }
 
-RecoveryReport recover_running_jobs(JobStore& store, int max_attempts) {
+RecoveryReport recover_running_jobs(JobStore& store, int max_attempts, const std::function<bool(long long)>& outlived_daemon) {
   RecoveryReport report;
   const JobPage running = store.list({JobStatus::running}, 1'000'000, 0);
   for (const JobRecord& job : running.jobs) {
+    if (outlived_daemon && outlived_daemon(job.id)) {
+      store.requeue(job.id, requeued_to_reattach);
+      report.to_reattach.push_back(job.id);
+      continue;
+    }
     const bool requeued = handle_lost_job(store, job, max_attempts, requeued_after_restart,
                                           "the daemon stopped without a clean shutdown while this job ran (a crash, "
                                           "SIGKILL or the out-of-memory killer)");

@@ -8,6 +8,7 @@
 // the daemon and every job beside it). It then fails for good with `worker_crashed`.
 #include "store/job_store.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,17 +16,24 @@ namespace ghostflow::server {
 
 struct RecoveryReport {
   std::vector<long long> requeued;
+  std::vector<long long> to_reattach;  // its work went on outside the daemon: not a loss
   std::vector<long long> failed;  // worker_crashed
 };
 
 // The events of such requeues: their count is how many times the job was lost.
 inline constexpr const char* requeued_after_restart = "requeued after restart";
 inline constexpr const char* requeued_after_crash = "requeued after its process crashed";
+// Not a loss: the job's process outlived the daemon (a Slurm job, jobs/slurm_executor.hpp) and is
+// followed again when the job's turn comes.
+inline constexpr const char* requeued_to_reattach = "requeued to follow its Slurm job again after a restart";
 
 // One more loss of a running job (`event` one of the two above, `what` how it was lost):
 // requeued, or failed with worker_crashed at the cap. True if requeued.
 bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, const char* event, const std::string& what);
 
-RecoveryReport recover_running_jobs(JobStore& store, int max_attempts);
+// `outlived_daemon(id)`: whether job `id`'s process is still at work (or left its outputs) outside
+// the daemon; empty when none can be (local job processes die with the daemon).
+RecoveryReport recover_running_jobs(JobStore& store, int max_attempts,
+                                    const std::function<bool(long long)>& outlived_daemon = {});
 
 }  // namespace ghostflow::server

@@ -12,6 +12,11 @@ using json = nlohmann::json;
 void FrameRelay::feed(const char* data, std::size_t n) {
   reader_.feed(data, n);
   while (const auto f = reader_.next()) {
+    if (skip_through_) {
+      if (f->kind == jp::Kind::checkpoint && jp::checkpoint_of(f->payload).step == *skip_through_) skip_through_.reset();
+      last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
+      continue;
+    }
     switch (f->kind) {
       case jp::Kind::sample: sink_.on_sample(jp::sample_of(json::parse(f->payload))); break;
       case jp::Kind::histogram: {

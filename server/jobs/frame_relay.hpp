@@ -21,10 +21,19 @@ class FrameRelay {
   // The job checkpointed and then sent its result, with no step between: a checkpoint-and-stop.
   bool checkpoint_just_before_result() const { return checkpoint_last_before_result_; }
 
+  // Replaying a job's frames from their beginning when the store already holds them up to its
+  // checkpoint at `step` (a daemon reattaching to a Slurm job it lost sight of): every frame up
+  // to and including that checkpoint's is read but not delivered, so that nothing is stored
+  // twice. A result that comes while still skipping is not taken either (the frames and the
+  // store disagree: the job is treated as lost and resumes from the store's checkpoint).
+  void skip_through_checkpoint(long step) { skip_through_ = step; }
+  bool skipping() const { return skip_through_.has_value(); }
+
  private:
   StoreSink& sink_;
   job_process::FrameReader reader_;
   std::optional<nlohmann::json> result_;
+  std::optional<long> skip_through_;
   bool last_was_checkpoint_ = false;
   bool checkpoint_last_before_result_ = false;
 };

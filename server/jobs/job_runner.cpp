@@ -117,11 +117,15 @@ json prior_outputs(const StoreSink& sink) {
 JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const JobProcessRequest& request, const sim::Scene& scene,
                                   StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings) {
   if (!settings.slurm) return run_job_process(request, sink, stop);
-  return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop,
-                       [&](const std::string& slurm_id) {
-                         const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
-                         store.add_event(job.id, "submitted to Slurm", "job " + slurm_id + array);
-                       },
+  const SlurmJobNotes notes{[&](const std::string& slurm_id) {
+                              const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
+                              store.add_event(job.id, "submitted to Slurm", "job " + slurm_id + array);
+                            },
+                            [&](const std::string& slurm_id) {
+                              store.add_event(job.id, "reattached to Slurm",
+                                              "job " + slurm_id + ", which went on while the daemon was away");
+                            }};
+  return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop, notes,
                        settings.slurm_array.get());
 }
 

@@ -52,17 +52,67 @@ void write_request(const SlurmJobFiles& files, const JobProcessRequest& request)
   if (!f.flush()) throw std::runtime_error("cannot write " + files.request.string());
 }
 
-// A Slurm job of this daemon's job left running by a daemon that died (its id still on file):
-// it must not go on writing frames beside the new run.
-void cancel_leftover(const SlurmJobFiles& files) {
-  std::ifstream f(files.slurm_id);
-  std::string old;
-  if (!(f >> old)) return;
+// A Slurm job of this daemon's job left running by a daemon that died (its id still on file),
+// which cannot be taken up again: it must not go on writing frames beside the new run.
+void cancel_leftover(const std::string& old) {
   if (!ask_slurm(old).ended()) {
     spdlog::warn("slurm.leftover_cancelled slurm_id={}", old);
     run_external("scancel", {"--full", "--signal=KILL", old});
     run_external("scancel", {old});
   }
+}
+
+std::string first_word_of(const std::filesystem::path& file) {
+  std::ifstream f(file);
+  std::string word;
+  f >> word;
+  return word;
+}
+
+// The Slurm job the daemon last submitted for this job, unless it saw that one's end: "" when
+// there is nothing to take up again.
+std::string unfinished_slurm_id(const SlurmJobFiles& files) {
+  const std::string id = first_word_of(files.slurm_id);
+  return id == first_word_of(files.seen_end) ? std::string() : id;
+}
+
+// The checkpoint step a request starts from (none: from t = 0).
+std::optional<long> start_step_of(const json& request) {
+  if (!request.contains("resume")) return std::nullopt;
+  return request.at("resume").at("step").get<long>();
+}
+
+// The same for the request file a Slurm job was started with; false if it cannot be read.
+bool read_start_step(const std::filesystem::path& request_file, std::optional<long>& step) {
+  std::ifstream f(request_file, std::ios::binary);
+  std::string line;
+  if (!std::getline(f, line)) return false;
+  const json request = json::parse(line, nullptr, false);
+  if (request.is_discarded() || !request.is_object()) return false;
+  try {
+    step = start_step_of(request);
+  } catch (const json::exception&) {
+    return false;
+  }
+  return true;
+}
+
+// A leftover Slurm job whose frames lead to the state the daemon would resume from now: from the
+// same start (all its frames are new to the store), or from an earlier checkpoint (the store holds
+// its frames up to `skip_through`, the checkpoint it resumes from).
+struct Reattachable {
+  std::string slurm_id;
+  std::optional<long> skip_through;
+};
+
+std::optional<Reattachable> reattachable(const SlurmJobFiles& files, const std::string& old, const JobProcessRequest& request) {
+  if (ask_slurm(old).ended() && !std::filesystem::exists(files.frames)) return std::nullopt;
+  std::optional<long> then;
+  if (!read_start_step(files.request, then)) return std::nullopt;
+  const std::optional<long> now = start_step_of(request.request);
+  if (then == now) return Reattachable{old, std::nullopt};
+  if (now && (!then || *then < *now)) return Reattachable{old, now};
+  return std::nullopt;
 }
 
 // Reads what was added to the frames file since the last call.
@@ -92,33 +142,11 @@ class FramesTail {
   std::vector<char> chunk_ = std::vector<char>(1 << 16);
 };
 
-}  // namespace
-
-JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
-                                const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
-                                const std::function<void(const std::string& slurm_id)>& submitted, SlurmArray* array) {
+// Reads the Slurm job's frames into the relay, and passes a stop request on, until its result or
+// its end.
+JobProcessOutcome follow_to_end(const std::string& slurm_id, const SlurmJobFiles& files, FrameRelay& relay,
+                                const StopFlag& stop, const SlurmArray* array) {
   JobProcessOutcome out;
-  const SlurmJobFiles files(settings.dir, job_id);
-  try {
-    cancel_leftover(files);
-    write_request(files, request);
-  } catch (const std::exception& e) {
-    if (array) array->leave(job_id);
-    out.what = std::string("could not prepare its Slurm job: ") + e.what();
-    return out;
-  }
-  std::string slurm_id;
-  try {
-    slurm_id = submit(job_id, request, resources, settings, files, array);
-  } catch (const std::exception& e) {
-    out.what = e.what();
-    return out;
-  }
-  std::ofstream(files.slurm_id) << slurm_id << '\n';
-  if (submitted) submitted(slurm_id);
-  spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
-
-  FrameRelay relay(sink);
   FramesTail tail(files.frames);
   bool signalled = false;
   SlurmJobState last;
@@ -166,6 +194,60 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
   out.what = "its Slurm job " + slurm_id + " ended (" + state + ", reason " + (last.reason.empty() ? "unknown" : last.reason) +
              ") before it sent a result";
   return out;
+}
+
+}  // namespace
+
+JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
+                                const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
+                                const SlurmJobNotes& notes, SlurmArray* array) {
+  JobProcessOutcome out;
+  const SlurmJobFiles files(settings.dir, job_id);
+  std::optional<Reattachable> leftover;
+  try {
+    const std::string old = unfinished_slurm_id(files);
+    if (!old.empty()) leftover = reattachable(files, old, request);
+    if (!leftover) {
+      if (!old.empty()) cancel_leftover(old);
+      write_request(files, request);
+    }
+  } catch (const std::exception& e) {
+    if (array) array->leave(job_id);
+    out.what = std::string("could not prepare its Slurm job: ") + e.what();
+    return out;
+  }
+  std::string slurm_id;
+  if (leftover) {
+    if (array) array->leave(job_id);  // it has its Slurm job already
+    slurm_id = leftover->slurm_id;
+    if (notes.reattached) notes.reattached(slurm_id);
+    spdlog::info("slurm.reattached id={} slurm_id={} skip_through_step={}", job_id, slurm_id,
+                 leftover->skip_through ? std::to_string(*leftover->skip_through) : "none");
+  } else {
+    try {
+      slurm_id = submit(job_id, request, resources, settings, files, array);
+    } catch (const std::exception& e) {
+      out.what = e.what();
+      return out;
+    }
+    std::ofstream(files.slurm_id) << slurm_id << '\n';
+    if (notes.submitted) notes.submitted(slurm_id);
+    spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
+  }
+
+  FrameRelay relay(sink);
+  if (leftover && leftover->skip_through) relay.skip_through_checkpoint(*leftover->skip_through);
+  out = follow_to_end(slurm_id, files, relay, stop, array);
+  // Its frames are spent: a later run of this job (requeued) submits anew instead of taking this
+  // Slurm job up again. Only a daemon that dies while following it leaves no such mark.
+  std::ofstream(files.seen_end) << slurm_id << '\n';
+  return out;
+}
+
+bool slurm_job_outlived_daemon(const std::filesystem::path& slurm_dir, long long job_id) {
+  const SlurmJobFiles files(slurm_dir, job_id);
+  const std::string old = unfinished_slurm_id(files);
+  return !old.empty() && (!ask_slurm(old).ended() || std::filesystem::exists(files.frames));
 }
 
 }  // namespace ghostflow::server

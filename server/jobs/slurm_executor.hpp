@@ -8,6 +8,16 @@
 // with the same signals a child gets (SIGTERM cancel, SIGUSR1 checkpoint and stop); the end is the
 // result frame, or the job leaving Slurm without one (scontrol says how). With `array`, the job is
 // submitted as its task of a sweep's job array (jobs/slurm_array.hpp) instead of on its own.
+//
+// Reattaching. A daemon that dies uncleanly leaves its Slurm jobs running (or finishing) on the
+// cluster, their ids on file. At the next start such a job is queued again like any lost job, but
+// not counted as lost (slurm_job_outlived_daemon()); when its turn comes it is not resubmitted:
+// the daemon reads its frames file again from the beginning, skips what the store already holds
+// (up to the store's checkpoint, FrameRelay::skip_through_checkpoint) and follows the same Slurm
+// job to its end, so the work done while the daemon was away is kept, a result written meanwhile
+// included. It resubmits (after cancelling the old job) only when the frames cannot lead to the
+// store's state: the old job ended without leaving any, or it started from a checkpoint the store
+// no longer has.
 #include "jobs/job_process.hpp"
 #include "jobs/slurm_job.hpp"
 
@@ -18,9 +28,19 @@ namespace ghostflow::server {
 
 class SlurmArray;
 
+// What the job's events should say: the Slurm id it was submitted under, or taken up again.
+struct SlurmJobNotes {
+  std::function<void(const std::string& slurm_id)> submitted;
+  std::function<void(const std::string& slurm_id)> reattached;
+};
+
 JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
                                 const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
-                                const std::function<void(const std::string& slurm_id)>& submitted,
-                                SlurmArray* array = nullptr);
+                                const SlurmJobNotes& notes, SlurmArray* array = nullptr);
+
+// At a daemon's start, for a job the store says was running: its Slurm job (id on file under
+// `slurm_dir`) is still in Slurm's queue or ended leaving frames, so its work went on while
+// the daemon was away and is taken up again rather than lost.
+bool slurm_job_outlived_daemon(const std::filesystem::path& slurm_dir, long long job_id);
 
 }  // namespace ghostflow::server

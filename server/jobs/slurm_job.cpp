@@ -10,7 +10,8 @@ SlurmJobFiles::SlurmJobFiles(const std::filesystem::path& root, long long job_id
       request(dir / "request"),
       frames(dir / "frames"),
       log(dir / "slurm.log"),
-      slurm_id(dir / "slurm_id") {}
+      slurm_id(dir / "slurm_id"),
+      seen_end(dir / "slurm_seen_end") {}
 
 std::string parsable_job_id(const std::string& sbatch_output) {
   std::string id = sbatch_output.substr(sbatch_output.find_last_of('\n') + 1);

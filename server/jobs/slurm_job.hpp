@@ -33,9 +33,10 @@ SlurmResources slurm_resources(const sim::Scene& scene, const CostConstants& cos
 // What a job array needs so that every task fits: each resource's largest value.
 SlurmResources covering(const SlurmResources& a, const SlurmResources& b);
 
-// The files of one job under SlurmSettings::dir.
+// The files of one job under SlurmSettings::dir. `slurm_id` names the Slurm job last submitted
+// for it, `seen_end` the last one the daemon followed to its end.
 struct SlurmJobFiles {
-  std::filesystem::path dir, request, frames, log, slurm_id;
+  std::filesystem::path dir, request, frames, log, slurm_id, seen_end;
   explicit SlurmJobFiles(const std::filesystem::path& root, long long job_id);
 };
 

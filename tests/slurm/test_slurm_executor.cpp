@@ -252,3 +252,57 @@ TEST_CASE("a cancel through the API becomes a scancel of the job's Slurm job", "
   REQUIRE(wait_for_status(d, id, "cancelled", 60s));
   CHECK(wait_until([&] { return !in_squeue(slurm_id, "RUNNING"); }, 60s));
 }
+
+TEST_CASE("a daemon killed while its Slurm job runs follows the same Slurm job again at its next start, and stores the "
+          "local executor's series",
+          "[slurm]") {
+  const json job = tiny_job(60.0, "reattach");
+  TempDir local_dir;
+  Daemon local(local_dir.path());
+  const std::string local_id = submit_and_finish(local, job, 180s);
+  const std::string local_series = local.get("/v1/jobs/" + local_id + "/series?format=csv").body;
+
+  TempDir dir;
+  auto args = slurm_args(dir);
+  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", args);
+    slurm_id = submit_to_slurm(first, dir, job, id);
+    REQUIRE(wait_until([&] { return past_its_checkpoint(first, id); }, 60s));
+    first.kill_hard();  // the Slurm job runs on without anyone reading its frames
+  }
+  Daemon d(dir.path() / "data", args);
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK(slurm_id_of(dir, id) == slurm_id);  // not submitted again
+  const std::string events = events_of(d, id);
+  INFO(events);
+  CHECK_THAT(events, Catch::Contains("requeued to follow its Slurm job again"));
+  CHECK_THAT(events, Catch::Contains("reattached to Slurm: job " + slurm_id));
+  // --max-attempts 1: had the restart counted as a loss, the job would have failed at it.
+  CHECK_THAT(events, !Catch::Contains("requeued after restart"));
+  CHECK(stored_samples(d, id) == expected_samples(60.0));  // none lost, none twice
+  CHECK(d.get("/v1/jobs/" + id + "/series?format=csv").body == local_series);
+}
+
+TEST_CASE("a job whose Slurm job finished while the daemon was down takes its result from the frames file", "[slurm]") {
+  TempDir dir;
+  auto args = slurm_args(dir);
+  args.insert(args.end(), {"--checkpoint-every", "0.5"});
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", args);
+    slurm_id = submit_to_slurm(first, dir, tiny_job(20.0), id);
+    REQUIRE(wait_until([&] { return past_its_checkpoint(first, id); }, 60s));
+    first.kill_hard();
+  }
+  REQUIRE(wait_until([&] { return shell_output("squeue -h -j " + slurm_id + " -o %T 2>/dev/null").empty(); }, 120s));
+  Daemon d(dir.path() / "data", slurm_args(dir));
+  REQUIRE(wait_for_status(d, id, "succeeded", 60s));
+  CHECK(slurm_id_of(dir, id) == slurm_id);
+  CHECK(stored_samples(d, id) == expected_samples(20.0));
+  const json result = d.get("/v1/jobs/" + id + "/result").json();
+  CHECK(result.at("status") == "succeeded");
+  CHECK(result.at("final").contains("taylor_D"));
+}
