@@ -55,7 +55,7 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   ++work_.spreads;
   if (navier_stokes()) driver_.add_plane_forces(fluid_->force(0));
   lap(times, &PhaseTimes::spread, t0);
-  fluid_->solve();
+  fluid_->solve(&ib_.covered_rows());  // only the interpolation reads the velocity
   ++work_.fluid_solves;
   lap(times, &PhaseTimes::fluid, t0);
   ib_.interpolate(*fluid_, u);
@@ -112,7 +112,7 @@ void CoupledSystem::mobility(const Positions& x, const std::vector<Vec3>& f, std
   }
   located_ = true;
   ib_.spread(f, *fluid);
-  fluid->solve();
+  fluid->solve(&ib_.covered_rows());
   ib_.interpolate(*fluid, u);
 }
 

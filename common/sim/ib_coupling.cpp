@@ -13,6 +13,7 @@ IbCoupling::IbCoupling(const PeriodicGrid& g, KernelType kernel, int threads)
     : grid_(g), kernel_(kernel), threads_(threads) {
   while ((g.n + (1 << block_shift_) - 1) >> block_shift_ > 64) ++block_shift_;
   located_blocks_.assign(std::size_t(g.n) * g.n, 0);
+  covered_rows_.assign(std::size_t(g.n) * g.n, 0);
   earlier_blocks_.assign(std::size_t(g.n) * g.n, 0);
   const int nslab = std::max(1, g.n / 4);
   slab_begin_.assign(nslab + 1, 0);
@@ -53,6 +54,14 @@ void IbCoupling::locate(const Positions& x) {
         (std::uint64_t(1) << (b[2] >> block_shift_)) | (std::uint64_t(1) << (last_z >> block_shift_));
   }
   for (int s = 0; s < nslab; ++s) slab_begin_[s + 1] += slab_begin_[s];
+  // A stencil whose first row is (ix, iy) covers the 4 x 4 rows from it, wrapping.
+  std::fill(covered_rows_.begin(), covered_rows_.end(), 0);
+  for (int ix = 0; ix < g.n; ++ix)
+    for (int iy = 0; iy < g.n; ++iy) {
+      if (located_blocks_[std::size_t(ix) * g.n + iy] == 0) continue;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) covered_rows_[std::size_t((ix + a) % g.n) * g.n + (iy + b) % g.n] = 1;
+    }
   order_.resize(nn);
   slab_fill_.assign(slab_begin_.begin(), slab_begin_.end() - 1);
   for (std::size_t n = 0; n < nn; ++n) order_[slab_fill_[std::min(base_[n][0] / 4, nslab - 1)]++] = int(n);

@@ -30,6 +30,9 @@ class IbCoupling {
   // bounding box of the membrane.
   void zero_touched(double* fx, double* fy, double* fz);
   void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
+  // The (x, y) rows the current stencils cover (row ix * N + iy non-zero): where spread() writes
+  // and interpolate() reads. A fluid solver needs its velocity there only.
+  const std::vector<std::uint8_t>& covered_rows() const { return covered_rows_; }
   void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
 
   // Interpolates a field that varies only along y (the force-plane saw-tooth), given on the grid
@@ -84,6 +87,7 @@ class IbCoupling {
   // after a clear: an implicit step's products); `earlier_blocks_`: stencils located before
   // them whose writes have not been cleared yet.
   std::vector<std::uint64_t> located_blocks_, earlier_blocks_;
+  std::vector<std::uint8_t> covered_rows_;
   int block_shift_ = 2;
   std::vector<std::vector<int>> colours_;  // slab ids per colour
 };

@@ -76,7 +76,8 @@ class NavierStokesSolver final : public FluidSolver {
     solved_ = false;
   }
 
-  void solve() override {
+  using FluidSolver::solve;
+  void solve(const std::vector<std::uint8_t>*) override {  // the velocity is the state: all of it
     advection();
     for (auto& b : frc_) fft_.forward(b.data());
     end_of_step_modes();
