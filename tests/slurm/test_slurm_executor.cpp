@@ -306,3 +306,34 @@ TEST_CASE("a job whose Slurm job finished while the daemon was down takes its re
   CHECK(result.at("status") == "succeeded");
   CHECK(result.at("final").contains("taylor_D"));
 }
+
+TEST_CASE("a sweep's job array that outlives its daemon is followed again task by task, none submitted twice", "[slurm]") {
+  TempDir dir;
+  auto args = slurm_args(dir);
+  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  json sweep = tiny_job(20.0, "array-reattach");
+  sweep["sweep"] = {{"domain.grid", {12, 16, 20}}};
+  std::vector<std::string> ids, slurm_ids(3);
+  {
+    Daemon first(dir.path() / "data", args);
+    const auto r = first.post("/v1/jobs", sweep.dump());
+    REQUIRE(r.status == 201);
+    ids = r.json().at("jobs").get<std::vector<std::string>>();
+    REQUIRE(ids.size() == 3);
+    REQUIRE(wait_until([&] {
+      for (std::size_t i = 0; i < 3; ++i) slurm_ids[i] = slurm_id_of(dir, ids[i]);
+      return std::none_of(slurm_ids.begin(), slurm_ids.end(), [](const std::string& s) { return s.empty(); });
+    }, 60s));
+    REQUIRE(wait_until([&] { return past_its_checkpoint(first, ids[0]); }, 60s));
+    first.kill_hard();
+  }
+  Daemon d(dir.path() / "data", args);
+  INFO(d.log());
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO("child " << ids[i]);
+    REQUIRE(wait_for_status(d, ids[i], "succeeded", 180s));
+    CHECK(slurm_id_of(dir, ids[i]) == slurm_ids[i]);
+    CHECK(stored_samples(d, ids[i]) == expected_samples(20.0));
+    CHECK_THAT(events_of(d, ids[i]), !Catch::Contains("requeued after restart"));
+  }
+}
