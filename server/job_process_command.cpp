@@ -1,6 +1,7 @@
 #include "job_process_command.hpp"
 
 #include "jobs/job_process_protocol.hpp"
+#include "jobs/wisdom_file.hpp"
 #include "run_sink.hpp"
 #include "sim/simulation.hpp"
 #include "spec/job_spec.hpp"
@@ -150,10 +151,15 @@ int job_process_command() {
     resume = sim::Checkpoint{request["resume"].at("step").get<long>(), request["resume"].at("t").get<double>(),
                              eol == std::string::npos ? std::string() : input.substr(eol + 1)};
   }
+  // The plans are made here: with the wisdom of earlier jobs a grid seen before skips FFTW's
+  // measurements, and what this job measured is there for the next ones.
+  const std::string wisdom = request.value("wisdom_file", std::string());
+  if (!wisdom.empty()) load_wisdom(wisdom);
   const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink, resume ? &*resume : nullptr);
   const json result = wire::result_json(request.at("job_id").get<std::string>(), request.at("normalised"), summary,
                                         sink, sink.snapshot_files());
   sink.send(jp::Kind::result, result.dump(-1, ' ', false, json::error_handler_t::replace));
+  if (!wisdom.empty()) save_wisdom(wisdom, "job" + request.at("job_id").get<std::string>());
   return 0;
 }
 

@@ -143,7 +143,8 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
                              {"snapshot_dir", snapshot_dir.string()},
                              {"file_stem", file_stem_of(scene.name)},
                              {"checkpoint_every_s", settings.checkpoint_every_s},
-                             {"address_space_limit", limit}},
+                             {"address_space_limit", limit},
+                             {"wisdom_file", (settings.slurm ? settings.slurm->dir / "fftw_wisdom" : settings.wisdom_file).string()}},
                             {},
                             [&](int pid) { store.add_event(job.id, "process started", "pid " + std::to_string(pid)); }};
   if (resume) {

@@ -26,6 +26,9 @@ struct JobRunSettings {
   // Empty: in this thread (tests and tools that have no binary to start).
   std::filesystem::path job_executable;
   long long job_memory_limit = 0;  // the child's RLIMIT_AS; 0: from the job's estimate
+  // FFTW wisdom the job process loads and saves (jobs/wisdom_file.hpp); a Slurm job uses
+  // <slurm dir>/fftw_wisdom instead, measured on the compute nodes. Empty: none.
+  std::filesystem::path wisdom_file;
   int max_attempts = 2;            // crashes of its process (and unclean daemon stops) before it fails
   // The executor: with these, the job process is a Slurm batch job (jobs/slurm_executor.hpp)
   // instead of a child of the daemon. Needs job_executable.

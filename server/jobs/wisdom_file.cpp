@@ -25,6 +25,8 @@ void save_wisdom(const std::filesystem::path& file, const std::string& writer) {
   auto tmp = file;
   tmp += ".tmp-" + writer;
   std::error_code ec;
+  sim::fftw_init_threads_once();
+  if (std::filesystem::exists(file, ec)) sim::fftw_load_wisdom(file.string());  // FFTW adds it to its own
   if (sim::fftw_save_wisdom(tmp.string())) std::filesystem::rename(tmp, file, ec);
   else ec = std::make_error_code(std::errc::io_error);
   if (ec) {

@@ -157,7 +157,8 @@ void WorkerPool::run_claimed(JobStore& store, int index, const JobRecord& job, c
   try {
     const RunOutcome outcome = run_job(job, store, flag,
                                        {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
-                                        settings_.job_memory_limit, settings_.max_attempts, settings_.slurm, array});
+                                        settings_.job_memory_limit, settings_.wisdom_file, settings_.max_attempts,
+                                        settings_.slurm, array});
     spdlog::info("job.{} id={} worker={}", to_string(outcome), job.id, index);
   } catch (const std::exception& e) {
     record_store_failure(store, job, index, e.what());

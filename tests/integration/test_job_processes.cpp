@@ -96,3 +96,19 @@ TEST_CASE("a job that needs more than its process's address-space limit fails wi
   const std::string small = submit_and_finish(d, tiny_job(0.05, "small"), 60s);
   CHECK(job_status(d, small).at("status") == "succeeded");
 }
+
+TEST_CASE("job processes share FFTW's wisdom through the data directory: the next job reads what the last one measured",
+          "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  json job = tiny_job(0.02, "wisdom");
+  job["numerics"]["fft_planning"] = "measure";  // ESTIMATE plans leave no wisdom
+  submit_and_finish(d, job, 60s);
+  // Saved after the result was sent: the file may appear just after the job ends.
+  CHECK(wait_until([&] { return std::filesystem::exists(dir.path() / "fftw.wisdom"); }, 30s));
+  const std::string before = d.log();
+  submit_and_finish(d, job, 60s);
+  const std::string second_job = d.log().substr(before.size());
+  INFO(second_job);
+  CHECK_THAT(second_job, Catch::Contains("fftw.wisdom loaded file=" + (dir.path() / "fftw.wisdom").string()));
+}
