@@ -60,29 +60,31 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-// Warm: one untimed repetition, then the median of `reps` (a preempted repetition on a shared
-// machine moves a mean, not a median).
-double fftw_floor_ms(int grid, int threads, int reps) {
-  const PeriodicGrid g(grid, 4.0);
-  FftwBuffer a(g.real_size()), b(g.real_size()), c(g.real_size());
-  FftPair fft(g, a.data(), FftPlanning::measure, threads);
-  auto once = [&] {
-    for (auto* p : {&a, &b, &c}) fft.forward(p->data());
-    for (auto* p : {&a, &b, &c}) fft.inverse(p->data());
-  };
-  once();
-  std::vector<double> t;
-  for (int r = 0; r < reps; ++r) {
+// The bare FFTW floor of one Stokes step: 3 forward and 3 inverse real transforms of the grid,
+// the same threads and FFTW_MEASURE flags, planned once.
+class FftwFloor {
+ public:
+  FftwFloor(int grid, int threads)
+      : g_(grid, 4.0), a_(g_.real_size()), b_(g_.real_size()), c_(g_.real_size()),
+        fft_(g_, a_.data(), FftPlanning::measure, threads) {}
+  double once_ms() {
     const auto t0 = Clock::now();
-    once();
-    t.push_back(ms_since(t0));
+    for (auto* p : {&a_, &b_, &c_}) fft_.forward(p->data());
+    for (auto* p : {&a_, &b_, &c_}) fft_.inverse(p->data());
+    return ms_since(t0);
   }
-  return median(t);
-}
+
+ private:
+  PeriodicGrid g_;
+  FftwBuffer a_, b_, c_;
+  FftPair fft_;
+};
 
 struct Phases {
   PhaseTimes coupled;  // forces, spread, fluid, interpolate (the engine's own timers)
   double move = 0, diag = 0;
+  double floor = 0;  // median of the floor's repetitions, one right after each step
+  double ratio = 0;  // median over the steps of step / the floor measured right after it (diag amortised)
   double total() const {
     return coupled.forces + coupled.spread + coupled.fluid + coupled.interpolate + move + diag;
   }
@@ -91,7 +93,10 @@ struct Phases {
 // Times the engine's own step (CoupledSystem::velocity + the Euler update + the diagnostics of a
 // taylor/area/volume job sampled every 10th step) over `steps` after two warm-up steps: each
 // phase's median over the steps (the diagnostics' over the sampled steps, divided by 10), so that
-// a step preempted by a neighbour on a shared machine does not move the figures.
+// a step preempted by a neighbour on a shared machine does not move the figures. The FFTW floor
+// is timed once right after each step, so that step and floor see the same machine: on this
+// shared VM the floor alone moved by 25 % between runs minutes apart, which a floor measured
+// after all the steps turned into the ratio's noise.
 Phases step_phases_ms(int grid, int n, int threads, int steps, double bending_kb) {
   const Scene sc = bench_scene(grid, n, threads, steps, bending_kb);
   const auto meshes = build_capsule_meshes(sc);
@@ -100,7 +105,8 @@ Phases step_phases_ms(int grid, int n, int threads, int steps, double bending_kb
   CoupledSystem sys(sc, meshes, work);
   Positions x = mesh.nodes;
   std::vector<Vec3> u, u_mem;
-  std::vector<double> forces, spread, fluid, interp, move, diag;
+  std::vector<double> forces, spread, fluid, interp, move, diag, floors, ratios;
+  FftwFloor floor(grid, threads);
   const int stride = 10;  // outputs.every / dt
   for (int s = -2; s < steps; ++s) {
     PhaseTimes t{};
@@ -118,7 +124,10 @@ Phases step_phases_ms(int grid, int n, int threads, int steps, double bending_kb
       (void)d, (void)a, (void)v;
       sampled = ms_since(t0);
     }
+    const double floor_ms = floor.once_ms();
     if (s < 0) continue;
+    floors.push_back(floor_ms);
+    ratios.push_back((t.forces + t.spread + t.fluid + t.interpolate + moved) / floor_ms);
     forces.push_back(t.forces), spread.push_back(t.spread), fluid.push_back(t.fluid);
     interp.push_back(t.interpolate), move.push_back(moved);
     if (sampled >= 0) diag.push_back(sampled);
@@ -126,6 +135,7 @@ Phases step_phases_ms(int grid, int n, int threads, int steps, double bending_kb
   Phases p;
   p.coupled.forces = median(forces), p.coupled.spread = median(spread), p.coupled.fluid = median(fluid);
   p.coupled.interpolate = median(interp), p.move = median(move), p.diag = median(diag) / stride;
+  p.floor = median(floors), p.ratio = median(ratios) + p.diag / p.floor;  // diag: amortised
   return p;
 }
 
@@ -182,13 +192,13 @@ int main(int argc, char** argv) {
               "interp", "diag", "move", "step", "floor", "ratio");
   for (int grid : grids) {
     const Phases p = step_phases_ms(grid, n, threads, steps, bending_kb);
-    const double floor = fftw_floor_ms(grid, threads, std::max(5, steps / 2));
     std::printf("%4d^3 %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %7.2f\n", grid,
                 p.coupled.forces, p.coupled.spread, p.coupled.fluid, p.coupled.interpolate, p.diag,
-                p.move, p.total(), floor, p.total() / floor);
+                p.move, p.total(), p.floor, p.ratio);
   }
   std::printf("(ms per step, medians over the steps; diag amortised over an output every 10 steps; "
-              "step = sum of the phases; ratio = step/floor)\n");
+              "step = sum of the phases; floor timed right after each step; ratio = the median of "
+              "step/floor over the steps)\n");
   for (int grid : grids)
     if (grid >= 64)
       std::printf("peak memory of a %d^3 job: %.1f MiB\n", grid, job_peak_mib(grid, n, threads));
