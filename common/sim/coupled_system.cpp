@@ -55,7 +55,8 @@ void CoupledSystem::velocity(const Positions& x, std::vector<Vec3>& u, std::vect
   ++work_.spreads;
   if (navier_stokes()) driver_.add_plane_forces(fluid_->force(0));
   lap(times, &PhaseTimes::spread, t0);
-  fluid_->solve(&ib_.covered_rows());  // only the interpolation reads the velocity
+  // Stokes: the forces are where the stencils spread them, the velocity read where they interpolate.
+  fluid_->solve(navier_stokes() ? nullptr : &ib_.covered_rows());
   ++work_.fluid_solves;
   lap(times, &PhaseTimes::fluid, t0);
   ib_.interpolate(*fluid_, u);

@@ -35,10 +35,11 @@ class FluidSolver {
   virtual bool forces_survive_solve() const { return false; }
   // Solves for the velocity produced by the current forces: for Navier-Stokes, the velocity at the
   // end of one time step from the current state. The state itself does not change.
-  // `needed_rows` (row ix * N + iy non-zero: needed; null: all): where velocity() will be read
-  // before the next solve; a solver may leave the other rows undefined (Stokes does when that is
-  // cheaper, pruned_inverse.hpp). Navier-Stokes, whose velocity is its state, computes them all.
-  virtual void solve(const std::vector<std::uint8_t>* needed_rows) = 0;
+  // `rows` (row ix * N + iy non-zero; null: all): the (x, y) rows the membrane touches, outside
+  // which the forces are zero and velocity() will not be read before the next solve. A solver may
+  // then skip the other rows and leave their velocity undefined (Stokes does when that is cheaper,
+  // pruned_transforms.hpp). Navier-Stokes, whose velocity is its state, computes them all.
+  virtual void solve(const std::vector<std::uint8_t>* rows) = 0;
   void solve() { solve(nullptr); }
   // Ends the time step: the velocity of the last solve() becomes the state (Navier-Stokes); nothing
   // for Stokes, which has no state.

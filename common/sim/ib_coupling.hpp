@@ -31,7 +31,7 @@ class IbCoupling {
   void zero_touched(double* fx, double* fy, double* fz);
   void interpolate(const FluidSolver& fluid, std::vector<Vec3>& u) const;
   // The (x, y) rows the current stencils cover (row ix * N + iy non-zero): where spread() writes
-  // and interpolate() reads. A fluid solver needs its velocity there only.
+  // and interpolate() reads: where a fluid solver finds forces and must give velocity.
   const std::vector<std::uint8_t>& covered_rows() const { return covered_rows_; }
   void interpolate(const double* ux, const double* uy, const double* uz, std::vector<Vec3>& u) const;
 

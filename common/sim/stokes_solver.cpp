@@ -1,11 +1,11 @@
 // Steady Stokes on the periodic grid: 3 forward transforms (out of place, so the force arrays
 // survive and only the patch the membrane touched needs clearing next step), the projected
-// Green's function per mode, 3 in-place inverse transforms, pruned to the rows the membrane reads
-// when that is cheaper (pruned_inverse.hpp). The hot path of a ghost-cell job.
+// Green's function per mode, 3 in-place inverse transforms; both sets pruned to the rows the
+// membrane touches when that is cheaper (pruned_transforms.hpp). The hot path of a ghost-cell job.
 #include "fft_pair.hpp"
 #include "fluid_solver.hpp"
 #include "navier_stokes_solver.hpp"
-#include "pruned_inverse.hpp"
+#include "pruned_transforms.hpp"
 
 #include <omp.h>
 
@@ -22,7 +22,7 @@ class StokesSolver final : public FluidSolver {
         frc_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
         vel_{FftwBuffer(g.real_size()), FftwBuffer(g.real_size()), FftwBuffer(g.real_size())},
         fft_(g, frc_[0].data(), vel_[0].data(), o.planning, o.threads),
-        pruned_(g, vel_[0].data(), o.planning, o.threads),
+        pruned_(g, frc_[0].data(), vel_[0].data(), o.planning, o.threads),
         sx_(axis_symbols(o.symbols, g.n, g.h, g.n)),
         sz_(axis_symbols(o.symbols, g.n, g.h, g.nz_complex)),
         threads_(o.threads),
@@ -43,10 +43,11 @@ class StokesSolver final : public FluidSolver {
   long bytes() const override { return fluid_solver_bytes(grid_, false); }
 
   using FluidSolver::solve;
-  void solve(const std::vector<std::uint8_t>* needed_rows) override {
-    for (int c = 0; c < 3; ++c) fft_.forward(frc_[c].data(), vel_[c].data());
+  void solve(const std::vector<std::uint8_t>* rows) override {
+    const bool pruned = rows && pruned_.worth_it(*rows);
+    for (int c = 0; c < 3; ++c)
+      pruned ? pruned_.forward(frc_[c].data(), vel_[c].data()) : fft_.forward(frc_[c].data(), vel_[c].data());
     apply_green();
-    const bool pruned = needed_rows && pruned_.worth_it(*needed_rows);
     for (auto& b : vel_) pruned ? pruned_.inverse(b.data()) : fft_.inverse(b.data());
   }
 
@@ -116,7 +117,7 @@ class StokesSolver final : public FluidSolver {
   FftwBuffer frc_[3];  // force densities (spread here; kept through the solve)
   FftwBuffer vel_[3];  // Fourier coefficients, then the velocity after the in-place inverse
   FftPair fft_;
-  PrunedInverse pruned_;
+  PrunedTransforms pruned_;
   AxisSymbols sx_;  // x and y share the full-length table
   AxisSymbols sz_;  // half-length r2c axis
   int threads_;

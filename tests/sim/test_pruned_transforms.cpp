@@ -1,7 +1,8 @@
-// The pruned inverse transform gives FFTW's full inverse on every needed row (the only ones the
-// interpolation reads), and declines when nearly every row is needed.
+// The pruned transforms give FFTW's full Stokes solve on every touched row (the only ones the
+// interpolation reads) for forces on those rows only (where the membrane spreads them), and
+// decline when nearly every row is touched.
 #include "sim/fluid_solver.hpp"
-#include "sim/pruned_inverse.hpp"
+#include "sim/pruned_transforms.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -25,7 +26,7 @@ std::vector<std::uint8_t> patch_rows(const PeriodicGrid& g, double cx, double cy
   return rows;
 }
 
-// A random force field's Stokes solution, pruned and not, compared on the needed rows.
+// The Stokes solution of random forces on `rows`, pruned and not, compared on those rows.
 double largest_difference_on_rows(int n, const std::vector<std::uint8_t>& rows, bool& pruned) {
   const PeriodicGrid g(n, 4.0);
   FluidOptions o;
@@ -40,11 +41,12 @@ double largest_difference_on_rows(int n, const std::vector<std::uint8_t>& rows, 
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) full->force(c)[g.at(i, j, k)] = part->force(c)[g.at(i, j, k)] = uniform(rng);
+        for (int k = 0; k < n; ++k)
+          full->force(c)[g.at(i, j, k)] = part->force(c)[g.at(i, j, k)] = rows[std::size_t(i) * n + j] ? uniform(rng) : 0.0;
   full->solve();
   part->solve(&rows);
-  std::vector<double> sample(g.real_size());
-  PrunedInverse probe(g, sample.data(), FftPlanning::estimate, 1);
+  std::vector<double> real_sample(g.real_size()), complex_sample(g.real_size());
+  PrunedTransforms probe(g, real_sample.data(), complex_sample.data(), FftPlanning::estimate, 1);
   pruned = probe.worth_it(rows);
   double diff = 0, scale = 0;
   for (int c = 0; c < 3; ++c)
@@ -62,7 +64,7 @@ double largest_difference_on_rows(int n, const std::vector<std::uint8_t>& rows, 
 
 }  // namespace
 
-TEST_CASE("the pruned inverse gives the full inverse on every needed row, across the periodic seams", "[fluid]") {
+TEST_CASE("the pruned transforms give the full Stokes solve on every touched row, across the periodic seams", "[fluid]") {
   for (const int n : {16, 20, 32}) {
     INFO("N = " << n);
     bool pruned = false;
@@ -73,7 +75,7 @@ TEST_CASE("the pruned inverse gives the full inverse on every needed row, across
   }
 }
 
-TEST_CASE("the pruned inverse declines when nearly every row is needed, and the solve is then the full one", "[fluid]") {
+TEST_CASE("the pruned transforms decline when nearly every row is touched, and the solve is then the full one", "[fluid]") {
   const int n = 16;
   bool pruned = true;
   const double d = largest_difference_on_rows(n, std::vector<std::uint8_t>(std::size_t(n) * n, 1), pruned);
