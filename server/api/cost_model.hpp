@@ -21,7 +21,7 @@ struct CostEstimate {
                               // profiles, the result JSON)
   long long memory_bytes = 0; // fluid + mesh + outputs: what --max-job-memory and --memory-budget count
   double step_s = 0;
-  double setup_s = 0;  // FFTW planning and mesh generation
+  double setup_s = 0;  // FFTW planning, mesh generation and, for dt auto, the power iteration
   double companion_s = 0;  // the companion run of outputs.error_estimate (included in run_time_s)
   double run_time_s = 0;
   CostConstants constants;
