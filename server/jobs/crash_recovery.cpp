@@ -30,11 +30,35 @@ bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, co
   return false;
 }
 
+namespace {
+
+bool is_requeue(const std::string& event) {
+  return event == requeued_after_restart || event == requeued_after_crash || event == requeued_to_reattach ||
+         event == requeued_at_shutdown || event == requeued_before_time_limit;
+}
+
+// Restarts in a row that found the job's Slurm job still going, since its latest submission.
+long reattaches_in_a_row(const std::vector<JobEvent>& events) {
+  long n = 0;
+  for (auto e = events.rbegin(); e != events.rend() && e->event != submitted_event; ++e)
+    if (e->event == requeued_to_reattach) ++n;
+  return n;
+}
+
+}  // namespace
+
+bool requeued_to_follow_again(JobStore& store, long long id) {
+  const auto events = store.events(id);
+  for (auto e = events.rbegin(); e != events.rend(); ++e)
+    if (is_requeue(e->event)) return e->event == requeued_to_reattach;
+  return false;
+}
+
 RecoveryReport recover_running_jobs(JobStore& store, int max_attempts, const std::function<bool(long long)>& outlived_daemon) {
   RecoveryReport report;
   const JobPage running = store.list({JobStatus::running}, 1'000'000, 0);
   for (const JobRecord& job : running.jobs) {
-    if (outlived_daemon && outlived_daemon(job.id)) {
+    if (outlived_daemon && reattaches_in_a_row(store.events(job.id)) < max_attempts && outlived_daemon(job.id)) {
       store.requeue(job.id, requeued_to_reattach);
       report.to_reattach.push_back(job.id);
       continue;

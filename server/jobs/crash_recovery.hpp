@@ -26,13 +26,28 @@ inline constexpr const char* requeued_after_crash = "requeued after its process 
 // Not a loss: the job's process outlived the daemon (a Slurm job, jobs/slurm_executor.hpp) and is
 // followed again when the job's turn comes.
 inline constexpr const char* requeued_to_reattach = "requeued to follow its Slurm job again after a restart";
+// The other requeues: not losses.
+inline constexpr const char* requeued_at_shutdown = "interrupted by shutdown";
+inline constexpr const char* requeued_before_time_limit = "stopped by Slurm before its time limit";
 
 // One more loss of a running job (`event` one of the two above, `what` how it was lost):
 // requeued, or failed with worker_crashed at the cap. True if requeued.
 bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, const char* event, const std::string& what);
 
+// The event of a job's run taken up again by the worker that follows it (slurm_executor.hpp), and
+// of each of its submissions.
+inline constexpr const char* reattached_event = "reattached to Slurm";
+inline constexpr const char* submitted_event = "submitted to Slurm";
+
+// Whether the job's latest requeue was requeued_to_reattach: its worker then follows its Slurm
+// job again instead of submitting a new one (and keeps the snapshots that job wrote).
+bool requeued_to_follow_again(JobStore& store, long long id);
+
 // `outlived_daemon(id)`: whether job `id`'s process is still at work (or left its outputs) outside
-// the daemon; empty when none can be (local job processes die with the daemon).
+// the daemon; empty when none can be (local job processes die with the daemon). Such a job is
+// requeued to be followed again without counting as a loss, unless the daemon has already died
+// `max_attempts` times in a row while following it (its frames may be what kills it): then it is
+// a lost job like any other, resubmitted from its checkpoint.
 RecoveryReport recover_running_jobs(JobStore& store, int max_attempts,
                                     const std::function<bool(long long)>& outlived_daemon = {});
 

@@ -91,7 +91,7 @@ RunOutcome finish_with(const JobRecord& job, JobStore& store, StoreSink& sink, c
 }
 
 RunOutcome requeue_after_shutdown(const JobRecord& job, JobStore& store) {
-  store.requeue(job.id, "interrupted by shutdown");
+  store.requeue(job.id, requeued_at_shutdown);
   return RunOutcome::requeued;
 }
 
@@ -119,14 +119,14 @@ JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const J
   if (!settings.slurm) return run_job_process(request, sink, stop);
   const SlurmJobNotes notes{[&](const std::string& slurm_id) {
                               const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
-                              store.add_event(job.id, "submitted to Slurm", "job " + slurm_id + array);
+                              store.add_event(job.id, submitted_event, "job " + slurm_id + array);
                             },
                             [&](const std::string& slurm_id) {
-                              store.add_event(job.id, "reattached to Slurm",
+                              store.add_event(job.id, reattached_event,
                                               "job " + slurm_id + ", which went on while the daemon was away");
                             }};
   return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop, notes,
-                       settings.slurm_array.get());
+                       requeued_to_follow_again(store, job.id), settings.slurm_array.get());
 }
 
 RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
@@ -158,7 +158,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
   if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))
     return requeue_after_shutdown(job, store);
   if (out.stopped_to_resume) {
-    store.requeue(job.id, "stopped by Slurm before its time limit");
+    store.requeue(job.id, requeued_before_time_limit);
     return RunOutcome::requeued;
   }
   if (out.result) return finish_with(job, store, sink, *out.result);
@@ -188,7 +188,9 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
   const std::optional<CheckpointRecord> checkpoint = usable_checkpoint(job, store);
   const auto snapshot_dir = settings.snapshots_root / std::to_string(job.id);
   std::error_code ec;
-  if (!checkpoint) std::filesystem::remove_all(snapshot_dir, ec);  // a resumed job keeps its earlier ones
+  // A resumed job keeps its earlier snapshots, and so does one whose Slurm job is followed again
+  // (they are that job's).
+  if (!checkpoint && !(settings.slurm && requeued_to_follow_again(store, job.id))) std::filesystem::remove_all(snapshot_dir, ec);
   if (!scene.outputs.snapshot_times.empty()) {
     std::filesystem::create_directories(snapshot_dir, ec);
     if (ec)

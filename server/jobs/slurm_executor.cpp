@@ -82,24 +82,18 @@ std::optional<long> start_step_of(const json& request) {
   return request.at("resume").at("step").get<long>();
 }
 
-// The same for the request file a Slurm job was started with; false if it cannot be read.
-bool read_start_step(const std::filesystem::path& request_file, std::optional<long>& step) {
+// The JSON line of the request file a Slurm job was started with (discarded if unreadable).
+json read_request_line(const std::filesystem::path& request_file) {
   std::ifstream f(request_file, std::ios::binary);
   std::string line;
-  if (!std::getline(f, line)) return false;
-  const json request = json::parse(line, nullptr, false);
-  if (request.is_discarded() || !request.is_object()) return false;
-  try {
-    step = start_step_of(request);
-  } catch (const json::exception&) {
-    return false;
-  }
-  return true;
+  if (!std::getline(f, line)) return json(json::value_t::discarded);
+  return json::parse(line, nullptr, false);
 }
 
-// A leftover Slurm job whose frames lead to the state the daemon would resume from now: from the
-// same start (all its frames are new to the store), or from an earlier checkpoint (the store holds
-// its frames up to `skip_through`, the checkpoint it resumes from).
+// A leftover Slurm job whose frames lead to the state the daemon would resume from now: this
+// job's (the same normalised spec), from the same start (all its frames are new to the store), or
+// from an earlier checkpoint (the store holds its frames up to `skip_through`, the checkpoint it
+// resumes from).
 struct Reattachable {
   std::string slurm_id;
   std::optional<long> skip_through;
@@ -107,8 +101,15 @@ struct Reattachable {
 
 std::optional<Reattachable> reattachable(const SlurmJobFiles& files, const std::string& old, const JobProcessRequest& request) {
   if (ask_slurm(old).ended() && !std::filesystem::exists(files.frames)) return std::nullopt;
+  const json then_request = read_request_line(files.request);
+  if (!then_request.is_object() || then_request.value("normalised", json()) != request.request.value("normalised", json()))
+    return std::nullopt;
   std::optional<long> then;
-  if (!read_start_step(files.request, then)) return std::nullopt;
+  try {
+    then = start_step_of(then_request);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
   const std::optional<long> now = start_step_of(request.request);
   if (then == now) return Reattachable{old, std::nullopt};
   if (now && (!then || *then < *now)) return Reattachable{old, now};
@@ -200,13 +201,13 @@ JobProcessOutcome follow_to_end(const std::string& slurm_id, const SlurmJobFiles
 
 JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
                                 const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
-                                const SlurmJobNotes& notes, SlurmArray* array) {
+                                const SlurmJobNotes& notes, bool may_reattach, SlurmArray* array) {
   JobProcessOutcome out;
   const SlurmJobFiles files(settings.dir, job_id);
   std::optional<Reattachable> leftover;
   try {
     const std::string old = unfinished_slurm_id(files);
-    if (!old.empty()) leftover = reattachable(files, old, request);
+    if (!old.empty() && may_reattach) leftover = reattachable(files, old, request);
     if (!leftover) {
       if (!old.empty()) cancel_leftover(old);
       write_request(files, request);

@@ -15,9 +15,10 @@
 // the daemon reads its frames file again from the beginning, skips what the store already holds
 // (up to the store's checkpoint, FrameRelay::skip_through_checkpoint) and follows the same Slurm
 // job to its end, so the work done while the daemon was away is kept, a result written meanwhile
-// included. It resubmits (after cancelling the old job) only when the frames cannot lead to the
-// store's state: the old job ended without leaving any, or it started from a checkpoint the store
-// no longer has.
+// included. It resubmits (after cancelling the old job) when the frames cannot lead to the
+// store's state: the old job ended without leaving any, it started from a checkpoint the store no
+// longer has, or its request is not this job's (a --slurm-dir reused by another data directory);
+// and when the daemon died max_attempts times in a row while following it.
 #include "jobs/job_process.hpp"
 #include "jobs/slurm_job.hpp"
 
@@ -34,9 +35,11 @@ struct SlurmJobNotes {
   std::function<void(const std::string& slurm_id)> reattached;
 };
 
+// `may_reattach`: the job was requeued to follow its Slurm job again (crash_recovery.hpp); otherwise
+// a leftover Slurm job of it is cancelled and a new one submitted.
 JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
                                 const SlurmSettings& settings, StoreSink& sink, const StopFlag& stop,
-                                const SlurmJobNotes& notes, SlurmArray* array = nullptr);
+                                const SlurmJobNotes& notes, bool may_reattach, SlurmArray* array = nullptr);
 
 // At a daemon's start, for a job the store says was running: its Slurm job (id on file under
 // `slurm_dir`) is still in Slurm's queue or ended leaving frames, so its work went on while

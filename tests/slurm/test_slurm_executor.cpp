@@ -29,8 +29,11 @@ std::string shell_output(const std::string& command) {
   return text;
 }
 
-std::vector<std::string> slurm_args(const TempDir& shared) {
-  return {"--executor", "slurm", "--slurm-dir", (shared.path() / "slurm").string()};
+// The daemon's arguments for the slurm executor on `shared`, then `more`.
+std::vector<std::string> slurm_args(const TempDir& shared, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> args = {"--executor", "slurm", "--slurm-dir", (shared.path() / "slurm").string()};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
 }
 
 // The Slurm job id the daemon recorded for job `id` (<slurm dir>/<id>/slurm_id), or "".
@@ -174,8 +177,7 @@ TEST_CASE("a sweep of four children runs on the slurm executor as one job array,
 TEST_CASE("a Slurm job told to stop before its time limit checkpoints, is requeued and resumes to the same samples",
           "[slurm]") {
   TempDir dir;
-  auto args = slurm_args(dir);
-  args.insert(args.end(), {"--checkpoint-every", "0.5"});
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5"});
   Daemon d(dir.path() / "data", args);
   std::string id;
   const std::string first = submit_to_slurm(d, dir, tiny_job(30.0), id);
@@ -194,8 +196,7 @@ TEST_CASE("a Slurm job that dies without a result (as on a node failure) is requ
           "with Slurm's state",
           "[slurm]") {
   TempDir dir;
-  auto args = slurm_args(dir);
-  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "2"});
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "2"});
   Daemon d(dir.path() / "data", args);
   std::string id;
   const std::string first = submit_to_slurm(d, dir, tiny_job(120.0), id);
@@ -263,8 +264,7 @@ TEST_CASE("a daemon killed while its Slurm job runs follows the same Slurm job a
   const std::string local_series = local.get("/v1/jobs/" + local_id + "/series?format=csv").body;
 
   TempDir dir;
-  auto args = slurm_args(dir);
-  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "1"});
   std::string id, slurm_id;
   {
     Daemon first(dir.path() / "data", args);
@@ -288,8 +288,7 @@ TEST_CASE("a daemon killed while its Slurm job runs follows the same Slurm job a
 
 TEST_CASE("a job whose Slurm job finished while the daemon was down takes its result from the frames file", "[slurm]") {
   TempDir dir;
-  auto args = slurm_args(dir);
-  args.insert(args.end(), {"--checkpoint-every", "0.5"});
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5"});
   std::string id, slurm_id;
   {
     Daemon first(dir.path() / "data", args);
@@ -309,8 +308,7 @@ TEST_CASE("a job whose Slurm job finished while the daemon was down takes its re
 
 TEST_CASE("a sweep's job array that outlives its daemon is followed again task by task, none submitted twice", "[slurm]") {
   TempDir dir;
-  auto args = slurm_args(dir);
-  args.insert(args.end(), {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "1"});
   json sweep = tiny_job(20.0, "array-reattach");
   sweep["sweep"] = {{"domain.grid", {12, 16, 20}}};
   std::vector<std::string> ids, slurm_ids(3);
@@ -336,4 +334,59 @@ TEST_CASE("a sweep's job array that outlives its daemon is followed again task b
     CHECK(stored_samples(d, ids[i]) == expected_samples(20.0));
     CHECK_THAT(events_of(d, ids[i]), !Catch::Contains("requeued after restart"));
   }
+}
+
+TEST_CASE("a job followed again after its daemon died before any checkpoint keeps the snapshots its Slurm job wrote",
+          "[slurm]") {
+  TempDir dir;
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0"});  // no checkpoint before the daemon dies
+  json job = tiny_job(20.0, "snap");
+  job["outputs"]["snapshots"] = {{"times", {0.0, 0.02}}};
+  std::string id;
+  {
+    Daemon first(dir.path() / "data", args);
+    submit_to_slurm(first, dir, job, id);
+    REQUIRE(wait_until_running(first, id, 100, 60s));  // past both snapshot times
+    first.kill_hard();
+  }
+  Daemon d(dir.path() / "data", args);
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK_THAT(events_of(d, id), Catch::Contains("reattached to Slurm"));
+  const json list = d.get("/v1/jobs/" + id + "/snapshots").json();
+  INFO(list.dump());
+  REQUIRE(list.at("snapshots").size() == 2);
+  for (const auto& s : list.at("snapshots")) CHECK(d.get(s.at("url").get<std::string>()).status == 200);
+}
+
+TEST_CASE("a daemon that dies --max-attempts times in a row while following a Slurm job stops following it and resubmits "
+          "from the checkpoint",
+          "[slurm]") {
+  TempDir dir;
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "2"});
+  std::string id;
+  const auto reattached = [&](const Daemon& d) {
+    const std::string events = events_of(d, id);
+    std::size_t n = 0;
+    for (auto at = events.find("reattached to Slurm"); at != std::string::npos; at = events.find("reattached to Slurm", at + 1)) ++n;
+    return n;
+  };
+  std::string first_slurm_id;
+  {
+    Daemon d(dir.path() / "data", args);
+    first_slurm_id = submit_to_slurm(d, dir, tiny_job(60.0), id);  // 120 would leak past its volume bound
+    REQUIRE(wait_until([&] { return past_its_checkpoint(d, id); }, 60s));
+    d.kill_hard();
+  }
+  for (std::size_t follow = 1; follow <= 2; ++follow) {  // followed again twice, dying each time
+    Daemon d(dir.path() / "data", args);
+    REQUIRE(wait_until([&] { return reattached(d) == follow; }, 60s));
+    d.kill_hard();
+  }
+  Daemon d(dir.path() / "data", args);
+  INFO(d.log());
+  const std::string resubmitted_as = resubmitted(dir, id, first_slurm_id, 90s);
+  REQUIRE_FALSE(resubmitted_as.empty());
+  CHECK_THAT(events_of(d, id), Catch::Contains("requeued after restart"));
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK(stored_samples(d, id) == expected_samples(60.0));
 }
