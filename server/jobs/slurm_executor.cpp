@@ -40,8 +40,7 @@ std::string submit(long long job_id, const JobProcessRequest& request, const Slu
 
 SlurmJobState ask_slurm(const std::string& slurm_id) {
   const CommandOutput o = run_external("scontrol", {"show", "job", "-o", slurm_id});
-  if (o.status != 0) return {};  // forgotten (MinJobAge) or never known: ended
-  return parse_scontrol_job(o.text);
+  return scontrol_answer(o.status, o.text);
 }
 
 void write_request(const SlurmJobFiles& files, const JobProcessRequest& request) {

@@ -85,8 +85,15 @@ std::vector<std::string> sbatch_array_arguments(long long sweep_id, const std::v
 bool SlurmJobState::ended() const {
   static const char* const still_going[] = {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED",
                                             "REQUEUED", "RESIZING", "SIGNALING", "STAGE_OUT", "REQUEUE_HOLD",
-                                            "REQUEUE_FED"};
+                                            "REQUEUE_FED", "UNREACHABLE"};
   return std::none_of(std::begin(still_going), std::end(still_going), [&](const char* s) { return state == s; });
+}
+
+SlurmJobState scontrol_answer(int exit_status, const std::string& output) {
+  if (exit_status == 0) return parse_scontrol_job(output);
+  if (output.find("Invalid job id") != std::string::npos) return {};
+  SlurmJobState s{"UNREACHABLE", output.substr(0, output.find('\n'))};
+  return s;
 }
 
 SlurmJobState parse_scontrol_job(const std::string& text) {

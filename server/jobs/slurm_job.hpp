@@ -57,11 +57,16 @@ std::vector<std::string> sbatch_array_arguments(long long sweep_id, const std::v
 // `scontrol show job -o ID`: its JobState and Reason. Unknown (empty state) when scontrol no
 // longer knows the job (it forgets finished ones after MinJobAge).
 struct SlurmJobState {
-  std::string state;   // PENDING, RUNNING, COMPLETED, CANCELLED, TIMEOUT, NODE_FAIL, ...
+  std::string state;   // PENDING, RUNNING, COMPLETED, CANCELLED, TIMEOUT, NODE_FAIL, ..., or UNREACHABLE
   std::string reason;  // "None" when Slurm has nothing to say
-  bool ended() const;  // a state after which the job runs no more (or unknown)
+  bool ended() const;  // a state after which the job runs no more (or unknown); not UNREACHABLE
 };
 SlurmJobState parse_scontrol_job(const std::string& text);
+// What scontrol's exit status and output say: the job's state; forgotten (empty state, ended) when
+// scontrol answers that the job id is invalid; UNREACHABLE, with scontrol's words as the reason,
+// when it fails otherwise (slurmctld down or restarting): then nobody can tell, and the job is
+// taken to go on, so that a controller's hiccup neither loses a job nor runs it twice.
+SlurmJobState scontrol_answer(int exit_status, const std::string& output);
 
 // The job id in `sbatch --parsable`'s answer: its last line, without the ";<cluster>" a federation
 // adds; "" when that is not a number.

@@ -88,3 +88,16 @@ TEST_CASE("sbatch --parsable's answer gives the job id, with or without a cluste
   CHECK(parsable_job_id("sbatch: error: Batch job submission failed").empty());
   CHECK(parsable_job_id("").empty());
 }
+
+TEST_CASE("scontrol's answer: a job id it no longer knows has ended, a controller it cannot reach ends nothing",
+          "[slurm_job]") {
+  CHECK(scontrol_answer(0, "JobId=7 JobState=RUNNING Reason=None").state == "RUNNING");
+  const SlurmJobState forgotten = scontrol_answer(1, "slurm_load_jobs error: Invalid job id specified");
+  CHECK(forgotten.state.empty());
+  CHECK(forgotten.ended());
+  const SlurmJobState down = scontrol_answer(1, "slurm_load_jobs error: Unable to contact slurm controller (connect failure)");
+  CHECK(down.state == "UNREACHABLE");
+  CHECK_FALSE(down.ended());
+  CHECK_THAT(down.reason, Catch::Contains("Unable to contact"));
+  CHECK_FALSE(scontrol_answer(-1, "").ended());  // scontrol could not even be started
+}
