@@ -113,9 +113,10 @@ json prior_outputs(const StoreSink& sink) {
   return prior;
 }
 
-// The executor seam: the job process as a child of the daemon, or as a Slurm batch job.
+// The executor seam: the job process as a child of the daemon, or as a Slurm batch job
+// (`follow_again`: the Slurm job it already has, crash_recovery.hpp).
 JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const JobProcessRequest& request, const sim::Scene& scene,
-                                  StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings) {
+                                  StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings, bool follow_again) {
   if (!settings.slurm) return run_job_process(request, sink, stop);
   const SlurmJobNotes notes{[&](const std::string& slurm_id) {
                               const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
@@ -126,12 +127,12 @@ JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const J
                                               "job " + slurm_id + ", which went on while the daemon was away");
                             }};
   return run_slurm_job(job.id, request, slurm_resources(scene, settings.slurm->cost), *settings.slurm, sink, stop, notes,
-                       requeued_to_follow_again(store, job.id), settings.slurm_array.get());
+                       follow_again, settings.slurm_array.get());
 }
 
 RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
                               const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume,
-                              const std::filesystem::path& snapshot_dir, const JobRunSettings& settings) {
+                              const std::filesystem::path& snapshot_dir, const JobRunSettings& settings, bool follow_again) {
   const long long limit = settings.job_memory_limit > 0
                               ? settings.job_memory_limit
                               : address_space_limit(estimate_memory(scene), scene.numerics.threads);
@@ -153,7 +154,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     request.resume_state = resume->state;
   }
   sink.stop_keeping_outputs();  // the child builds the result; the daemon only stores
-  const JobProcessOutcome out = run_on_executor(job, store, request, scene, sink, stop, settings);
+  const JobProcessOutcome out = run_on_executor(job, store, request, scene, sink, stop, settings, follow_again);
   spdlog::debug("job.process_ended id={} pid={}", job.id, out.pid);
   if (stop.reason() == StopFlag::Reason::shutdown && (!out.result || out.result->value("status", "") == "cancelled"))
     return requeue_after_shutdown(job, store);
@@ -190,7 +191,8 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
   std::error_code ec;
   // A resumed job keeps its earlier snapshots, and so does one whose Slurm job is followed again
   // (they are that job's).
-  if (!checkpoint && !(settings.slurm && requeued_to_follow_again(store, job.id))) std::filesystem::remove_all(snapshot_dir, ec);
+  const bool follow_again = settings.slurm && requeued_to_follow_again(store, job.id);
+  if (!checkpoint && !follow_again) std::filesystem::remove_all(snapshot_dir, ec);
   if (!scene.outputs.snapshot_times.empty()) {
     std::filesystem::create_directories(snapshot_dir, ec);
     if (ec)
@@ -207,7 +209,7 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
     spdlog::info("job.resumed id={} step={} t={}", job.id, checkpoint->step, checkpoint->t);
   }
   if (settings.job_executable.empty()) return run_in_this_process(job, store, stop, scene, normalised, sink, resume);
-  return run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir, settings);
+  return run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir, settings, follow_again);
 }
 
 }  // namespace ghostflow::server
