@@ -40,13 +40,20 @@ void SlurmArray::submit_if_complete(std::unique_lock<std::mutex>& lock) {
   if (!joined_.empty()) {
     // Under the lock: the members that joined wait for this anyway, and nobody else may change
     // the list it submits.
-    const CommandOutput o =
-        run_external("sbatch", sbatch_array_arguments(sweep_id_, joined_, resources_, settings_, executable_));
-    const std::string id = parsable_job_id(o.text);
-    if (o.status != 0 || id.empty())
-      error_ = "sbatch --array failed: " + o.text;
-    else
-      array_id_ = id;
+    const std::string name = array_submission_name(sweep_id_, submission_token());
+    try {
+      for (std::size_t task = 0; task < joined_.size(); ++task)
+        write_submission_mark(SlurmJobFiles(settings_.dir, joined_[task]), {name, task});
+      const CommandOutput o =
+          run_external("sbatch", sbatch_array_arguments(name, sweep_id_, joined_, resources_, settings_, executable_));
+      const std::string id = parsable_job_id(o.text);
+      if (o.status != 0 || id.empty())
+        error_ = "sbatch --array failed: " + o.text;
+      else
+        array_id_ = id;
+    } catch (const std::exception& e) {
+      error_ = std::string("could not submit the sweep's job array: ") + e.what();
+    }
     spdlog::info("slurm.array_submitted sweep={} tasks={} array_id={}", sweep_id_, joined_.size(),
                  array_id_.empty() ? "-" : array_id_);
   }

@@ -5,7 +5,9 @@
 // (its own thread, jobs/worker_pool.cpp) writes its request file as for a single job, then
 // join()s; the last child to join submits `sbatch --array` for the children that joined, with
 // resources that cover every one of them, and each gets its task's Slurm id,
-// "<array id>_<task>". A child that ends before it joins (its stored spec no longer parses,
+// "<array id>_<task>". Before sbatch, each child's files get its SubmissionMark (the array's
+// name and the child's task), so that a daemon that dies before the children have written their
+// Slurm ids finds the array again at its next start. A child that ends before it joins (its stored spec no longer parses,
 // say) leave()s, so that the others do not wait for it.
 #include "jobs/slurm_job.hpp"
 

@@ -32,7 +32,9 @@ std::chrono::seconds ask_slurm_every(const SlurmArray* array) {
 std::string submit(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
                    const SlurmSettings& settings, const SlurmJobFiles& files, SlurmArray* array) {
   if (array) return array->join(job_id, resources);
-  const CommandOutput o = run_external("sbatch", sbatch_arguments(job_id, resources, settings, files, request.executable));
+  const std::string name = job_submission_name(job_id, submission_token());
+  write_submission_mark(files, {name, std::nullopt});
+  const CommandOutput o = run_external("sbatch", sbatch_arguments(name, resources, settings, files, request.executable));
   const std::string id = parsable_job_id(o.text);
   if (o.status != 0 || id.empty()) throw std::runtime_error("sbatch failed: " + o.text);
   return id;
@@ -59,6 +61,26 @@ void cancel_leftover(const std::string& old) {
     run_external("scancel", {"--full", "--signal=KILL", old});
     run_external("scancel", {old});
   }
+}
+
+// A mark left by a daemon that died between sbatch and writing the Slurm id it answered: the
+// Slurm job found by the mark's name goes on file as the job's last submitted one, to be taken up
+// again or cancelled like any leftover; nothing found, nothing was queued (or it is long gone).
+// Throws when squeue cannot answer: then nobody can tell whether a job runs beside a new one.
+void record_unrecorded_submission(const SlurmJobFiles& files) {
+  const std::optional<SubmissionMark> mark = read_submission_mark(files);
+  if (!mark) return;
+  const CommandOutput o = run_external("squeue", squeue_arguments(*mark));
+  if (o.status != 0)
+    throw std::runtime_error("cannot tell whether Slurm holds the job " + mark->name +
+                             " submitted before the daemon stopped (squeue: " + o.text.substr(0, o.text.find('\n')) + ")");
+  const std::string id = slurm_id_from_squeue(o.text, *mark);
+  if (!id.empty()) {
+    spdlog::warn("slurm.unrecorded_submission_found name={} slurm_id={}", mark->name, id);
+    std::ofstream f(files.slurm_id, std::ios::trunc);
+    if (!(f << id << '\n').flush()) throw std::runtime_error("cannot write " + files.slurm_id.string());
+  }
+  std::filesystem::remove(files.submitting);
 }
 
 std::string first_word_of(const std::filesystem::path& file) {
@@ -205,6 +227,7 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
   const SlurmJobFiles files(settings.dir, job_id);
   std::optional<Reattachable> leftover;
   try {
+    record_unrecorded_submission(files);
     const std::string old = unfinished_slurm_id(files);
     if (!old.empty() && may_reattach) leftover = reattachable(files, old, request);
     if (!leftover) {
@@ -231,6 +254,8 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
       return out;
     }
     std::ofstream(files.slurm_id) << slurm_id << '\n';
+    std::error_code ignored;  // a mark left behind only costs the next start one squeue
+    std::filesystem::remove(files.submitting, ignored);
     if (notes.submitted) notes.submitted(slurm_id);
     spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
   }
@@ -246,6 +271,14 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
 
 bool slurm_job_outlived_daemon(const std::filesystem::path& slurm_dir, long long job_id) {
   const SlurmJobFiles files(slurm_dir, job_id);
+  try {
+    record_unrecorded_submission(files);
+  } catch (const std::exception& e) {
+    // Not counted as lost while Slurm cannot say: its turn asks again, and fails the attempt
+    // with this message if Slurm still cannot answer.
+    spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(e.what()));
+    return true;
+  }
   const std::string old = unfinished_slurm_id(files);
   return !old.empty() && (!ask_slurm(old).ended() || std::filesystem::exists(files.frames));
 }

@@ -18,7 +18,9 @@
 // included. It resubmits (after cancelling the old job) when the frames cannot lead to the
 // store's state: the old job ended without leaving any, it started from a checkpoint the store no
 // longer has, or its request is not this job's (a --slurm-dir reused by another data directory);
-// and when the daemon died max_attempts times in a row while following it.
+// and when the daemon died max_attempts times in a row while following it. A daemon that died
+// after sbatch but before it wrote the Slurm id down finds the job by its submission's own name
+// (SubmissionMark) and treats it the same way.
 #include "jobs/job_process.hpp"
 #include "jobs/slurm_job.hpp"
 

@@ -1,7 +1,12 @@
 #include "jobs/slurm_job.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <random>
 #include <regex>
+#include <sstream>
+#include <stdexcept>
 
 namespace ghostflow::server {
 
@@ -11,7 +16,57 @@ SlurmJobFiles::SlurmJobFiles(const std::filesystem::path& root, long long job_id
       frames(dir / "frames"),
       log(dir / "slurm.log"),
       slurm_id(dir / "slurm_id"),
-      seen_end(dir / "slurm_seen_end") {}
+      seen_end(dir / "slurm_seen_end"),
+      submitting(dir / "slurm_submitting") {}
+
+std::string submission_token() {
+  std::random_device entropy;
+  const unsigned long long bits = (static_cast<unsigned long long>(entropy()) << 32) ^ entropy();
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", bits);
+  return hex;
+}
+
+std::string job_submission_name(long long job_id, const std::string& token) {
+  return "ghostflow-" + std::to_string(job_id) + "-" + token;
+}
+
+std::string array_submission_name(long long sweep_id, const std::string& token) {
+  return "ghostflow-sweep-" + std::to_string(sweep_id) + "-" + token;
+}
+
+void write_submission_mark(const SlurmJobFiles& files, const SubmissionMark& mark) {
+  std::ofstream f(files.submitting, std::ios::trunc);
+  f << mark.name;
+  if (mark.task) f << ' ' << *mark.task;
+  f << '\n';
+  if (!f.flush()) throw std::runtime_error("cannot write " + files.submitting.string());
+}
+
+std::optional<SubmissionMark> read_submission_mark(const SlurmJobFiles& files) {
+  std::ifstream f(files.submitting);
+  SubmissionMark mark;
+  if (!(f >> mark.name)) return std::nullopt;
+  std::size_t task = 0;
+  if (f >> task) mark.task = task;
+  return mark;
+}
+
+std::vector<std::string> squeue_arguments(const SubmissionMark& mark) {
+  // %F: an array's id for its tasks and for its pending remainder alike, the job's own otherwise.
+  return {"--noheader", "--states=all", "--format=%F", "--name=" + mark.name};
+}
+
+std::string slurm_id_from_squeue(const std::string& squeue_output, const SubmissionMark& mark) {
+  std::istringstream lines(squeue_output);
+  for (std::string line; std::getline(lines, line);) {
+    line.erase(0, line.find_first_not_of(' '));
+    line.erase(line.find_last_not_of(' ') + 1);
+    if (line.empty() || line.find_first_not_of("0123456789") != std::string::npos) continue;
+    return mark.task ? line + "_" + std::to_string(*mark.task) : line;
+  }
+  return {};
+}
 
 std::string parsable_job_id(const std::string& sbatch_output) {
   std::string id = sbatch_output.substr(sbatch_output.find_last_of('\n') + 1);
@@ -54,9 +109,9 @@ SlurmResources covering(const SlurmResources& a, const SlurmResources& b) {
   return {std::max(a.cpus, b.cpus), std::max(a.memory_mib, b.memory_mib), std::max(a.time_minutes, b.time_minutes)};
 }
 
-std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources& r, const SlurmSettings& settings,
+std::vector<std::string> sbatch_arguments(const std::string& name, const SlurmResources& r, const SlurmSettings& settings,
                                           const SlurmJobFiles& files, const std::filesystem::path& executable) {
-  std::vector<std::string> a = common_arguments("ghostflow-" + std::to_string(job_id), r, settings, files.log.string());
+  std::vector<std::string> a = common_arguments(name, r, settings, files.log.string());
   // exec: the job process is the batch step's shell itself, so that Slurm's signals reach it.
   // GHOSTFLOW_DETACHED_JOB: its parent is slurmstepd, not a daemon whose death should end it.
   a.push_back("--wrap=GHOSTFLOW_DETACHED_JOB=1 exec " + shell_quoted(executable.string()) + " job-process < " +
@@ -64,17 +119,17 @@ std::vector<std::string> sbatch_arguments(long long job_id, const SlurmResources
   return a;
 }
 
-std::vector<std::string> sbatch_array_arguments(long long sweep_id, const std::vector<long long>& job_ids,
-                                                const SlurmResources& r, const SlurmSettings& settings,
-                                                const std::filesystem::path& executable) {
+std::vector<std::string> sbatch_array_arguments(const std::string& name, long long sweep_id,
+                                                const std::vector<long long>& job_ids, const SlurmResources& r,
+                                                const SlurmSettings& settings, const std::filesystem::path& executable) {
   const std::string sweep = std::to_string(sweep_id);
   std::vector<std::string> a =
-      common_arguments("ghostflow-sweep-" + sweep, r, settings, (settings.dir / ("sweep-" + sweep + "-%A_%a.log")).string());
+      common_arguments(name, r, settings, (settings.dir / ("sweep-" + sweep + "-%A_%a.log")).string());
   a.push_back("--array=0-" + std::to_string(job_ids.size() - 1));
   // The task's job id: the list as the positional parameters, shifted by the task index (plain
   // sh, which --wrap runs, has no arrays).
   std::string wrap = "--wrap=set --";
-  for (const long long id : job_ids) wrap += " " + std::to_string(id);
+  for (const long long id : job_ids) wrap.append(" ").append(std::to_string(id));
   const std::string dir = shell_quoted(settings.dir.string()) + "/\"$1\"/";
   wrap += "; shift \"$SLURM_ARRAY_TASK_ID\"; GHOSTFLOW_DETACHED_JOB=1 exec " + shell_quoted(executable.string()) +
           " job-process < " + dir + "request > " + dir + "frames 2> " + dir + "slurm.log";

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 
 using namespace ghostflow::server;
 
@@ -18,9 +19,10 @@ TEST_CASE("sbatch gets the job's resources, the daemon's partition and account, 
           "[slurm_job]") {
   SlurmSettings settings{"/shared/gf", "short", "lab1", {"--qos=fast"}, {}};
   const SlurmJobFiles files(settings.dir, 42);
-  const auto args = sbatch_arguments(42, {4, 1536, 25}, settings, files, "/opt/gf/ghostflowd");
+  const auto args = sbatch_arguments(job_submission_name(42, "00c0ffee00c0ffee"), {4, 1536, 25}, settings, files,
+                                     "/opt/gf/ghostflowd");
   CHECK(has(args, "--parsable"));
-  CHECK(has(args, "--job-name=ghostflow-42"));
+  CHECK(has(args, "--job-name=ghostflow-42-00c0ffee00c0ffee"));
   CHECK(has(args, "--cpus-per-task=4"));
   CHECK(has(args, "--mem=1536M"));
   CHECK(has(args, "--time=25"));
@@ -36,7 +38,7 @@ TEST_CASE("sbatch gets the job's resources, the daemon's partition and account, 
 
 TEST_CASE("without a partition or an account sbatch is left to the cluster's defaults", "[slurm_job]") {
   SlurmSettings settings{"/d", "", "", {}, {}};
-  const auto args = sbatch_arguments(1, {1, 600, 11}, settings, SlurmJobFiles(settings.dir, 1), "ghostflowd");
+  const auto args = sbatch_arguments("ghostflow-1-0", {1, 600, 11}, settings, SlurmJobFiles(settings.dir, 1), "ghostflowd");
   CHECK(std::none_of(args.begin(), args.end(), [](const std::string& a) {
     return a.rfind("--partition", 0) == 0 || a.rfind("--account", 0) == 0;
   }));
@@ -60,9 +62,10 @@ TEST_CASE("scontrol's one-line answer gives the job's state and reason", "[slurm
 TEST_CASE("a sweep's children go to sbatch as one job array, each task running its own child's files",
           "[slurm_job]") {
   SlurmSettings settings{"/shared/gf", "short", "", {}, {}};
-  const auto args = sbatch_array_arguments(5, {12, 13, 17}, {2, 900, 40}, settings, "/opt/gf/ghostflowd");
+  const auto args = sbatch_array_arguments(array_submission_name(5, "0123456789abcdef"), 5, {12, 13, 17}, {2, 900, 40},
+                                           settings, "/opt/gf/ghostflowd");
   CHECK(has(args, "--parsable"));
-  CHECK(has(args, "--job-name=ghostflow-sweep-5"));
+  CHECK(has(args, "--job-name=ghostflow-sweep-5-0123456789abcdef"));
   CHECK(has(args, "--array=0-2"));
   CHECK(has(args, "--cpus-per-task=2"));
   CHECK(has(args, "--mem=900M"));
@@ -100,4 +103,42 @@ TEST_CASE("scontrol's answer: a job id it no longer knows has ended, a controlle
   CHECK_FALSE(down.ended());
   CHECK_THAT(down.reason, Catch::Contains("Unable to contact"));
   CHECK_FALSE(scontrol_answer(-1, "").ended());  // scontrol could not even be started
+}
+
+TEST_CASE("every submission gets a name of its own", "[slurm_job]") {
+  const std::string a = submission_token(), b = submission_token();
+  CHECK(a.size() == 16);
+  CHECK(a.find_first_not_of("0123456789abcdef") == std::string::npos);
+  CHECK(a != b);
+  CHECK(job_submission_name(7, a) != job_submission_name(7, b));
+}
+
+TEST_CASE("a submission mark reads back as written, with or without its array task", "[slurm_job]") {
+  const auto dir = std::filesystem::temp_directory_path() / ("gf-mark-" + submission_token());
+  std::filesystem::create_directories(dir / "3");
+  const SlurmJobFiles files(dir, 3);
+  CHECK_FALSE(read_submission_mark(files));
+  write_submission_mark(files, {"ghostflow-3-abc", std::nullopt});
+  auto mark = read_submission_mark(files);
+  REQUIRE(mark);
+  CHECK(mark->name == "ghostflow-3-abc");
+  CHECK_FALSE(mark->task);
+  write_submission_mark(files, {"ghostflow-sweep-2-abc", 4});
+  mark = read_submission_mark(files);
+  REQUIRE(mark);
+  CHECK(mark->name == "ghostflow-sweep-2-abc");
+  CHECK(mark->task == std::optional<std::size_t>(4));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("squeue's answer gives the marked submission's Slurm id: the job's, or its task of the array", "[slurm_job]") {
+  const SubmissionMark single{"ghostflow-3-abc", std::nullopt}, task{"ghostflow-sweep-2-abc", 2};
+  const auto args = squeue_arguments(single);
+  CHECK(has(args, "--name=ghostflow-3-abc"));
+  CHECK(has(args, "--states=all"));
+  CHECK(slurm_id_from_squeue("118", single) == "118");
+  CHECK(slurm_id_from_squeue("", single).empty());
+  // An array: one line per running task and one for its pending rest, all the array's id.
+  CHECK(slurm_id_from_squeue("120\n120\n120", task) == "120_2");
+  CHECK(slurm_id_from_squeue("squeue: warning: something\n  121 ", single) == "121");
 }

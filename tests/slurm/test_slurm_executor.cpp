@@ -121,6 +121,20 @@ bool past_its_checkpoint(const Daemon& d, const std::string& id) {
          s["progress"].value("step", 0L) > s["checkpoint"].value("step", 0L) + 100;
 }
 
+// What a daemon leaves when it dies right after sbatch answered and before it wrote the Slurm id
+// down: the submission's mark (the job name it was submitted under) and no Slurm id on file.
+void leave_as_if_died_right_after_sbatch(const TempDir& shared, const std::string& id, const std::string& job_name) {
+  const auto job_dir = shared.path() / "slurm" / id;
+  std::ofstream(job_dir / "slurm_submitting") << job_name << '\n';
+  std::filesystem::remove(job_dir / "slurm_id");
+}
+
+std::string job_name_in_squeue(const std::string& slurm_id) {
+  std::string name = shell_output("squeue -h -t all -o %j -j " + slurm_id + " 2>/dev/null");
+  name.erase(name.find_last_not_of(" \n") + 1);
+  return name;
+}
+
 nlohmann::json four_grid_sweep() {
   json sweep = tiny_job(1.0, "slurm-sweep");
   sweep["sweep"] = {{"domain.grid", {12, 16, 20, 24}}};
@@ -325,6 +339,11 @@ TEST_CASE("a sweep's job array that outlives its daemon is followed again task b
     REQUIRE(wait_until([&] { return past_its_checkpoint(first, ids[0]); }, 60s));
     first.kill_hard();
   }
+  // The second child as if the daemon had died before it wrote its task's id down.
+  const std::string array_name = job_name_in_squeue(slurm_ids[1]);
+  REQUIRE(array_name.rfind("ghostflow-sweep-", 0) == 0);
+  const std::string task = slurm_ids[1].substr(slurm_ids[1].find('_') + 1);  // the order the children joined in
+  leave_as_if_died_right_after_sbatch(dir, ids[1], array_name + " " + task);
   Daemon d(dir.path() / "data", args);
   INFO(d.log());
   for (std::size_t i = 0; i < 3; ++i) {
@@ -389,4 +408,55 @@ TEST_CASE("a daemon that dies --max-attempts times in a row while following a Sl
   CHECK_THAT(events_of(d, id), Catch::Contains("requeued after restart"));
   REQUIRE(wait_for_status(d, id, "succeeded", 180s));
   CHECK(stored_samples(d, id) == expected_samples(60.0));
+}
+
+TEST_CASE("a daemon that dies between sbatch and writing the Slurm id down finds that Slurm job by its name at its next "
+          "start, and submits no second one beside it",
+          "[slurm]") {
+  TempDir dir;
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", args);
+    slurm_id = submit_to_slurm(first, dir, tiny_job(60.0, "unrecorded"), id);
+    REQUIRE(wait_until([&] { return past_its_checkpoint(first, id); }, 60s));
+    first.kill_hard();
+  }
+  const std::string name = job_name_in_squeue(slurm_id);
+  REQUIRE(name.rfind("ghostflow-" + id + "-", 0) == 0);  // the submission's own name
+  leave_as_if_died_right_after_sbatch(dir, id, name);
+
+  Daemon d(dir.path() / "data", args);
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK(slurm_id_of(dir, id) == slurm_id);
+  const std::string events = events_of(d, id);
+  INFO(events);
+  CHECK_THAT(events, Catch::Contains("reattached to Slurm: job " + slurm_id));
+  CHECK_THAT(events, !Catch::Contains("requeued after restart"));  // --max-attempts 1: a loss would have failed it
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "slurm" / id / "slurm_submitting"));
+  CHECK(stored_samples(d, id) == expected_samples(60.0));
+}
+
+TEST_CASE("a submission mark whose name Slurm does not know is dropped, and the lost job is submitted again", "[slurm]") {
+  TempDir dir;
+  const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "2"});
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", args);
+    slurm_id = submit_to_slurm(first, dir, tiny_job(20.0, "unknown-mark"), id);
+    first.kill_hard();
+  }
+  shell_output("scancel " + slurm_id);
+  REQUIRE(wait_until([&] { return shell_output("squeue -h -j " + slurm_id + " -o %T 2>/dev/null").empty(); }, 60s));
+  leave_as_if_died_right_after_sbatch(dir, id, "ghostflow-" + id + "-0000000000000000");  // never submitted
+
+  Daemon d(dir.path() / "data", args);
+  INFO(d.log());
+  const std::string again = resubmitted(dir, id, "", 90s);
+  REQUIRE_FALSE(again.empty());
+  CHECK(again != slurm_id);
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK_THAT(events_of(d, id), Catch::Contains("requeued after restart"));
+  CHECK(stored_samples(d, id) == expected_samples(20.0));
 }
