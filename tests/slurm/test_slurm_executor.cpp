@@ -12,6 +12,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 
 using namespace ghostflow::test;
 using json = nlohmann::json;
@@ -458,5 +459,58 @@ TEST_CASE("a submission mark whose name Slurm does not know is dropped, and the 
   CHECK(again != slurm_id);
   REQUIRE(wait_for_status(d, id, "succeeded", 180s));
   CHECK_THAT(events_of(d, id), Catch::Contains("requeued after restart"));
+  CHECK(stored_samples(d, id) == expected_samples(20.0));
+}
+
+namespace {
+
+bool controller_answers() { return shell_output("scontrol ping 2>&1").find("is UP") != std::string::npos; }
+
+// Stops slurmctld (slurmd and the jobs it runs go on), and starts it again when asked or at the
+// latest when it goes out of scope, so that a failing check leaves the cluster as it found it.
+class ControllerOutage {
+ public:
+  ControllerOutage() {
+    shell_output("scontrol shutdown slurmctld 2>&1");
+    down_ = wait_until([] { return !controller_answers(); }, 30s);
+  }
+  ~ControllerOutage() { end(); }
+  bool down() const { return down_; }
+  bool end() {
+    if (down_) shell_output("slurmctld -f \"$SLURM_CONF\" 2>&1");
+    down_ = false;
+    return wait_until(controller_answers, 60s);
+  }
+
+ private:
+  bool down_ = false;
+};
+
+}  // namespace
+
+TEST_CASE("a job waiting in Slurm's queue while slurmctld is down and back is neither lost nor submitted again",
+          "[slurm]") {
+  TempDir dir;
+  // --begin: the job stays pending, its frames file empty, so the daemon can only ask scontrol.
+  const auto args = slurm_args(dir, {"--max-attempts", "1", "--slurm-extra=--begin=now+60"});
+  Daemon d(dir.path() / "data", args);
+  std::string id;
+  const std::string slurm_id = submit_to_slurm(d, dir, tiny_job(20.0, "controller-outage"), id);
+  REQUIRE(wait_until([&] { return in_squeue(slurm_id, "PENDING"); }, 30s));
+  {
+    ControllerOutage outage;
+    REQUIRE(outage.down());
+    // Longer than scontrol's own retries (it gives up on an unreachable controller after about
+    // 18 s here), so that the daemon's calls meanwhile fail rather than wait the outage out.
+    std::this_thread::sleep_for(30s);
+    CHECK(job_status(d, id).value("status", "") == "running");
+    REQUIRE(outage.end());
+  }
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 180s));
+  CHECK(slurm_id_of(dir, id) == slurm_id);
+  const std::string events = events_of(d, id);
+  INFO(events);
+  CHECK_THAT(events, !Catch::Contains("requeued after"));
   CHECK(stored_samples(d, id) == expected_samples(20.0));
 }
