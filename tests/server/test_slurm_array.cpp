@@ -37,6 +37,13 @@ class FakeSbatch {
     fs::remove_all(dir_, ec);
   }
   fs::path calls() const { return dir_ / "calls.txt"; }
+  // Settings whose shared directory (under this one) holds the files of `job_ids`, as the
+  // children's runners create them before they join.
+  SlurmSettings settings_for(const std::vector<long long>& job_ids) const {
+    SlurmSettings s{dir_ / "shared", "", "", {}, {}};
+    for (const long long id : job_ids) fs::create_directories(SlurmJobFiles(s.dir, id).dir);
+    return s;
+  }
   std::vector<std::string> call_lines() const {
     std::ifstream in(calls());
     std::vector<std::string> lines;
@@ -50,12 +57,11 @@ class FakeSbatch {
   std::string old_path_;
 };
 
-const SlurmSettings settings{"/shared/gf", "", "", {}, {}};
-
 }  // namespace
 
 TEST_CASE("the last child to join submits one array, and each child gets its own task's id", "[slurm_array]") {
   FakeSbatch sbatch("4242");
+  const SlurmSettings settings = sbatch.settings_for({10, 11, 12});
   SlurmArray array(3, {10, 11, 12}, settings, "/opt/ghostflowd");
   auto a = std::async(std::launch::async, [&] { return array.join(11, {1, 600, 11}); });
   auto b = std::async(std::launch::async, [&] { return array.join(10, {2, 700, 20}); });
@@ -76,10 +82,20 @@ TEST_CASE("the last child to join submits one array, and each child gets its own
   list[std::stoi(idb.substr(5))] = '0';
   list[std::stoi(c.substr(5))] = '2';
   CHECK_THAT(calls[0], Catch::Contains(std::string("set -- 1") + list[0] + " 1" + list[1] + " 1" + list[2] + ";"));
+  // Before sbatch each child was marked with the array's name and its own task, so that a daemon
+  // that dies before the children write their ids down finds them again.
+  for (const auto& [job, id] : {std::pair{10LL, idb}, std::pair{11LL, ida}, std::pair{12LL, c}}) {
+    const auto mark = read_submission_mark(SlurmJobFiles(settings.dir, job));
+    REQUIRE(mark);
+    CHECK(mark->name.rfind("ghostflow-sweep-3-", 0) == 0);
+    CHECK_THAT(calls[0], Catch::Contains("--job-name=" + mark->name));
+    CHECK(mark->task == std::optional<std::size_t>(std::stoul(id.substr(5))));
+  }
 }
 
 TEST_CASE("a child that leaves before joining is left out of the array, and nobody waits for it", "[slurm_array]") {
   FakeSbatch sbatch("77");
+  const SlurmSettings settings = sbatch.settings_for({1, 2, 3});
   SlurmArray array(1, {1, 2, 3}, settings, "ghostflowd");
   auto a = std::async(std::launch::async, [&] { return array.join(1, {1, 100, 11}); });
   array.leave(2);
@@ -96,6 +112,7 @@ TEST_CASE("a child that leaves before joining is left out of the array, and nobo
 
 TEST_CASE("when every child leaves nothing is submitted", "[slurm_array]") {
   FakeSbatch sbatch("1");
+  const SlurmSettings settings = sbatch.settings_for({1, 2});
   SlurmArray array(1, {1, 2}, settings, "ghostflowd");
   array.leave(1);
   array.leave(2);
@@ -104,6 +121,7 @@ TEST_CASE("when every child leaves nothing is submitted", "[slurm_array]") {
 
 TEST_CASE("a refused array submission reaches every child that joined as sbatch's answer", "[slurm_array]") {
   FakeSbatch sbatch("sbatch: error: Batch job submission failed: Invalid partition name specified", 1);
+  const SlurmSettings settings = sbatch.settings_for({1, 2});
   SlurmArray array(1, {1, 2}, settings, "ghostflowd");
   auto a = std::async(std::launch::async, [&] { return array.join(1, {1, 100, 11}); });
   CHECK_THROWS_WITH(array.join(2, {1, 100, 11}), Catch::Contains("Invalid partition name"));
