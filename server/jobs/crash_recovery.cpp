@@ -45,6 +45,19 @@ long reattaches_in_a_row(const std::vector<JobEvent>& events) {
   return n;
 }
 
+// The Slurm job of the job's last run, when that run was one (its latest start a submission to
+// Slurm or a reattachment, not a local process): the id its event names ("job 123 ..."), or "".
+std::string slurm_job_of_last_run(const std::vector<JobEvent>& events) {
+  for (auto e = events.rbegin(); e != events.rend(); ++e) {
+    if (e->event == process_started_event) return {};
+    if (e->event != submitted_event && e->event != reattached_event) continue;
+    if (e->detail.rfind("job ", 0) != 0) return {};
+    const std::string id = e->detail.substr(4, e->detail.find_first_of(" ,", 4) - 4);
+    return id.empty() || id.find_first_not_of("0123456789_") != std::string::npos ? std::string() : id;
+  }
+  return {};
+}
+
 }  // namespace
 
 bool requeued_to_follow_again(JobStore& store, long long id) {
@@ -62,6 +75,14 @@ RecoveryReport recover_running_jobs(JobStore& store, int max_attempts, const std
       store.requeue(job.id, requeued_to_reattach);
       report.to_reattach.push_back(job.id);
       continue;
+    }
+    if (!outlived_daemon) {
+      if (const std::string slurm_id = slurm_job_of_last_run(store.events(job.id)); !slurm_id.empty()) {
+        store.add_event(job.id, left_on_slurm_event,
+                        "its Slurm job " + slurm_id + " (from a start with --executor slurm) may still be running: this daemon "
+                        "runs the job itself and neither follows nor cancels that one (scancel " + slurm_id + ")");
+        report.left_on_slurm.emplace_back(job.id, slurm_id);
+      }
     }
     const bool requeued = handle_lost_job(store, job, max_attempts, requeued_after_restart,
                                           "the daemon stopped without a clean shutdown while this job ran (a crash, "

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ghostflow::server {
@@ -18,6 +19,9 @@ struct RecoveryReport {
   std::vector<long long> requeued;
   std::vector<long long> to_reattach;  // its work went on outside the daemon: not a loss
   std::vector<long long> failed;  // worker_crashed
+  // Jobs whose last run was a Slurm job, recovered by a daemon that does not use Slurm: (job,
+  // Slurm id). That Slurm job may still run, and nobody follows or cancels it.
+  std::vector<std::pair<long long, std::string>> left_on_slurm;
 };
 
 // The events of such requeues: their count is how many times the job was lost.
@@ -38,13 +42,20 @@ bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, co
 // of each of its submissions.
 inline constexpr const char* reattached_event = "reattached to Slurm";
 inline constexpr const char* submitted_event = "submitted to Slurm";
+// A job process started on this machine (its detail: "pid N").
+inline constexpr const char* process_started_event = "process started";
+// A job whose last run was a Slurm job, recovered by a daemon started with `--executor local`:
+// it runs again here, and its event names the Slurm job to cancel.
+inline constexpr const char* left_on_slurm_event = "left running on Slurm";
 
 // Whether the job's latest requeue was requeued_to_reattach: its worker then follows its Slurm
 // job again instead of submitting a new one (and keeps the snapshots that job wrote).
 bool requeued_to_follow_again(JobStore& store, long long id);
 
 // `outlived_daemon(id)`: whether job `id`'s process is still at work (or left its outputs) outside
-// the daemon; empty when none can be (local job processes die with the daemon). Such a job is
+// the daemon; empty when none can be (local job processes die with the daemon), and then a job
+// whose last run was submitted to Slurm (by an earlier start with `--executor slurm`) gets the
+// left_on_slurm_event before it is requeued as lost. Such a job is
 // requeued to be followed again without counting as a loss, unless the daemon has already died
 // `max_attempts` times in a row while following it (its frames may be what kills it): then it is
 // a lost job like any other, resubmitted from its checkpoint.

@@ -147,7 +147,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
                              {"address_space_limit", limit},
                              {"wisdom_file", (settings.slurm ? settings.slurm->dir / "fftw_wisdom" : settings.wisdom_file).string()}},
                             {},
-                            [&](int pid) { store.add_event(job.id, "process started", "pid " + std::to_string(pid)); }};
+                            [&](int pid) { store.add_event(job.id, process_started_event, "pid " + std::to_string(pid)); }};
   if (resume) {
     request.request["resume"] = {{"step", resume->step}, {"t", resume->t}};
     request.request["prior"] = prior_outputs(sink);

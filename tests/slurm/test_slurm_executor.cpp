@@ -514,3 +514,25 @@ TEST_CASE("a job waiting in Slurm's queue while slurmctld is down and back is ne
   CHECK_THAT(events, !Catch::Contains("requeued after"));
   CHECK(stored_samples(d, id) == expected_samples(20.0));
 }
+
+TEST_CASE("a daemon restarted with the local executor runs a job whose Slurm job it left, and names that Slurm job to "
+          "cancel",
+          "[slurm]") {
+  TempDir dir;
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", slurm_args(dir, {"--slurm-extra=--begin=now+120"}));  // never starts here
+    slurm_id = submit_to_slurm(first, dir, tiny_job(20.0, "left-on-slurm"), id);
+    first.kill_hard();
+  }
+  Daemon d(dir.path() / "data");  // --executor local
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 120s));
+  const std::string events = events_of(d, id);
+  INFO(events);
+  CHECK_THAT(events, Catch::Contains("left running on Slurm: its Slurm job " + slurm_id));
+  CHECK_THAT(events, Catch::Contains("scancel " + slurm_id));
+  CHECK(stored_samples(d, id) == expected_samples(20.0));
+  CHECK(in_squeue(slurm_id, "PENDING"));  // left alone, as the event says
+  shell_output("scancel " + slurm_id);
+}
