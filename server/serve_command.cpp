@@ -80,11 +80,18 @@ void report_access(JobStore& store, bool loopback_only) {
                  "until one is made with ghostflowd token create --data DIR --user NAME");
 }
 
-// --executor slurm: the settings of jobs/slurm_executor.hpp, checked before anything starts.
-std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const CostConstants& cost) {
-  if (o.executor != "slurm") return std::nullopt;
+// --executor slurm's options, checked before the store is touched: the crash recovery that
+// follows depends on them.
+void check_slurm_options(const ServeOptions& o) {
+  if (o.executor != "slurm") return;
   if (o.slurm_dir.empty()) throw std::runtime_error("--executor slurm needs --slurm-dir (a directory the compute nodes share)");
   if (o.in_process_jobs) throw std::runtime_error("--executor slurm runs jobs as Slurm jobs: not with --in-process-jobs");
+}
+
+// --executor slurm: the settings of jobs/slurm_executor.hpp.
+std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const CostConstants& cost) {
+  if (o.executor != "slurm") return std::nullopt;
+  check_slurm_options(o);
   std::filesystem::create_directories(o.slurm_dir);
   spdlog::info("serve.executor slurm dir={} partition={} account={}", o.slurm_dir, log_quoted(o.slurm_partition),
                log_quoted(o.slurm_account));
@@ -97,6 +104,7 @@ int serve_command(const ServeOptions& o) {
   configure_logging(o.log_level);
   try {
     const auto endpoint = resolve_listen_address(o.listen);  // a typo fails before anything is touched
+    check_slurm_options(o);
     DataDirectory data(o.data_dir);
     data.remove_listen_address();  // a stale one would send clients to a dead port
     {

@@ -74,7 +74,7 @@ ghostflow_test_pch(ghostflow_auth_tests)
 catch_discover_tests(ghostflow_auth_tests TEST_PREFIX "auth: ")
 
 # Pieces of the daemon that stand alone (tests/http: the connection caps; tests/server: log
-# quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line, the job array's rendezvous and scontrol's answer), compiled from their sources, without a daemon.
+# quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line, the job array's rendezvous, scontrol's answer and crash recovery's reading of a job's events), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
@@ -83,9 +83,9 @@ add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
                ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp ${PROJECT_SOURCE_DIR}/server/jobs/slurm_array.cpp
-               ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp)
+               ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main Threads::Threads spdlog::spdlog)
+target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main ghostflow_store Threads::Threads spdlog::spdlog)
 ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")

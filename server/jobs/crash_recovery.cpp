@@ -47,9 +47,12 @@ long reattaches_in_a_row(const std::vector<JobEvent>& events) {
 
 // The Slurm job of the job's last run, when that run was one (its latest start a submission to
 // Slurm or a reattachment, not a local process): the id its event names ("job 123 ..."), or "".
+// The last run begins after the latest requeue that ended an earlier one (a requeue to follow the
+// Slurm job again continues it), and a run that already said it left a Slurm job behind is local.
 std::string slurm_job_of_last_run(const std::vector<JobEvent>& events) {
   for (auto e = events.rbegin(); e != events.rend(); ++e) {
-    if (e->event == process_started_event) return {};
+    if (e->event == process_started_event || e->event == left_on_slurm_event) return {};
+    if (is_requeue(e->event) && e->event != requeued_to_reattach) return {};
     if (e->event != submitted_event && e->event != reattached_event) continue;
     if (e->detail.rfind("job ", 0) != 0) return {};
     const std::string id = e->detail.substr(4, e->detail.find_first_of(" ,", 4) - 4);

@@ -1,5 +1,6 @@
 #pragma once
 // Runs a program found on PATH (sbatch, scontrol, scancel) to its end and keeps what it printed.
+// The program is killed if the daemon dies first (PR_SET_PDEATHSIG).
 #include <string>
 #include <vector>
 

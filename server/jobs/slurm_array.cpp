@@ -40,8 +40,8 @@ void SlurmArray::submit_if_complete(std::unique_lock<std::mutex>& lock) {
   if (!joined_.empty()) {
     // Under the lock: the members that joined wait for this anyway, and nobody else may change
     // the list it submits.
-    const std::string name = array_submission_name(sweep_id_, submission_token());
     try {
+      const std::string name = array_submission_name(sweep_id_, submission_token());
       for (std::size_t task = 0; task < joined_.size(); ++task)
         write_submission_mark(SlurmJobFiles(settings_.dir, joined_[task]), {name, task});
       const CommandOutput o =

@@ -63,24 +63,51 @@ void cancel_leftover(const std::string& old) {
   }
 }
 
+// Writes the Slurm id the job was last submitted under; false when the file could not be written.
+bool write_slurm_id(const SlurmJobFiles& files, const std::string& id) {
+  std::ofstream f(files.slurm_id, std::ios::trunc);
+  return bool((f << id << '\n').flush());
+}
+
 // A mark left by a daemon that died between sbatch and writing the Slurm id it answered: the
 // Slurm job found by the mark's name goes on file as the job's last submitted one, to be taken up
 // again or cancelled like any leftover; nothing found, nothing was queued (or it is long gone).
-// Throws when squeue cannot answer: then nobody can tell whether a job runs beside a new one.
-void record_unrecorded_submission(const SlurmJobFiles& files) {
+// False, with the mark kept, when squeue cannot answer: then nobody can tell whether a job runs
+// beside a new one. Throws when the id found cannot be written down.
+bool record_unrecorded_submission(const SlurmJobFiles& files, std::string* why = nullptr) {
   const std::optional<SubmissionMark> mark = read_submission_mark(files);
-  if (!mark) return;
+  if (!mark) return true;
   const CommandOutput o = run_external("squeue", squeue_arguments(*mark));
-  if (o.status != 0)
-    throw std::runtime_error("cannot tell whether Slurm holds the job " + mark->name +
-                             " submitted before the daemon stopped (squeue: " + o.text.substr(0, o.text.find('\n')) + ")");
+  if (o.status != 0) {
+    if (why) *why = "squeue cannot say whether Slurm holds the job " + mark->name + " (" + o.text.substr(0, o.text.find('\n')) + ")";
+    return false;
+  }
   const std::string id = slurm_id_from_squeue(o.text, *mark);
   if (!id.empty()) {
     spdlog::warn("slurm.unrecorded_submission_found name={} slurm_id={}", mark->name, id);
-    std::ofstream f(files.slurm_id, std::ios::trunc);
-    if (!(f << id << '\n').flush()) throw std::runtime_error("cannot write " + files.slurm_id.string());
+    if (!write_slurm_id(files, id)) throw std::runtime_error("cannot write " + files.slurm_id.string());
   }
   std::filesystem::remove(files.submitting);
+  return true;
+}
+
+// record_unrecorded_submission() until squeue answers (as a controller that scontrol cannot
+// reach is taken to go on: waiting costs nothing, guessing may run the job twice), or until the
+// job is told to stop: then false.
+bool record_unrecorded_submission_when_slurm_answers(const SlurmJobFiles& files, long long job_id, const StopFlag& stop) {
+  std::string why;
+  auto warned = Clock::now() - std::chrono::minutes(1);
+  while (!record_unrecorded_submission(files, &why)) {
+    if (Clock::now() - warned >= std::chrono::minutes(1)) {
+      spdlog::warn("slurm.waiting_for_squeue id={} what={}", job_id, log_quoted(why));
+      warned = Clock::now();
+    }
+    for (int i = 0; i < 50; ++i) {  // five seconds, a stop request heard within a tenth
+      if (stop.requested()) return false;
+      std::this_thread::sleep_for(read_every);
+    }
+  }
+  return true;
 }
 
 std::string first_word_of(const std::filesystem::path& file) {
@@ -227,7 +254,11 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
   const SlurmJobFiles files(settings.dir, job_id);
   std::optional<Reattachable> leftover;
   try {
-    record_unrecorded_submission(files);
+    if (!record_unrecorded_submission_when_slurm_answers(files, job_id, stop)) {
+      if (array) array->leave(job_id);
+      out.what = "stopped while squeue could not say whether its earlier submission is in Slurm";
+      return out;
+    }
     const std::string old = unfinished_slurm_id(files);
     if (!old.empty() && may_reattach) leftover = reattachable(files, old, request);
     if (!leftover) {
@@ -253,9 +284,13 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
       out.what = e.what();
       return out;
     }
-    std::ofstream(files.slurm_id) << slurm_id << '\n';
-    std::error_code ignored;  // a mark left behind only costs the next start one squeue
-    std::filesystem::remove(files.submitting, ignored);
+    if (write_slurm_id(files, slurm_id)) {
+      std::error_code ignored;  // a mark left behind only costs the next start one squeue
+      std::filesystem::remove(files.submitting, ignored);
+    } else {
+      // The mark stays: the next start finds this Slurm job by its name instead.
+      spdlog::error("slurm.id_not_written id={} slurm_id={} file={}", job_id, slurm_id, log_quoted(files.slurm_id.string()));
+    }
     if (notes.submitted) notes.submitted(slurm_id);
     spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
   }
@@ -272,10 +307,13 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
 bool slurm_job_outlived_daemon(const std::filesystem::path& slurm_dir, long long job_id) {
   const SlurmJobFiles files(slurm_dir, job_id);
   try {
-    record_unrecorded_submission(files);
+    std::string why;
+    if (!record_unrecorded_submission(files, &why)) {
+      // Not counted as lost while Slurm cannot say: its turn asks again until squeue answers.
+      spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(why));
+      return true;
+    }
   } catch (const std::exception& e) {
-    // Not counted as lost while Slurm cannot say: its turn asks again, and fails the attempt
-    // with this message if Slurm still cannot answer.
     spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(e.what()));
     return true;
   }

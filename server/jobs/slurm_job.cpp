@@ -54,7 +54,8 @@ std::optional<SubmissionMark> read_submission_mark(const SlurmJobFiles& files) {
 
 std::vector<std::string> squeue_arguments(const SubmissionMark& mark) {
   // %F: an array's id for its tasks and for its pending remainder alike, the job's own otherwise.
-  return {"--noheader", "--states=all", "--format=%F", "--name=" + mark.name};
+  // --all: hidden partitions and those of other groups too, where the job may have gone.
+  return {"--noheader", "--all", "--states=all", "--format=%F", "--name=" + mark.name};
 }
 
 std::string slurm_id_from_squeue(const std::string& squeue_output, const SubmissionMark& mark) {

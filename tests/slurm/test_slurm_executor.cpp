@@ -476,9 +476,10 @@ class ControllerOutage {
   }
   ~ControllerOutage() { end(); }
   bool down() const { return down_; }
+  // Starts slurmctld again unless it answers (also when it took too long to stop).
   bool end() {
-    if (down_) shell_output("slurmctld -f \"$SLURM_CONF\" 2>&1");
     down_ = false;
+    if (!controller_answers()) shell_output("slurmctld -f \"$SLURM_CONF\" 2>&1");
     return wait_until(controller_answers, 60s);
   }
 
@@ -521,7 +522,7 @@ TEST_CASE("a daemon restarted with the local executor runs a job whose Slurm job
   TempDir dir;
   std::string id, slurm_id;
   {
-    Daemon first(dir.path() / "data", slurm_args(dir, {"--slurm-extra=--begin=now+120"}));  // never starts here
+    Daemon first(dir.path() / "data", slurm_args(dir, {"--slurm-extra=--begin=now+600"}));  // never starts here
     slurm_id = submit_to_slurm(first, dir, tiny_job(20.0, "left-on-slurm"), id);
     first.kill_hard();
   }

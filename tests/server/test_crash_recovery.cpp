@@ -1,0 +1,89 @@
+// Crash recovery's reading of a job's events: which running jobs are requeued, followed again or
+// failed, and which Slurm job a daemon without Slurm names as left behind.
+#include "../store/migrated_store.hpp"
+#include "jobs/crash_recovery.hpp"
+#include "store/job_store.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace ghostflow::server;
+using ghostflow::test::MigratedStore;
+
+namespace {
+
+// A job the store says is running, with `events` (event, detail) after its claim.
+long long running_job(JobStore& store, const std::vector<std::pair<std::string, std::string>>& events) {
+  const long long id = store.submit({"j", 0, "{}", "{}"});
+  const auto claimed = store.claim_next("worker 1");
+  REQUIRE(claimed);
+  REQUIRE(claimed->id == id);  // nothing else queued before it
+  for (const auto& [event, detail] : events) store.add_event(id, event, detail);
+  return id;
+}
+
+std::size_t count_of(JobStore& store, long long id, const std::string& event) {
+  const auto events = store.events(id);
+  return std::size_t(std::count_if(events.begin(), events.end(), [&](const JobEvent& e) { return e.event == event; }));
+}
+
+}  // namespace
+
+TEST_CASE("a daemon without Slurm names the Slurm job a running job's last run was, and requeues the job as lost",
+          "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 4711"}});
+  const RecoveryReport r = recover_running_jobs(store, 2);
+  REQUIRE(r.left_on_slurm.size() == 1);
+  CHECK(r.left_on_slurm[0] == std::pair<long long, std::string>(id, "4711"));
+  CHECK(r.requeued == std::vector<long long>{id});
+  CHECK(count_of(store, id, left_on_slurm_event) == 1);
+  CHECK(count_of(store, id, requeued_after_restart) == 1);
+}
+
+TEST_CASE("an array task followed again is named by its task id", "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 80_2 (a task of its sweep's job array)"},
+                                           {requeued_to_reattach, ""},
+                                           {reattached_event, "job 80_2, which went on while the daemon was away"}});
+  const RecoveryReport r = recover_running_jobs(store, 2);
+  REQUIRE(r.left_on_slurm.size() == 1);
+  CHECK(r.left_on_slurm[0] == std::pair<long long, std::string>(id, "80_2"));
+}
+
+TEST_CASE("a Slurm job that ended before the job was requeued is not named again by later local runs", "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  // Its Slurm run stopped before its time limit and was requeued; the run that was going on
+  // when the daemon stopped was a local one in the daemon's own process (no process event).
+  const long long id = running_job(store, {{submitted_event, "job 12"}, {requeued_before_time_limit, ""}});
+  CHECK(recover_running_jobs(store, 3).left_on_slurm.empty());
+  CHECK(count_of(store, id, left_on_slurm_event) == 0);
+  // Nor after a local job process.
+  MigratedStore m2;
+  JobStore store2(m2.path);
+  const long long other = running_job(store2, {{submitted_event, "job 13"}, {process_started_event, "pid 99"}});
+  CHECK(recover_running_jobs(store2, 3).left_on_slurm.empty());
+  CHECK(count_of(store2, other, left_on_slurm_event) == 0);
+}
+
+TEST_CASE("a job named as left on Slurm once is not named again at the next unclean stop", "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 21"}});
+  CHECK(recover_running_jobs(store, 3).left_on_slurm.size() == 1);
+  REQUIRE(store.claim_next("worker 1"));  // its local run, in the daemon's process
+  CHECK(recover_running_jobs(store, 3).left_on_slurm.empty());
+  CHECK(count_of(store, id, left_on_slurm_event) == 1);
+}
+
+TEST_CASE("a daemon with Slurm follows a job whose Slurm job outlived it, and names nothing left behind", "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 30"}});
+  const RecoveryReport r = recover_running_jobs(store, 2, [](long long) { return true; });
+  CHECK(r.to_reattach == std::vector<long long>{id});
+  CHECK(r.left_on_slurm.empty());
+  CHECK(requeued_to_follow_again(store, id));
+}
