@@ -291,7 +291,14 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
       // The mark stays: the next start finds this Slurm job by its name instead.
       spdlog::error("slurm.id_not_written id={} slurm_id={} file={}", job_id, slurm_id, log_quoted(files.slurm_id.string()));
     }
-    if (notes.submitted) notes.submitted(slurm_id);
+    try {
+      if (notes.submitted) notes.submitted(slurm_id);
+    } catch (...) {
+      // The store refused the event (the job then fails with the store's error): its Slurm
+      // job must not run on with nobody following it.
+      run_external("scancel", {slurm_id});
+      throw;
+    }
     spdlog::info("slurm.submitted id={} slurm_id={}", job_id, slurm_id);
   }
 
