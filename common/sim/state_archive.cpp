@@ -5,7 +5,9 @@
 
 namespace ghostflow::sim {
 
-void StateWriter::raw(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+void StateWriter::raw(const void* p, std::size_t n) {
+  if (n > 0) bytes_.append(static_cast<const char*>(p), n);
+}
 void StateWriter::integer(std::int64_t v) { raw(&v, sizeof v); }
 void StateWriter::real(double v) { raw(&v, sizeof v); }
 
@@ -31,6 +33,7 @@ void StateWriter::optional_real(const std::optional<double>& v) {
 
 void StateReader::raw(void* p, std::size_t n) {
   if (n > bytes_.size() - at_) throw std::runtime_error("checkpoint state is truncated");
+  if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
   std::memcpy(p, bytes_.data() + at_, n);
   at_ += n;
 }
