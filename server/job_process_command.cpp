@@ -105,6 +105,13 @@ class PipeSink : public RunSink {
 
 void limit_address_space(long long bytes) {
   if (bytes <= 0) return;
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of shadow address space up front: under any limit a job
+  // could live in, its allocator fails at once. The sanitizer build (README, "Fuzzing and
+  // sanitizers") runs its job processes without one.
+  spdlog::info("job-process: no RLIMIT_AS under AddressSanitizer (asked for {} bytes)", bytes);
+  return;
+#endif
   const rlimit limit{rlim_t(bytes), rlim_t(bytes)};
   if (::setrlimit(RLIMIT_AS, &limit) != 0) spdlog::warn("job-process: setrlimit(RLIMIT_AS) failed");
 }

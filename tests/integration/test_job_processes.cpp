@@ -82,6 +82,9 @@ TEST_CASE("a job whose process is killed --max-attempts times fails with worker_
   CHECK(d.get("/v1/health").status == 200);
 }
 
+// Not in the AddressSanitizer build, whose job processes run without an address-space limit
+// (ASan's shadow memory cannot live under one: job_process_command.cpp).
+#if !defined(__SANITIZE_ADDRESS__)
 TEST_CASE("a job that needs more than its process's address-space limit fails with out_of_memory, alone",
           "[integration]") {
   TempDir dir;
@@ -96,6 +99,7 @@ TEST_CASE("a job that needs more than its process's address-space limit fails wi
   const std::string small = submit_and_finish(d, tiny_job(0.05, "small"), 60s);
   CHECK(job_status(d, small).at("status") == "succeeded");
 }
+#endif
 
 TEST_CASE("job processes share FFTW's wisdom through the data directory: the next job reads what the last one measured",
           "[integration]") {
