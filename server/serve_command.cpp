@@ -88,10 +88,9 @@ void check_slurm_options(const ServeOptions& o) {
   if (o.in_process_jobs) throw std::runtime_error("--executor slurm runs jobs as Slurm jobs: not with --in-process-jobs");
 }
 
-// --executor slurm: the settings of jobs/slurm_executor.hpp.
+// --executor slurm: the settings of jobs/slurm_executor.hpp (its options checked at the start).
 std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const CostConstants& cost) {
   if (o.executor != "slurm") return std::nullopt;
-  check_slurm_options(o);
   std::filesystem::create_directories(o.slurm_dir);
   spdlog::info("serve.executor slurm dir={} partition={} account={}", o.slurm_dir, log_quoted(o.slurm_partition),
                log_quoted(o.slurm_account));

@@ -19,10 +19,13 @@ struct StableDtEstimate {
   int iterations = 0;
 };
 
+// The power iteration's cap (it stops earlier once converged); the cost model prices it.
+inline constexpr int stable_dt_max_iterations = 60;
+
 // About positions x (the initial mesh, usually).
-StableDtEstimate estimate_stable_dt(CoupledSystem& sys, const Positions& x, int max_iterations = 60);
+StableDtEstimate estimate_stable_dt(CoupledSystem& sys, const Positions& x, int max_iterations = stable_dt_max_iterations);
 
 // For a scene at t = 0, with a system of its own (FFTW_ESTIMATE plans): tests, the dry run.
-StableDtEstimate estimate_stable_dt(const Scene& scene, int max_iterations = 60);
+StableDtEstimate estimate_stable_dt(const Scene& scene, int max_iterations = stable_dt_max_iterations);
 
 }  // namespace ghostflow::sim

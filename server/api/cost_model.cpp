@@ -3,6 +3,7 @@
 #include "sim/companion_run.hpp"
 #include "sim/fluid_solver.hpp"
 #include "sim/observables.hpp"
+#include "sim/stable_dt_estimate.hpp"
 #include "sim/time_step_choice.hpp"
 
 #include <algorithm>
@@ -18,7 +19,6 @@ constexpr double navier_stokes_fluid_factor = 4.0;
 constexpr double thread_exponent = 0.7;
 // FFTW planning, in units of one fluid solve: MEASURE and PATIENT time many candidate plans.
 constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, planning_solves_patient = 400;
-constexpr double stable_dt_iterations = 60;  // estimate_stable_dt's cap; it stops earlier once converged
 // Membrane state per node (positions, velocities, forces, reference geometry, kernel stencils)
 // and per element (reference shape, law state, and the 176-byte linearisation the force derivative
 // keeps for the implicit steps and dt auto's power iteration), rounded up from the structures in
@@ -114,7 +114,7 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   // dt auto measures the explicit limit first: a power iteration of up to 60 linearised velocity
   // evaluations through the run's own chain (sim/stable_dt_estimate.hpp), each about one solve
   // (0.15 s of a 48^3 job's 0.5 s setup, measured 2026-12-17).
-  if (sc.time.dt_auto) c.setup_s += stable_dt_iterations * (fluid_s + node_s * c.nodes) / speedup;
+  if (sc.time.dt_auto) c.setup_s += sim::stable_dt_max_iterations * (fluid_s + node_s * c.nodes) / speedup;
   c.run_time_s = c.setup_s + double(c.steps) * c.step_s;
   // The companion runs after the job, so it adds time but not memory (its grid or mesh is coarser,
   // or it is the same job at half the step: no more than the job itself holds).

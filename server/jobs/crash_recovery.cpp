@@ -74,13 +74,14 @@ RecoveryReport recover_running_jobs(JobStore& store, int max_attempts, const std
   RecoveryReport report;
   const JobPage running = store.list({JobStatus::running}, 1'000'000, 0);
   for (const JobRecord& job : running.jobs) {
-    if (outlived_daemon && reattaches_in_a_row(store.events(job.id)) < max_attempts && outlived_daemon(job.id)) {
+    const std::vector<JobEvent> events = store.events(job.id);
+    if (outlived_daemon && reattaches_in_a_row(events) < max_attempts && outlived_daemon(job.id)) {
       store.requeue(job.id, requeued_to_reattach);
       report.to_reattach.push_back(job.id);
       continue;
     }
     if (!outlived_daemon) {
-      if (const std::string slurm_id = slurm_job_of_last_run(store.events(job.id)); !slurm_id.empty()) {
+      if (const std::string slurm_id = slurm_job_of_last_run(events); !slurm_id.empty()) {
         store.add_event(job.id, left_on_slurm_event,
                         "its Slurm job " + slurm_id + " (from a start with --executor slurm) may still be running: this daemon "
                         "runs the job itself and neither follows nor cancels that one (scancel " + slurm_id + ")");

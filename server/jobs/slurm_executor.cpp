@@ -313,15 +313,16 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
 
 bool slurm_job_outlived_daemon(const std::filesystem::path& slurm_dir, long long job_id) {
   const SlurmJobFiles files(slurm_dir, job_id);
+  std::string why;
+  bool known = false;
   try {
-    std::string why;
-    if (!record_unrecorded_submission(files, &why)) {
-      // Not counted as lost while Slurm cannot say: its turn asks again until squeue answers.
-      spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(why));
-      return true;
-    }
+    known = record_unrecorded_submission(files, &why);
   } catch (const std::exception& e) {
-    spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(e.what()));
+    why = e.what();
+  }
+  if (!known) {
+    // Not counted as lost while Slurm cannot say: its turn asks again until squeue answers.
+    spdlog::warn("slurm.unrecorded_submission_unknown id={} what={}", job_id, log_quoted(why));
     return true;
   }
   const std::string old = unfinished_slurm_id(files);

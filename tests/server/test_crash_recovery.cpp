@@ -21,9 +21,23 @@ long long running_job(JobStore& store, const std::vector<std::pair<std::string, 
   return id;
 }
 
+// How many Slurm jobs a daemon without Slurm names as left running at its start, in its report
+// and in the job's events, for one running job with `events` in a store of its own.
+struct LeftOnSlurm {
+  std::size_t reported = 0, events = 0;
+};
+LeftOnSlurm left_on_slurm_after(const std::vector<std::pair<std::string, std::string>>& events);
+
 std::size_t count_of(JobStore& store, long long id, const std::string& event) {
   const auto events = store.events(id);
   return std::size_t(std::count_if(events.begin(), events.end(), [&](const JobEvent& e) { return e.event == event; }));
+}
+
+LeftOnSlurm left_on_slurm_after(const std::vector<std::pair<std::string, std::string>>& events) {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, events);
+  return {recover_running_jobs(store, 3).left_on_slurm.size(), count_of(store, id, left_on_slurm_event)};
 }
 
 }  // namespace
@@ -53,19 +67,19 @@ TEST_CASE("an array task followed again is named by its task id", "[crash_recove
 }
 
 TEST_CASE("a Slurm job that ended before the job was requeued is not named again by later local runs", "[crash_recovery]") {
-  MigratedStore m;
-  JobStore store(m.path);
   // Its Slurm run stopped before its time limit and was requeued; the run that was going on
   // when the daemon stopped was a local one in the daemon's own process (no process event).
-  const long long id = running_job(store, {{submitted_event, "job 12"}, {requeued_before_time_limit, ""}});
-  CHECK(recover_running_jobs(store, 3).left_on_slurm.empty());
-  CHECK(count_of(store, id, left_on_slurm_event) == 0);
+  const LeftOnSlurm after_requeue = left_on_slurm_after({{submitted_event, "job 12"}, {requeued_before_time_limit, ""}});
+  CHECK(after_requeue.reported == 0);
+  CHECK(after_requeue.events == 0);
   // Nor after a local job process.
-  MigratedStore m2;
-  JobStore store2(m2.path);
-  const long long other = running_job(store2, {{submitted_event, "job 13"}, {process_started_event, "pid 99"}});
-  CHECK(recover_running_jobs(store2, 3).left_on_slurm.empty());
-  CHECK(count_of(store2, other, left_on_slurm_event) == 0);
+  const LeftOnSlurm after_process = left_on_slurm_after({{submitted_event, "job 13"}, {process_started_event, "pid 99"}});
+  CHECK(after_process.reported == 0);
+  CHECK(after_process.events == 0);
+  // The same job without either: named, once.
+  const LeftOnSlurm named = left_on_slurm_after({{submitted_event, "job 14"}});
+  CHECK(named.reported == 1);
+  CHECK(named.events == 1);
 }
 
 TEST_CASE("a job named as left on Slurm once is not named again at the next unclean stop", "[crash_recovery]") {
