@@ -58,10 +58,10 @@ void recover(JobStore& store, const ServeOptions& o) {
   const RecoveryReport r = recover_running_jobs(store, o.max_attempts, outlived);
   for (const long long id : r.to_reattach)
     spdlog::warn("store.reattaching id={} (its Slurm job went on while the daemon was away; followed again)", id);
-  for (const auto& [id, slurm_id] : r.left_on_slurm)
-    spdlog::warn("store.left_on_slurm id={} slurm_id={} (its Slurm job may still run; not followed or cancelled under "
-                 "--executor local: scancel it)",
-                 id, slurm_id);
+  for (const auto& [id, scancel_argument] : r.left_on_slurm)
+    spdlog::warn("store.left_on_slurm id={} slurm_job={} (its Slurm job may still run; not followed or cancelled under "
+                 "--executor local: scancel {})",
+                 id, scancel_argument, scancel_argument);
   for (const long long id : r.requeued) spdlog::warn("store.recovered id={} (was running when the daemon stopped; queued again)", id);
   for (const long long id : r.failed)
     spdlog::error("store.gave_up id={} (was running at {} unclean stops; failed with worker_crashed)", id, o.max_attempts);

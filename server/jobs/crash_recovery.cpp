@@ -46,17 +46,33 @@ long reattaches_in_a_row(const std::vector<JobEvent>& events) {
 }
 
 // The Slurm job of the job's last run, when that run was one (its latest start a submission to
-// Slurm or a reattachment, not a local process): the id its event names ("job 123 ..."), or "".
+// Slurm or a reattachment, not a local process): the id its event names ("job 123 ..."), or the
+// name it was being submitted under when no id was heard back; empty when the run was local.
 // The last run begins after the latest requeue that ended an earlier one (a requeue to follow the
 // Slurm job again continues it), and a run that already said it left a Slurm job behind is local.
-std::string slurm_job_of_last_run(const std::vector<JobEvent>& events) {
+struct SlurmJobOfRun {
+  std::string id, name;
+  bool empty() const { return id.empty() && name.empty(); }
+  // The argument scancel takes for it, and how the report names it.
+  std::string scancel_argument() const { return id.empty() ? "--name=" + name : id; }
+  std::string described() const { return id.empty() ? "named " + name : id; }
+};
+
+SlurmJobOfRun slurm_job_of_last_run(const std::vector<JobEvent>& events) {
   for (auto e = events.rbegin(); e != events.rend(); ++e) {
     if (e->event == process_started_event || e->event == left_on_slurm_event) return {};
     if (is_requeue(e->event) && e->event != requeued_to_reattach) return {};
+    if (e->event == submitting_event) {
+      if (e->detail.rfind("name ", 0) != 0) return {};
+      const std::string name = e->detail.substr(5);
+      const bool plain = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") == std::string::npos;
+      return plain ? SlurmJobOfRun{{}, name} : SlurmJobOfRun{};
+    }
     if (e->event != submitted_event && e->event != reattached_event) continue;
     if (e->detail.rfind("job ", 0) != 0) return {};
     const std::string id = e->detail.substr(4, e->detail.find_first_of(" ,", 4) - 4);
-    return id.empty() || id.find_first_not_of("0123456789_") != std::string::npos ? std::string() : id;
+    if (id.empty() || id.find_first_not_of("0123456789_") != std::string::npos) return {};
+    return {id, {}};
   }
   return {};
 }
@@ -81,11 +97,12 @@ RecoveryReport recover_running_jobs(JobStore& store, int max_attempts, const std
       continue;
     }
     if (!outlived_daemon) {
-      if (const std::string slurm_id = slurm_job_of_last_run(events); !slurm_id.empty()) {
+      if (const SlurmJobOfRun slurm = slurm_job_of_last_run(events); !slurm.empty()) {
         store.add_event(job.id, left_on_slurm_event,
-                        "its Slurm job " + slurm_id + " (from a start with --executor slurm) may still be running: this daemon "
-                        "runs the job itself and neither follows nor cancels that one (scancel " + slurm_id + ")");
-        report.left_on_slurm.emplace_back(job.id, slurm_id);
+                        "its Slurm job " + slurm.described() + " (from a start with --executor slurm) may still be running: "
+                        "this daemon runs the job itself and neither follows nor cancels that one (scancel " +
+                            slurm.scancel_argument() + ")");
+        report.left_on_slurm.emplace_back(job.id, slurm.scancel_argument());
       }
     }
     const bool requeued = handle_lost_job(store, job, max_attempts, requeued_after_restart,

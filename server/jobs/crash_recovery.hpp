@@ -19,8 +19,9 @@ struct RecoveryReport {
   std::vector<long long> requeued;
   std::vector<long long> to_reattach;  // its work went on outside the daemon: not a loss
   std::vector<long long> failed;  // worker_crashed
-  // Jobs whose last run was a Slurm job, recovered by a daemon that does not use Slurm: (job,
-  // Slurm id). That Slurm job may still run, and nobody follows or cancels it.
+  // Jobs whose last run was a Slurm job, recovered by a daemon that does not use Slurm: (job, what
+  // scancel takes to cancel that Slurm job: its id, or "--name=<its --job-name>" when the daemon
+  // died before it heard the id). That Slurm job may still run, and nobody follows or cancels it.
   std::vector<std::pair<long long, std::string>> left_on_slurm;
 };
 
@@ -42,6 +43,9 @@ bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, co
 // of each of its submissions.
 inline constexpr const char* reattached_event = "reattached to Slurm";
 inline constexpr const char* submitted_event = "submitted to Slurm";
+// Stored just before each sbatch (its detail: "name <the submission's --job-name>"): a daemon that
+// dies before it hears the Slurm id can still name that Slurm job.
+inline constexpr const char* submitting_event = "submitting to Slurm";
 // A job process started on this machine (its detail: "pid N").
 inline constexpr const char* process_started_event = "process started";
 // A job whose last run was a Slurm job, recovered by a daemon started with `--executor local`:

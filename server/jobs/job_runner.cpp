@@ -118,7 +118,8 @@ json prior_outputs(const StoreSink& sink) {
 JobProcessOutcome run_on_executor(const JobRecord& job, JobStore& store, const JobProcessRequest& request, const sim::Scene& scene,
                                   StoreSink& sink, const StopFlag& stop, const JobRunSettings& settings, bool follow_again) {
   if (!settings.slurm) return run_job_process(request, sink, stop);
-  const SlurmJobNotes notes{[&](const std::string& slurm_id) {
+  const SlurmJobNotes notes{[&](const std::string& name) { store.add_event(job.id, submitting_event, "name " + name); },
+                            [&](const std::string& slurm_id) {
                               const std::string array = settings.slurm_array ? " (a task of its sweep's job array)" : "";
                               store.add_event(job.id, submitted_event, "job " + slurm_id + array);
                             },

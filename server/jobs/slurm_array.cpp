@@ -15,6 +15,7 @@ SlurmArray::SlurmArray(long long sweep_id, const std::vector<long long>& job_ids
       size_(job_ids.size()),
       settings_(std::move(settings)),
       executable_(std::move(executable)),
+      name_(array_submission_name(sweep_id, submission_token())),
       waiting_for_(job_ids.begin(), job_ids.end()) {}
 
 std::string SlurmArray::join(long long job_id, const SlurmResources& resources) {
@@ -41,11 +42,10 @@ void SlurmArray::submit_if_complete(std::unique_lock<std::mutex>& lock) {
     // Under the lock: the members that joined wait for this anyway, and nobody else may change
     // the list it submits.
     try {
-      const std::string name = array_submission_name(sweep_id_, submission_token());
       for (std::size_t task = 0; task < joined_.size(); ++task)
-        write_submission_mark(SlurmJobFiles(settings_.dir, joined_[task]), {name, task});
+        write_submission_mark(SlurmJobFiles(settings_.dir, joined_[task]), {name_, task});
       const CommandOutput o =
-          run_external("sbatch", sbatch_array_arguments(name, sweep_id_, joined_, resources_, settings_, executable_));
+          run_external("sbatch", sbatch_array_arguments(name_, sweep_id_, joined_, resources_, settings_, executable_));
       const std::string id = parsable_job_id(o.text);
       if (o.status != 0 || id.empty())
         error_ = "sbatch --array failed: " + o.text;

@@ -32,6 +32,9 @@ class SlurmArray {
   void leave(long long job_id);
 
   std::size_t size() const { return size_; }
+  // The array's submission name (--job-name), chosen when the array is made, so that each child
+  // can write it down before the array exists (SlurmJobNotes::submitting).
+  const std::string& name() const { return name_; }
 
  private:
   void submit_if_complete(std::unique_lock<std::mutex>& lock);
@@ -40,6 +43,7 @@ class SlurmArray {
   const std::size_t size_;
   const SlurmSettings settings_;
   const std::filesystem::path executable_;
+  const std::string name_;
   std::mutex mutex_;
   std::condition_variable done_;
   std::set<long long> waiting_for_;  // neither joined nor left yet

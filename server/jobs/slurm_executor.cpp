@@ -28,11 +28,11 @@ std::chrono::seconds ask_slurm_every(const SlurmArray* array) {
   return std::chrono::seconds(std::max<std::size_t>(1, array ? array->size() / 8 : 1));
 }
 
-// Submits the job on its own, or as its task of the sweep's array: its Slurm id, or throws.
-std::string submit(long long job_id, const JobProcessRequest& request, const SlurmResources& resources,
+// Submits the job under `name` on its own, or as its task of the sweep's array (named by the
+// array): its Slurm id, or throws.
+std::string submit(long long job_id, const std::string& name, const JobProcessRequest& request, const SlurmResources& resources,
                    const SlurmSettings& settings, const SlurmJobFiles& files, SlurmArray* array) {
   if (array) return array->join(job_id, resources);
-  const std::string name = job_submission_name(job_id, submission_token());
   write_submission_mark(files, {name, std::nullopt});
   const CommandOutput o = run_external("sbatch", sbatch_arguments(name, resources, settings, files, request.executable));
   const std::string id = parsable_job_id(o.text);
@@ -279,7 +279,14 @@ JobProcessOutcome run_slurm_job(long long job_id, const JobProcessRequest& reque
                  leftover->skip_through ? std::to_string(*leftover->skip_through) : "none");
   } else {
     try {
-      slurm_id = submit(job_id, request, resources, settings, files, array);
+      const std::string name = array ? array->name() : job_submission_name(job_id, submission_token());
+      try {
+        if (notes.submitting) notes.submitting(name);
+      } catch (...) {
+        if (array) array->leave(job_id);  // the store refused the event: nothing is submitted
+        throw;
+      }
+      slurm_id = submit(job_id, name, request, resources, settings, files, array);
     } catch (const std::exception& e) {
       out.what = e.what();
       return out;

@@ -31,8 +31,11 @@ namespace ghostflow::server {
 
 class SlurmArray;
 
-// What the job's events should say: the Slurm id it was submitted under, or taken up again.
+// What the job's events should say: the name it is about to be submitted under (before sbatch,
+// so that a daemon that dies before it hears the id, restarted without Slurm, can still say which
+// Slurm job to cancel), the Slurm id it was submitted under, or taken up again.
 struct SlurmJobNotes {
+  std::function<void(const std::string& name)> submitting;
   std::function<void(const std::string& slurm_id)> submitted;
   std::function<void(const std::string& slurm_id)> reattached;
 };

@@ -101,3 +101,30 @@ TEST_CASE("a daemon with Slurm follows a job whose Slurm job outlived it, and na
   CHECK(r.left_on_slurm.empty());
   CHECK(requeued_to_follow_again(store, id));
 }
+
+TEST_CASE("a daemon that died between sbatch and hearing the id names the Slurm job by its submission name",
+          "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitting_event, "name ghostflow-7-a1b2c3d4"}});
+  const RecoveryReport r = recover_running_jobs(store, 2);
+  REQUIRE(r.left_on_slurm.size() == 1);
+  CHECK(r.left_on_slurm[0] == std::pair<long long, std::string>(id, "--name=ghostflow-7-a1b2c3d4"));
+  const auto events = store.events(id);
+  const auto left = std::find_if(events.begin(), events.end(), [](const JobEvent& e) { return e.event == left_on_slurm_event; });
+  REQUIRE(left != events.end());
+  CHECK_THAT(left->detail, Catch::Contains("scancel --name=ghostflow-7-a1b2c3d4"));
+}
+
+TEST_CASE("the id heard after a submission's name is what is named, and a name that is not a plain job name is not",
+          "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long heard = running_job(store, {{submitting_event, "name ghostflow-8-00ff00ff"}, {submitted_event, "job 4712"}});
+  const RecoveryReport r = recover_running_jobs(store, 2);
+  REQUIRE(r.left_on_slurm.size() == 1);
+  CHECK(r.left_on_slurm[0] == std::pair<long long, std::string>(heard, "4712"));
+  // An event detail that could smuggle options into the advice is not repeated.
+  CHECK(left_on_slurm_after({{submitting_event, "name x --all"}}).reported == 0);
+  CHECK(left_on_slurm_after({{submitting_event, "ghostflow-9-0a0a0a0a"}}).reported == 0);
+}

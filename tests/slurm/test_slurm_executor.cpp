@@ -3,6 +3,7 @@
 // -DGHOSTFLOW_SLURM_TESTS=ON, under the label `slurm` (README: Running on a cluster).
 #include "../integration/daemon_process.hpp"
 #include "../integration/job_helpers.hpp"
+#include "store/sqlite_db.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -536,4 +537,35 @@ TEST_CASE("a daemon restarted with the local executor runs a job whose Slurm job
   CHECK(stored_samples(d, id) == expected_samples(20.0));
   CHECK(in_squeue(slurm_id, "PENDING"));  // left alone, as the event says
   shell_output("scancel " + slurm_id);
+}
+
+TEST_CASE("a daemon restarted with the local executor after dying between sbatch and hearing the id names the Slurm job "
+          "by its submission name",
+          "[slurm]") {
+  TempDir dir;
+  std::string id, slurm_id;
+  {
+    Daemon first(dir.path() / "data", slurm_args(dir, {"--slurm-extra=--begin=now+600"}));  // never starts here
+    slurm_id = submit_to_slurm(first, dir, tiny_job(20.0, "unheard-on-slurm"), id);
+    first.kill_hard();
+  }
+  {
+    // The store as a daemon that died inside sbatch leaves it: the name written down, no id.
+    ghostflow::server::Database db(dir.path() / "data" / "ghostflow.db");
+    db.exec("DELETE FROM events WHERE event = 'submitted to Slurm' AND job_id = " + id);
+  }
+  const std::string name = job_name_in_squeue(slurm_id);
+  REQUIRE(name.rfind("ghostflow-" + id + "-", 0) == 0);
+  Daemon d(dir.path() / "data");  // --executor local
+  INFO(d.log());
+  REQUIRE(wait_for_status(d, id, "succeeded", 120s));
+  const std::string events = events_of(d, id);
+  INFO(events);
+  CHECK_THAT(events, Catch::Contains("submitting to Slurm: name " + name));
+  CHECK_THAT(events, Catch::Contains("left running on Slurm: its Slurm job named " + name));
+  CHECK_THAT(events, Catch::Contains("scancel --name=" + name));
+  CHECK(stored_samples(d, id) == expected_samples(20.0));
+  REQUIRE(in_squeue(slurm_id, "PENDING"));  // left alone, as the event says
+  shell_output("scancel --name=" + name);  // the advice works
+  CHECK(wait_until([&] { return !in_squeue(slurm_id, "PENDING"); }, 30s));
 }
