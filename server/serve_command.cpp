@@ -114,6 +114,8 @@ int serve_command(const ServeOptions& o) {
     recover(store, o);
     purge_expired_jobs(store, data.snapshots(), o.retain_days, unix_now());
     load_wisdom(data.wisdom());
+    forget_fft_plans_without(store.db(), o.executor == "slurm" ? std::filesystem::absolute(o.slurm_dir) / "fftw_wisdom"
+                                                               : data.wisdom());
 
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());

@@ -5,6 +5,7 @@
 #include "sim/observables.hpp"
 #include "sim/stable_dt_estimate.hpp"
 #include "sim/time_step_choice.hpp"
+#include "store/fft_plan_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,15 @@ namespace {
 constexpr double navier_stokes_fluid_factor = 4.0;
 // Parallel efficiency: t(threads) = t(1) / threads^0.7 (the fluid solve is memory bound).
 constexpr double thread_exponent = 0.7;
-// FFTW planning, in units of one fluid solve: MEASURE and PATIENT time many candidate plans.
+// FFTW planning, in units of one fluid solve: MEASURE and PATIENT time many candidate plans, each
+// for at least a minimum time, which puts a floor under small grids: without wisdom a solver's
+// MEASURE planning took 0.25, 0.18, 0.50, 0.51 and 2.24 s at 24, 32, 48, 64 and 128^3 here
+// (2026-12-17), which 0.2 s + 40 solves meets within a factor 1.7 (0.21, 0.21, 0.29, 0.42 and
+// 2.25 s with the built-in constants). With the grid's plans in wisdom the planner only reads
+// them: the whole setup of a 64^3 job fell from 0.50 to 0.03 s, of a 128^3 one from 2.24 to
+// 0.14 s, about one solve (priced as ESTIMATE's).
 constexpr double planning_solves_estimate = 1, planning_solves_measure = 40, planning_solves_patient = 400;
+constexpr double planning_floor_measured_s = 0.2;
 // Membrane state per node (positions, velocities, forces, reference geometry, kernel stencils)
 // and per element (reference shape, law state, and the 176-byte linearisation the force derivative
 // keeps for the implicit steps and dt auto's power iteration), rounded up from the structures in
@@ -70,11 +78,21 @@ double planning_solves(sim::FftPlanning p) {
   return planning_solves_measure;
 }
 
+// The planning of the solver's transforms: reading wisdom, or planning afresh.
+double planning_s(sim::FftPlanning p, double fluid_s, bool known) {
+  if (known || p == sim::FftPlanning::estimate) return planning_solves_estimate * fluid_s;
+  return planning_floor_measured_s + planning_solves(p) * fluid_s;
+}
+
 }  // namespace
+
+KnownFftPlans fft_plans_recorded_in(Database& db) {
+  return [&db](int grid, int threads, sim::FftPlanning p) { return fft_plans_recorded(db, grid, threads, int(p)); };
+}
 
 long long estimate_memory(const sim::Scene& scene) { return estimate_cost(scene).memory_bytes; }
 
-CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
+CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k, const KnownFftPlans& known) {
   CostEstimate c;
   c.constants = k;
   const double fluid_s_per_unit = k.fluid_s_per_unit, node_s = k.node_s;
@@ -110,7 +128,8 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
     case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_products_per_solve(sc)); break;
   }
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
-  c.setup_s = planning_solves(sc.numerics.planning) * fluid_s + 10 * node_s * c.nodes;
+  c.fft_plans_known = known && known(int(N), sc.numerics.threads, sc.numerics.planning);
+  c.setup_s = planning_s(sc.numerics.planning, fluid_s, c.fft_plans_known) + 10 * node_s * c.nodes;
   // dt auto measures the explicit limit first: a power iteration of up to 60 linearised velocity
   // evaluations through the run's own chain (sim/stable_dt_estimate.hpp), each about one solve
   // (0.15 s of a 48^3 job's 0.5 s setup, measured 2026-12-17).
@@ -119,7 +138,7 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k) {
   // The companion runs after the job, so it adds time but not memory (its grid or mesh is coarser,
   // or it is the same job at half the step: no more than the job itself holds).
   if (const auto sibling = sim::companion_sibling(sc)) {
-    c.companion_s = estimate_cost(sibling->scene, k).run_time_s;
+    c.companion_s = estimate_cost(sibling->scene, k, known).run_time_s;
     c.run_time_s += c.companion_s;
   }
   return c;
@@ -135,11 +154,15 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"output_bytes", c.output_bytes},
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
+          {"fft_plans_known", c.fft_plans_known},
           {"run_time_s", c.run_time_s},
           {"model", "step_s = (fluid N^3 log2 N [x4 if reynolds > 0] + node * nodes) [x2 for rk2; x(1 + p) for "
                     "semi_implicit and x2(1 + p) for ros2, p = 1 + 4 ln(1 + c/limit) GMRES products a solve, c = dt "
                     "(ros2: 1.71 dt), limit the explicit one by the rule of thumb] / threads^0.7; expect +-50 % "
-                    "(explicit steps), a factor 2-3 either way (implicit steps: the iterations depend on the stiffness)"},
+                    "(explicit steps), a factor 2-3 either way (implicit steps: the iterations depend on the stiffness); "
+                    "setup_s = FFTW planning (0.2 s + 40 solves for measure, 0.2 s + 400 for patient; one solve for "
+                    "estimate or when this daemon's wisdom holds the grid's plans, fft_plans_known) + 10 node * nodes "
+                    "[+ 60 evaluations for dt auto's power iteration]"},
           {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
                          {"node_s", c.constants.node_s},
                          {"source", c.constants.source}}}};

@@ -6,10 +6,18 @@
 // read the estimate as "about", not as a promise.
 #include "api/cost_calibration.hpp"
 #include "sim/scene.hpp"
+#include "store/sqlite_db.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
 namespace ghostflow::server {
+
+// Whether this daemon's FFTW wisdom already holds the plans of a grid for this thread count and
+// planning effort (store/fft_plan_table.hpp); empty: never, so every job is priced as the first
+// on its grid.
+using KnownFftPlans = std::function<bool(int grid, int threads, sim::FftPlanning)>;
 
 struct CostEstimate {
   long steps = 0;
@@ -22,12 +30,17 @@ struct CostEstimate {
   long long memory_bytes = 0; // fluid + mesh + outputs: what --max-job-memory and --memory-budget count
   double step_s = 0;
   double setup_s = 0;  // FFTW planning, mesh generation and, for dt auto, the power iteration
+  bool fft_plans_known = false;  // the planning priced as reading wisdom (KnownFftPlans)
   double companion_s = 0;  // the companion run of outputs.error_estimate (included in run_time_s)
   double run_time_s = 0;
   CostConstants constants;
 };
 
-CostEstimate estimate_cost(const sim::Scene& scene, const CostConstants& constants = {});
+// The grids this daemon's store records as planned (store/fft_plan_table.hpp); `db` must outlive
+// the answer.
+KnownFftPlans fft_plans_recorded_in(Database& db);
+
+CostEstimate estimate_cost(const sim::Scene& scene, const CostConstants& constants = {}, const KnownFftPlans& known = {});
 // The memory part alone (it needs no calibration): fluid + mesh + outputs, in bytes.
 long long estimate_memory(const sim::Scene& scene);
 nlohmann::json to_json(const CostEstimate& c);

@@ -28,12 +28,12 @@ constexpr const char* queue_full_retry_after_s = "30";
 
 // The time step is the prediction the job was admitted on: for "dt": "auto" the run recomputes
 // its explicit limit by power iteration (runtime.time_step in the result).
-ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost) {
+ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost, const KnownFftPlans& known) {
   return json_response(200, {{"dry_run", true},
                              {"spec", job.normalised},
                              {"priority", job.priority},
                              {"time_step", wire::time_step_json(sim::predict_time_step(job.scene))},
-                             {"estimate", to_json(estimate_cost(job.scene, cost))}});
+                             {"estimate", to_json(estimate_cost(job.scene, cost, known))}});
 }
 
 }  // namespace
@@ -70,7 +70,7 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   if (const auto* refusal = std::get_if<ApiResponse>(&admitted)) return *refusal;
   const auto& job = std::get<AdmittedJob>(admitted);
   if (auto refusal = refuse_if_priority_too_high(ctx, call.caller, job.priority)) return *refusal;
-  if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost);
+  if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost, fft_plans_recorded_in(ctx.store.db()));
 
   if (auto refusal = refuse_if_queue_full(ctx, 1)) return *refusal;
   if (auto refusal = refuse_if_over_quota(ctx, call.caller, 1)) return *refusal;

@@ -122,8 +122,9 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   if (dry_run) {
     json out = json::array();
     double total = 0;
+    const KnownFftPlans known = fft_plans_recorded_in(ctx.store.db());
     for (const auto& a : admitted) {
-      const CostEstimate e = estimate_cost(a.job.scene, ctx.cost);
+      const CostEstimate e = estimate_cost(a.job.scene, ctx.cost, known);
       total += e.run_time_s;
       out.push_back({{"settings", a.settings}, {"spec", a.job.normalised}, {"estimate", to_json(e)}});
     }

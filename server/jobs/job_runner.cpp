@@ -6,9 +6,11 @@
 #include "jobs/job_process_protocol.hpp"
 #include "jobs/slurm_executor.hpp"
 #include "jobs/store_sink.hpp"
+#include "sim/companion_run.hpp"
 #include "sim/run_checkpoint.hpp"
 #include "sim/simulation.hpp"
 #include "spec/job_spec.hpp"
+#include "store/fft_plan_table.hpp"
 #include "wire/result_json.hpp"
 
 #include "log_text.hpp"
@@ -176,6 +178,20 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
                                                                                             : RunOutcome::failed;
 }
 
+// A job that succeeded has put its solvers' plans (and its companion's) into the wisdom file the
+// next job reads: later estimates price that grid without planning. Only a hint for the cost
+// model, so a store that cannot take it loses nothing.
+void record_planned_grids(JobStore& store, const sim::Scene& scene) {
+  try {
+    record_fft_plans(store.db(), scene.domain.grid, scene.numerics.threads, int(scene.numerics.planning));
+    if (const auto sibling = sim::companion_sibling(scene))
+      record_fft_plans(store.db(), sibling->scene.domain.grid, sibling->scene.numerics.threads,
+                       int(sibling->scene.numerics.planning));
+  } catch (const std::exception& e) {
+    spdlog::warn("fftw.planned_grid_not_recorded grid={} error={}", scene.domain.grid, log_quoted(e.what()));
+  }
+}
+
 }  // namespace
 
 RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings) {
@@ -209,8 +225,12 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
     resume = sim::Checkpoint{long(checkpoint->step), checkpoint->t, checkpoint->state};
     spdlog::info("job.resumed id={} step={} t={}", job.id, checkpoint->step, checkpoint->t);
   }
-  if (settings.job_executable.empty()) return run_in_this_process(job, store, stop, scene, normalised, sink, resume);
-  return run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir, settings, follow_again);
+  const RunOutcome outcome = settings.job_executable.empty()
+                                 ? run_in_this_process(job, store, stop, scene, normalised, sink, resume)
+                                 : run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir,
+                                                      settings, follow_again);
+  if (outcome == RunOutcome::succeeded) record_planned_grids(store, scene);
+  return outcome;
 }
 
 }  // namespace ghostflow::server

@@ -1,5 +1,7 @@
 #include "jobs/wisdom_file.hpp"
 
+#include "store/fft_plan_table.hpp"
+
 #include "sim/fft_plans.hpp"
 
 #include <spdlog/spdlog.h>
@@ -19,6 +21,13 @@ void load_wisdom(const std::filesystem::path& file) {
     spdlog::info("fftw.wisdom loaded file={}", file.string());
   else
     spdlog::warn("fftw.wisdom unreadable, ignored (it is rewritten after the next job) file={}", file.string());
+}
+
+void forget_fft_plans_without(Database& db, const std::filesystem::path& wisdom_file) {
+  std::error_code ec;
+  if (std::filesystem::exists(wisdom_file, ec)) return;
+  forget_fft_plans(db);
+  spdlog::info("fftw.planned_grids_forgotten file={} (no wisdom file)", wisdom_file.string());
 }
 
 void save_wisdom(const std::filesystem::path& file, const std::string& writer) {

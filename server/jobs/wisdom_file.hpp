@@ -3,6 +3,8 @@
 // grid seen before skips the planner's measurements (0.2-0.5 s at 24^3-64^3 with FFTW_MEASURE,
 // seconds at 128^3 and above). Every job process loads it before its job and saves it after (the
 // plans are made there, not in the daemon); the daemon loads it at start and saves it at stop.
+#include "store/sqlite_db.hpp"
+
 #include <filesystem>
 #include <string>
 
@@ -16,5 +18,10 @@ void load_wisdom(const std::filesystem::path& file);
 // Two writers at the same instant may still drop each other's newest plans (one rename wins):
 // those grids are planned again once.
 void save_wisdom(const std::filesystem::path& file, const std::string& writer);
+
+// At a start: the store's record of planned grids (store/fft_plan_table.hpp) is emptied when the
+// wisdom file the jobs will read is missing (deleted, or a new --slurm-dir), so that no job is
+// priced as if its plans were in it.
+void forget_fft_plans_without(Database& db, const std::filesystem::path& wisdom_file);
 
 }  // namespace ghostflow::server

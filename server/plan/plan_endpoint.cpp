@@ -86,7 +86,7 @@ ApiResponse plan_job(ApiContext& ctx, const ApiCall& call) {
   refresh_error_observations(ctx.store.db());
   refresh_sweep_observations(ctx.store.db(), [&](long long sweep_id) { return finished_sweep_table(ctx, sweep_id); });
   const ErrorModel model = fit_error_model(similar_observations(ctx.store.db(), cls));
-  const Plan plan = make_plan(r, model, ctx.limits, ctx.threads_per_job, ctx.cost);
+  const Plan plan = make_plan(r, model, ctx.limits, ctx.threads_per_job, ctx.cost, fft_plans_recorded_in(ctx.store.db()));
 
   json answer = {{"quantity", r.quantity}, {"tolerance", r.tolerance}, {"model", model_json(model, cls)},
                  {"considered", plan.considered}, {"refused", plan.refused},

@@ -53,7 +53,8 @@ bool explicitly_stable(const sim::Scene& sc) {
   return sc.time.dt <= stability_fraction * sim::rule_of_thumb_explicit_limit(sc) * (1 + 1e-9);
 }
 
-PlanCandidate candidate_of(const AdmittedJob& job, const ErrorModel& model, const CostConstants& cost) {
+PlanCandidate candidate_of(const AdmittedJob& job, const ErrorModel& model, const CostConstants& cost,
+                           const KnownFftPlans& known) {
   const sim::Scene& sc = job.scene;
   PlanCandidate c;
   c.grid = sc.domain.grid;
@@ -63,7 +64,7 @@ PlanCandidate candidate_of(const AdmittedJob& job, const ErrorModel& model, cons
   c.dt_auto = sc.time.dt_auto;
   c.error = predict_error(model, sc.domain.box / sc.domain.grid, c.mesh_n, sc.time.dt, sim::membrane_time_scale(sc),
                           sim::formal_order(sim::CompanionAxis::dt, sc.numerics.integrator));
-  c.run_time_s = estimate_cost(sc, cost).run_time_s;
+  c.run_time_s = estimate_cost(sc, cost, known).run_time_s;
   c.job = job.spec;
   c.scene = sc;
   return c;
@@ -71,10 +72,10 @@ PlanCandidate candidate_of(const AdmittedJob& job, const ErrorModel& model, cons
 
 // What a companion along the candidate's dominant axis adds (priced only for the answers: a
 // companion's sibling builds the mesh).
-void price_companion(PlanCandidate& c, const CostConstants& cost) {
+void price_companion(PlanCandidate& c, const CostConstants& cost, const KnownFftPlans& known) {
   sim::Scene with_companion = c.scene;
   with_companion.outputs.companion = companion_axis(c.error.dominant());
-  if (const auto sibling = sim::companion_sibling(with_companion)) c.companion_s = estimate_cost(sibling->scene, cost).run_time_s;
+  if (const auto sibling = sim::companion_sibling(with_companion)) c.companion_s = estimate_cost(sibling->scene, cost, known).run_time_s;
 }
 
 constexpr std::size_t answers = 4;  // the choice and three runner-ups
@@ -95,7 +96,7 @@ const std::vector<std::string>& planned_integrators() {
 }
 
 Plan make_plan(const PlanRequest& request, const ErrorModel& model, const ServerLimits& limits, int threads_per_job,
-               const CostConstants& cost) {
+               const CostConstants& cost, const KnownFftPlans& known) {
   Plan plan;
   json base = request.job;
   // The plan's own runs: no companion (the plan prices it separately), its own resolution.
@@ -127,7 +128,7 @@ Plan make_plan(const PlanRequest& request, const ErrorModel& model, const Server
           ++plan.under_resolved;
           break;  // the same n on every integrator
         }
-        all.push_back(candidate_of(*automatic, model, cost));
+        all.push_back(candidate_of(*automatic, model, cost, known));
         double dt = automatic->scene.time.dt;
         for (int k = 0; k < dt_halvings; ++k) {
           dt /= 2;
@@ -138,7 +139,7 @@ Plan make_plan(const PlanRequest& request, const ErrorModel& model, const Server
             ++plan.refused;
             break;  // smaller steps only take longer
           }
-          all.push_back(candidate_of(*fixed, model, cost));
+          all.push_back(candidate_of(*fixed, model, cost, known));
         }
       }
     }
@@ -148,12 +149,12 @@ Plan make_plan(const PlanRequest& request, const ErrorModel& model, const Server
   });
   for (const auto& c : all)
     if (c.error.total() <= request.tolerance && plan.meeting.size() < answers) plan.meeting.push_back(c);
-  for (auto& c : plan.meeting) price_companion(c, cost);
+  for (auto& c : plan.meeting) price_companion(c, cost, known);
   if (plan.meeting.empty() && !all.empty()) {
     plan.most_accurate = *std::min_element(all.begin(), all.end(), [](const PlanCandidate& a, const PlanCandidate& b) {
       return a.error.total() != b.error.total() ? a.error.total() < b.error.total() : a.run_time_s < b.run_time_s;
     });
-    price_companion(*plan.most_accurate, cost);
+    price_companion(*plan.most_accurate, cost, known);
   }
   return plan;
 }

@@ -116,3 +116,46 @@ TEST_CASE("job processes share FFTW's wisdom through the data directory: the nex
   INFO(second_job);
   CHECK_THAT(second_job, Catch::Contains("fftw.wisdom loaded file=" + (dir.path() / "fftw.wisdom").string()));
 }
+
+TEST_CASE("a dry run prices a grid a job has succeeded on without its planning, until a start finds no wisdom file",
+          "[integration]") {
+  TempDir dir;
+  json job = tiny_job(0.02, "priced");
+  job["numerics"]["fft_planning"] = "measure";
+  json other = job;
+  other["domain"]["grid"] = 20;  // never run here
+  const auto estimate_of = [](const Daemon& d, const json& j) {
+    const auto r = d.post("/v1/jobs?dry_run=true", j.dump());
+    REQUIRE(r.status == 200);
+    return r.json().at("estimate");
+  };
+  double first_setup = 0;
+  {
+    Daemon d(dir.path(), {"--workers", "1"});
+    const json first = estimate_of(d, job);
+    CHECK(first.at("fft_plans_known") == false);
+    first_setup = first.at("setup_s").get<double>();
+    submit_and_finish(d, job, 60s);
+    const json again = estimate_of(d, job);
+    INFO(again.dump());
+    CHECK(again.at("fft_plans_known") == true);
+    // MEASURE planning afresh costs at least its 0.2 s floor; reading wisdom, about one solve.
+    CHECK(again.at("setup_s").get<double>() < first_setup - 0.1);
+    CHECK(estimate_of(d, other).at("fft_plans_known") == false);
+    json patient = job;
+    patient["numerics"]["fft_planning"] = "patient";  // MEASURE's wisdom does not serve it
+    CHECK(estimate_of(d, patient).at("fft_plans_known") == false);
+    REQUIRE(d.stop() == 0);
+  }
+  REQUIRE(std::filesystem::exists(dir.path() / "fftw.wisdom"));
+  {
+    Daemon d(dir.path(), {"--workers", "1"});
+    CHECK(estimate_of(d, job).at("fft_plans_known") == true);  // kept across starts
+    REQUIRE(d.stop() == 0);
+  }
+  std::filesystem::remove(dir.path() / "fftw.wisdom");
+  Daemon d(dir.path(), {"--workers", "1"});
+  const json forgotten = estimate_of(d, job);
+  CHECK(forgotten.at("fft_plans_known") == false);
+  CHECK(forgotten.at("setup_s").get<double>() == Approx(first_setup).epsilon(1e-12));
+}
