@@ -113,9 +113,15 @@ int serve_command(const ServeOptions& o) {
     JobStore store(data.database());  // the HTTP thread's connection (this thread)
     recover(store, o);
     purge_expired_jobs(store, data.snapshots(), o.retain_days, unix_now());
-    load_wisdom(data.wisdom());
-    forget_fft_plans_without(store.db(), o.executor == "slurm" ? std::filesystem::absolute(o.slurm_dir) / "fftw_wisdom"
-                                                               : data.wisdom());
+    const bool local_wisdom = load_wisdom(data.wisdom());
+    if (o.executor == "slurm") {
+      // Slurm jobs read the compute nodes' wisdom, not the daemon's.
+      const auto nodes_wisdom = std::filesystem::absolute(o.slurm_dir) / "fftw_wisdom";
+      std::error_code ec;
+      forget_fft_plans_unless(store.db(), std::filesystem::exists(nodes_wisdom, ec), nodes_wisdom);
+    } else {
+      forget_fft_plans_unless(store.db(), local_wisdom, data.wisdom());
+    }
 
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());

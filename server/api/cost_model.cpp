@@ -86,8 +86,16 @@ double planning_s(sim::FftPlanning p, double fluid_s, bool known) {
 
 }  // namespace
 
+FftPlanKey fft_plan_key(const sim::Scene& sc) { return {sc.domain.grid, sc.numerics.threads, sc.flow.reynolds > 0}; }
+
 KnownFftPlans fft_plans_recorded_in(Database& db) {
-  return [&db](int grid, int threads, sim::FftPlanning p) { return fft_plans_recorded(db, grid, threads, int(p)); };
+  return [&db](const sim::Scene& sc) {
+    try {
+      return fft_plans_recorded(db, fft_plan_key(sc), int(sc.numerics.planning));
+    } catch (const SqliteError&) {
+      return false;  // only a hint for the price
+    }
+  };
 }
 
 long long estimate_memory(const sim::Scene& scene) { return estimate_cost(scene).memory_bytes; }
@@ -128,7 +136,7 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k, const K
     case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_products_per_solve(sc)); break;
   }
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
-  c.fft_plans_known = known && known(int(N), sc.numerics.threads, sc.numerics.planning);
+  c.fft_plans_known = known && known(sc);
   c.setup_s = planning_s(sc.numerics.planning, fluid_s, c.fft_plans_known) + 10 * node_s * c.nodes;
   // dt auto measures the explicit limit first: a power iteration of up to 60 linearised velocity
   // evaluations through the run's own chain (sim/stable_dt_estimate.hpp), each about one solve
@@ -162,7 +170,7 @@ nlohmann::json to_json(const CostEstimate& c) {
                     "(explicit steps), a factor 2-3 either way (implicit steps: the iterations depend on the stiffness); "
                     "setup_s = FFTW planning (0.2 s + 40 solves for measure, 0.2 s + 400 for patient; one solve for "
                     "estimate or when this daemon's wisdom holds the grid's plans, fft_plans_known) + 10 node * nodes "
-                    "[+ 60 evaluations for dt auto's power iteration]"},
+                    "[+ " + std::to_string(sim::stable_dt_max_iterations) + " evaluations for dt auto's power iteration]"},
           {"constants", {{"fluid_s_per_unit", c.constants.fluid_s_per_unit},
                          {"node_s", c.constants.node_s},
                          {"source", c.constants.source}}}};

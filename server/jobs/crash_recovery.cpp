@@ -37,10 +37,11 @@ bool is_requeue(const std::string& event) {
          event == requeued_at_shutdown || event == requeued_before_time_limit;
 }
 
-// Restarts in a row that found the job's Slurm job still going, since its latest submission.
+// Restarts in a row that found the job's Slurm job still going, since its latest submission (or
+// its latest attempt at one: a daemon that died inside sbatch heard no id).
 long reattaches_in_a_row(const std::vector<JobEvent>& events) {
   long n = 0;
-  for (auto e = events.rbegin(); e != events.rend() && e->event != submitted_event; ++e)
+  for (auto e = events.rbegin(); e != events.rend() && e->event != submitted_event && e->event != submitting_event; ++e)
     if (e->event == requeued_to_reattach) ++n;
   return n;
 }

@@ -183,10 +183,9 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
 // model, so a store that cannot take it loses nothing.
 void record_planned_grids(JobStore& store, const sim::Scene& scene) {
   try {
-    record_fft_plans(store.db(), scene.domain.grid, scene.numerics.threads, int(scene.numerics.planning));
+    record_fft_plans(store.db(), fft_plan_key(scene), int(scene.numerics.planning));
     if (const auto sibling = sim::companion_sibling(scene))
-      record_fft_plans(store.db(), sibling->scene.domain.grid, sibling->scene.numerics.threads,
-                       int(sibling->scene.numerics.planning));
+      record_fft_plans(store.db(), fft_plan_key(sibling->scene), int(sibling->scene.numerics.planning));
   } catch (const std::exception& e) {
     spdlog::warn("fftw.planned_grid_not_recorded grid={} error={}", scene.domain.grid, log_quoted(e.what()));
   }

@@ -8,26 +8,27 @@
 
 namespace ghostflow::server {
 
-void load_wisdom(const std::filesystem::path& file) {
+bool load_wisdom(const std::filesystem::path& file) {
   // Wisdom records the planner's set of algorithms; the threaded ones exist only after
   // fftw_init_threads, and wisdom saved with them does not import into a planner without them.
   sim::fftw_init_threads_once();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
     spdlog::info("fftw.wisdom none yet file={}", file.string());
-    return;
+    return false;
   }
-  if (sim::fftw_load_wisdom(file.string()))
+  if (sim::fftw_load_wisdom(file.string())) {
     spdlog::info("fftw.wisdom loaded file={}", file.string());
-  else
-    spdlog::warn("fftw.wisdom unreadable, ignored (it is rewritten after the next job) file={}", file.string());
+    return true;
+  }
+  spdlog::warn("fftw.wisdom unreadable, ignored (it is rewritten after the next job) file={}", file.string());
+  return false;
 }
 
-void forget_fft_plans_without(Database& db, const std::filesystem::path& wisdom_file) {
-  std::error_code ec;
-  if (std::filesystem::exists(wisdom_file, ec)) return;
+void forget_fft_plans_unless(Database& db, bool wisdom_usable, const std::filesystem::path& wisdom_file) {
+  if (wisdom_usable) return;
   forget_fft_plans(db);
-  spdlog::info("fftw.planned_grids_forgotten file={} (no wisdom file)", wisdom_file.string());
+  spdlog::info("fftw.planned_grids_forgotten file={} (no usable wisdom file)", wisdom_file.string());
 }
 
 void save_wisdom(const std::filesystem::path& file, const std::string& writer) {

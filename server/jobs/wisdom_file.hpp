@@ -10,8 +10,9 @@
 
 namespace ghostflow::server {
 
-// A missing file is normal (first start); an unreadable one is logged and ignored.
-void load_wisdom(const std::filesystem::path& file);
+// A missing file is normal (first start); an unreadable one is logged and ignored. True when the
+// file was read.
+bool load_wisdom(const std::filesystem::path& file);
 // Merges what `file` holds now (other processes' wisdom saved since this one loaded it) into this
 // process's wisdom, then writes it to a temporary beside `file` and renames it over it, so a crash
 // mid-write never leaves a truncated file. `writer` tells concurrent writers' temporaries apart.
@@ -19,9 +20,9 @@ void load_wisdom(const std::filesystem::path& file);
 // those grids are planned again once.
 void save_wisdom(const std::filesystem::path& file, const std::string& writer);
 
-// At a start: the store's record of planned grids (store/fft_plan_table.hpp) is emptied when the
-// wisdom file the jobs will read is missing (deleted, or a new --slurm-dir), so that no job is
-// priced as if its plans were in it.
-void forget_fft_plans_without(Database& db, const std::filesystem::path& wisdom_file);
+// At a start: the store's record of planned grids (store/fft_plan_table.hpp) is emptied unless the
+// wisdom file the jobs will read is usable (not deleted, unreadable or under a new --slurm-dir),
+// so that no job is priced as if its plans were in it.
+void forget_fft_plans_unless(Database& db, bool wisdom_usable, const std::filesystem::path& wisdom_file);
 
 }  // namespace ghostflow::server

@@ -9,12 +9,19 @@
 
 namespace ghostflow::server {
 
+// The plans of one solver: its grid, thread count and kind (Navier-Stokes transforms in place,
+// Stokes out of place and pruned: other problems to FFTW).
+struct FftPlanKey {
+  int grid = 0, threads = 1;
+  bool navier_stokes = false;
+};
+
 // `effort`: the planning effort as its rank, 0 estimate, 1 measure, 2 patient (sim::FftPlanning);
-// a row keeps the strongest one recorded for its grid and threads.
-void record_fft_plans(Database& db, int grid, int threads, int effort);
-// Whether plans of at least `effort` were recorded for this grid and thread count (FFTW's wisdom
-// from a stronger effort serves a weaker one).
-bool fft_plans_recorded(Database& db, int grid, int threads, int effort);
+// a row keeps the strongest one recorded for its key.
+void record_fft_plans(Database& db, const FftPlanKey& key, int effort);
+// Whether plans of at least `effort` were recorded for this key (FFTW's wisdom from a stronger
+// effort serves a weaker one).
+bool fft_plans_recorded(Database& db, const FftPlanKey& key, int effort);
 void forget_fft_plans(Database& db);
 
 }  // namespace ghostflow::server

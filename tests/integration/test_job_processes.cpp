@@ -145,6 +145,17 @@ TEST_CASE("a dry run prices a grid a job has succeeded on without its planning, 
     json patient = job;
     patient["numerics"]["fft_planning"] = "patient";  // MEASURE's wisdom does not serve it
     CHECK(estimate_of(d, patient).at("fft_plans_known") == false);
+    json inertia = job;
+    inertia["flow"]["reynolds"] = 0.1;  // Navier-Stokes plans its transforms in place: other plans
+    CHECK(estimate_of(d, inertia).at("fft_plans_known") == false);
+    // A job that fails records nothing: its plans may never have been made.
+    json failing = other;
+    failing["time"]["dt"] = 0.5;  // far past the explicit limit: fails within a few steps
+    failing["outputs"]["every"] = 0.5;
+    failing["time"]["end"] = 50.0;
+    const std::string failed = submit(d, failing);
+    REQUIRE(wait_for_status(d, failed, "failed", 60s));
+    CHECK(estimate_of(d, other).at("fft_plans_known") == false);
     REQUIRE(d.stop() == 0);
   }
   REQUIRE(std::filesystem::exists(dir.path() / "fftw.wisdom"));

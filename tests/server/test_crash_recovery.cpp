@@ -128,3 +128,31 @@ TEST_CASE("the id heard after a submission's name is what is named, and a name t
   CHECK(left_on_slurm_after({{submitting_event, "name x --all"}}).reported == 0);
   CHECK(left_on_slurm_after({{submitting_event, "ghostflow-9-0a0a0a0a"}}).reported == 0);
 }
+
+TEST_CASE("an array task left by a daemon that died inside sbatch is named by its array's name, and a newer attempt "
+          "wins over an older run's id",
+          "[crash_recovery]") {
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 31_0 (a task of its sweep's job array)"},
+                                           {requeued_before_time_limit, ""},
+                                           {submitting_event, "name ghostflow-sweep-4-0123456789abcdef"}});
+  const RecoveryReport r = recover_running_jobs(store, 2);
+  REQUIRE(r.left_on_slurm.size() == 1);
+  CHECK(r.left_on_slurm[0] == std::pair<long long, std::string>(id, "--name=ghostflow-sweep-4-0123456789abcdef"));
+}
+
+TEST_CASE("reattaches before a daemon died inside sbatch do not count against the new submission", "[crash_recovery]") {
+  // Followed again twice, stopped before its time limit, then a resubmission the daemon died in:
+  // with --max-attempts 2 the two older reattaches must not stop the job from being followed.
+  MigratedStore m;
+  JobStore store(m.path);
+  const long long id = running_job(store, {{submitted_event, "job 40"},
+                                           {requeued_to_reattach, ""},
+                                           {reattached_event, "job 40, which went on while the daemon was away"},
+                                           {requeued_to_reattach, ""},
+                                           {reattached_event, "job 40, which went on while the daemon was away"},
+                                           {submitting_event, "name ghostflow-9-00ff00ff00ff00ff"}});
+  const RecoveryReport r = recover_running_jobs(store, 2, [](long long) { return true; });
+  CHECK(r.to_reattach == std::vector<long long>{id});
+}
