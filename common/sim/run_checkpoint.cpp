@@ -8,7 +8,8 @@ namespace {
 // Bump when anything written changes order or meaning: an older checkpoint is then refused and
 // its job runs again from t = 0 instead of resuming from a misread state.
 constexpr std::string_view magic = "ghostflow-checkpoint";
-constexpr std::int64_t format_version = 3;  // 2: the integrator's state; 3: its first guesses' two-step history
+// 2: the integrator's state; 3: its first guesses' two-step history; 4: the capsules' closest approach
+constexpr std::int64_t format_version = 4;
 
 void write_work(StateWriter& w, const WorkCounters& c) {
   for (const long v : {c.force_evaluations, c.spreads, c.fluid_solves, c.interpolations, c.section_cuts, c.histograms,

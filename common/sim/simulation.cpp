@@ -2,6 +2,7 @@
 // step (forces -> spread -> fluid -> interpolate -> move), watch for blow-up, emit diagnostics.
 #include "simulation.hpp"
 
+#include "capsule_contact.hpp"
 #include "companion_run.hpp"
 #include "coupled_system.hpp"
 #include "inertia_limits.hpp"
@@ -113,6 +114,45 @@ void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const Linea
   r.status = RunSummary::Status::failed;
   r.error_code = "implicit_solve_failed";
   r.error_message = msg.str();
+}
+
+// A capsule's node inside another capsule: the membranes have crossed, which the fluid alone cannot
+// prevent once their gap is below the grid spacing (capsule_contact.hpp).
+void fail_interpenetration(RunSummary& r, const Scene& sc, double h, long step, double t, const ContactMeasure& m) {
+  std::ostringstream msg;
+  msg << "capsule " << m.inside_capsule << " has passed into capsule " << m.host_capsule << " at step " << step
+      << " (gamma_dot t = " << t << "): its node " << m.inside_node << " is " << text(m.penetration)
+      << " a inside the other's membrane. The immersed boundary keeps membranes apart only through the fluid, "
+      << "which a grid of spacing h = " << text(h) << " a cannot resolve in a gap narrower than about h: refine the "
+      << "grid (domain.grid " << sc.domain.grid << ") so that the narrowest gap spans several h, stiffen the "
+      << "membranes (lower G), or start the capsules further apart across the streamlines.";
+  r.status = RunSummary::Status::failed;
+  r.error_code = "capsules_interpenetrated";
+  r.error_message = msg.str();
+  InstabilityReport where;
+  where.step = step;
+  where.t = t;
+  where.reason = "capsules interpenetrated";
+  where.capsule = m.inside_capsule;
+  r.instability = where;
+}
+
+double largest_displacement(const Positions& x, const Positions& before) {
+  double d2 = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) d2 = std::max(d2, (x[i] - before[i]).squaredNorm());
+  return std::sqrt(d2);
+}
+
+// Two capsules closer than h at some time of the run: their interaction there is the grid's.
+void assess_contact(RunSummary& r, const ClosestApproach& closest, double h) {
+  if (!(closest.gap < h)) return;
+  r.warnings.push_back(
+      {"capsules_in_contact",
+       "capsules " + std::to_string(closest.capsule_a) + " and " + std::to_string(closest.capsule_b) + " came within " +
+           text(closest.gap) + " a of each other (gamma_dot t = " + text(closest.t) +
+           "), closer than the grid spacing h = " + text(h) +
+           " a: there the kernel's support spans both membranes, so the film between them is not resolved and the "
+           "pair's interaction near its closest approach depends on h; refine the grid for a gap of several h"});
 }
 
 // Area locking: with K far above the viscous stress, each flat triangle's area is all but fixed,
@@ -257,6 +297,16 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
     diags.emplace_back(sc, c, membranes, x, steps, r.work);
     watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size(), sc.numerics.threads);
   }
+  // Several capsules: how close their membranes come, and whether one passes into another.
+  std::optional<CapsuleContact> contact;
+  if (capsules > 1) {
+    std::vector<CapsuleNodes> parts;
+    for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c)
+      parts.push_back({first, meshes[c].nodes.size(), &membranes.elastic(c).triangles()});
+    contact.emplace(std::move(parts), sc.domain.box, sys.grid().h);
+  }
+  ClosestApproach closest;
+  ContactSchedule contact_schedule;
   RunSnapshots snapshots(sc, membranes, steps, r.work);
   const auto integrator = make_time_integrator(sc.numerics);
   if (linearly_implicit(sc.numerics.integrator))
@@ -305,6 +355,8 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
       diags[c].save(w);
       watches[c].save(w);
     }
+    closest.save(w);
+    contact_schedule.save(w);
     sys.save_state(w);
     integrator->save_state(w);
     sink.on_checkpoint(Checkpoint{done, double(done) * dt, w.bytes()});
@@ -320,6 +372,8 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
       diags[c].load(*state);
       watches[c].load(*state);
     }
+    closest.load(*state);
+    contact_schedule.load(*state);
     sys.load_state(*state);
     integrator->load_state(*state);
     state->expect_end();
@@ -367,6 +421,18 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
           alarm->capsule = int(c);
         }
     }
+    if (!alarm && contact && contact_schedule.due(largest_displacement(x, x_good))) {
+      const ContactMeasure m = contact->measure(x);
+      contact_schedule.measured(m.gap, r.h);
+      closest.update(m, t);
+      if (m.interpenetrated()) {
+        fail_interpenetration(r, sc, r.h, step, t, m);
+        snapshots.write(t - dt, x_good, sink, "last good state before the failure");
+        r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
+        assess_membranes(r, sc, membranes, meshes, x_good);
+        break;
+      }
+    }
     if (!alarm) alarm = diagnose(step, t);
     if (alarm) {
       fail_unstable(r, sc, sys, mesh, step, t, *alarm);
@@ -400,6 +466,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
     attach_linear_theory(r, sc, diags[0]);
     assess_membranes(r, sc, membranes, meshes, x);
   }
+  if (r.error_code != "capsules_interpenetrated") assess_contact(r, closest, r.h);
   r.wall_s = wall_before + seconds_since(t_start);
   return r;
 }

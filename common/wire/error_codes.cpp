@@ -54,6 +54,7 @@ const std::vector<ErrorCode>& error_codes() {
 
       {"numerical_instability", S::job, 0, "the run blew up; the error names the step, the time and the largest stable dt"},
       {"implicit_solve_failed", S::job, 0, "a semi_implicit or ros2 step's GMRES solve missed its tolerance; the error names the step, the time, the residual and what to change"},
+      {"capsules_interpenetrated", S::job, 0, "a node of one capsule passed into another (their gap fell below what the grid resolves); the error names the step, the time, the pair and what to change"},
       {"cancelled", S::job, 0, "the job was cancelled"},
       {"worker_crashed", S::job, 0, "the daemon or the job's own process stopped uncleanly (crash, SIGKILL) while the job ran, --max-attempts times; it is not run again"},
       {"out_of_memory", S::job, 0, "the job needed more memory than its process may use (its estimate with a margin, or --job-memory-limit); make it smaller or raise the limit"},
@@ -64,6 +65,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"under_resolved_membrane", S::warning, 0, "element edges grew longer than the grid spacing: the kernel leaks between nodes"},
       {"membrane_wrinkling", S::warning, 0, "neighbouring elements meet at more than 30 degrees: the membrane wrinkles or folds at the mesh scale"},
       {"unresolved_inertia", S::warning, 0, "the cell Reynolds number exceeds 2: the grid does not resolve the flow at this Reynolds number"},
+      {"capsules_in_contact", S::warning, 0, "two capsules came closer than the grid spacing: the film between them is not resolved"},
       {"membrane_area_locking", S::warning, 0, "the area modulus exceeds 1e5 eta gamma_dot a (1e6 on node patches): the areas lock the membrane's tangential motion"},
   };
   return table;

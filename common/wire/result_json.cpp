@@ -117,7 +117,7 @@ json error_json(const sim::RunSummary& s, const json& spec) {
     put_finite(e, "t", i.t);
     e["worst_element"] = i.worst_element;
     if (capsule_count(spec) > 1) e["capsule"] = i.capsule;
-    put_finite(e, "dt_stable_estimate", i.dt_stable_estimate);
+    if (i.dt_stable_estimate > 0) e["dt_stable_estimate"] = i.dt_stable_estimate;  // 0: not estimated
   }
   return e;
 }

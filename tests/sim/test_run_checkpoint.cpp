@@ -156,3 +156,35 @@ TEST_CASE("the state archive reads back what it wrote and refuses lengths past i
   StateReader bad(huge.bytes());
   CHECK_THROWS_WITH(bad.reals(), Catch::Contains("truncated"));
 }
+
+TEST_CASE("a pair resumed from its checkpoint reports the same closest approach as the uninterrupted run",
+          "[checkpoint]") {
+  // Two capsules 0.1 a apart, closer than h: the contact watch's closest approach and its
+  // schedule of measures go through the checkpoint.
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.2, 16, 0.004, 0.3);
+  sc.domain.box = 6.0;
+  sc.capsule().mesh.n = 8;
+  sc.capsules.push_back(sc.capsule());
+  sc.capsules[0].center = {-1.05, 0.05, 0};
+  sc.capsules[1].center = {1.05, -0.05, 0};
+  sc.outputs.series = {Observable::taylor, Observable::centroid};
+  MemorySink whole;
+  const RunSummary uninterrupted = run_simulation(sc, whole);
+  REQUIRE(uninterrupted.status == RunSummary::Status::succeeded);
+  StopAtStep first(30);
+  REQUIRE(run_simulation(sc, first).status == RunSummary::Status::cancelled);
+  REQUIRE(first.saved);
+  MemorySink rest;
+  const RunSummary resumed = run_simulation(sc, rest, &*first.saved);
+  REQUIRE(resumed.status == RunSummary::Status::succeeded);
+  const auto contact_warning = [](const RunSummary& r) {
+    for (const auto& w : r.warnings)
+      if (w.code == "capsules_in_contact") return w.message;
+    return std::string();
+  };
+  REQUIRE_FALSE(contact_warning(uninterrupted).empty());
+  CHECK(contact_warning(resumed) == contact_warning(uninterrupted));
+  std::vector<Sample> joined = first.samples;
+  joined.insert(joined.end(), rest.samples.begin(), rest.samples.end());
+  require_same_samples(joined, whole.samples);
+}

@@ -301,6 +301,40 @@ TEST_CASE("several capsules: far apart, each deforms as it would alone", "[simul
   CHECK(D_pair != D_alone);  // they do feel each other
 }
 
+TEST_CASE("capsules whose membranes have crossed stop the run with capsules_interpenetrated", "[simulation][capsules]") {
+  // Placed 1.8 a apart (the spec layer refuses this; the engine is handed it directly): each
+  // reaches 0.2 a into the other, which the first step's measure finds.
+  Scene sc = capsule_pair(1.8);
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::failed);
+  CHECK(r.error_code == "capsules_interpenetrated");
+  REQUIRE(r.instability);
+  CHECK(r.instability->step == 1);
+  CHECK_THAT(r.error_message, Catch::Contains("has passed into capsule"));
+  CHECK_THAT(r.error_message, Catch::Contains("refine the grid"));
+  REQUIRE(sink.snapshots.size() == 1);  // the last good state
+  for (const auto& w : r.warnings) CHECK(w.code != "capsules_in_contact");  // the failure says it all
+}
+
+TEST_CASE("capsules closer than the grid spacing get capsules_in_contact, and capsules apart do not", "[simulation][capsules]") {
+  // Surfaces 0.1 a apart on a grid of h = 0.25 a: the film between them is not resolved.
+  Scene sc = capsule_pair(2.1);
+  sc.time.end = 0.02;
+  MemorySink sink;
+  const RunSummary close = run_simulation(sc, sink);
+  REQUIRE(close.status == RunSummary::Status::succeeded);
+  const auto contact = std::find_if(close.warnings.begin(), close.warnings.end(),
+                                    [](const RunWarning& w) { return w.code == "capsules_in_contact"; });
+  REQUIRE(contact != close.warnings.end());
+  CHECK_THAT(contact->message, Catch::Contains("capsules 0 and 1 came within"));
+  // 4a apart: never within h, not a word.
+  MemorySink far_sink;
+  const RunSummary apart = run_simulation(capsule_pair(4.0), far_sink);
+  REQUIRE(apart.status == RunSummary::Status::succeeded);
+  for (const auto& w : apart.warnings) CHECK(w.code != "capsules_in_contact");
+}
+
 TEST_CASE("a mesh coarser than the grid gets a warning that the kernel leaks between its nodes", "[simulation][warnings]") {
   Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 32, 0.002, 0.01);
   sc.capsule().mesh.n = 4;  // edges of about 0.4 a on a grid of h = 0.125 a
