@@ -6,16 +6,15 @@
 // nearly the same velocity, and a strong enough push carries one through the other. The run then
 // goes on without a non-finite value or a bad element and ends with garbage, so it is watched for
 // here:
-//  - the gap: the smallest distance between a node of one capsule and a node of another (periodic
-//    images included), with its pair and time, for the `capsules_in_contact` warning and the
-//    `gap` series;
+//  - the gap: the smallest distance from a node of one capsule to another's membrane (periodic
+//    images included), with its pair and time, for the `capsules_in_contact` warning;
 //  - interpenetration: a node of one capsule inside another's triangulated membrane, by more than
 //    a tenth of h. The node's nearest point on the other's triangles near it gives the distance,
 //    and the sign is that of the angle-weighted pseudo-normal of the feature (face, edge or
 //    vertex) the nearest point lies on (Baerentzen & Aanaes, IEEE TVCG 11, 2005): exact for a
 //    closed, consistently oriented mesh, where a nodal normal at the nearest node misreads points
 //    near a coarse or stretched element's far corner as inside by up to an edge times its tilt. A
-//    node cannot cross deeper than h unseen, as a step moves no node that far.
+//    node cannot cross deeper than h unseen between two measures (ContactSchedule).
 // A measure costs a bounding-sphere test per pair; only pairs within h of touching are searched
 // node by node (the other's triangles near the pair's overlap, binned in cells of side h). The
 // gap is then the distance from a node to the other's surface, where it is below h.
