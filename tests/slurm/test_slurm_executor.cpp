@@ -325,9 +325,15 @@ TEST_CASE("a job whose Slurm job finished while the daemon was down takes its re
 TEST_CASE("a sweep's job array that outlives its daemon is followed again task by task, none submitted twice", "[slurm]") {
   TempDir dir;
   const auto args = slurm_args(dir, {"--checkpoint-every", "0.5", "--max-attempts", "1"});
+  // Twice the steps of the other tests' jobs, so that a child besides the first is still
+  // unfinished when the first has passed a checkpoint (the one-node cluster runs two tasks at a
+  // time): that one is then left as if its id had never been written down (one that had finished
+  // would never be looked at again).
   json sweep = tiny_job(20.0, "array-reattach");
+  sweep["time"]["dt"] = 0.001;
   sweep["sweep"] = {{"domain.grid", {12, 16, 20}}};
   std::vector<std::string> ids, slurm_ids(3);
+  std::size_t victim = 0;
   {
     Daemon first(dir.path() / "data", args);
     const auto r = first.post("/v1/jobs", sweep.dump());
@@ -339,13 +345,16 @@ TEST_CASE("a sweep's job array that outlives its daemon is followed again task b
       return std::none_of(slurm_ids.begin(), slurm_ids.end(), [](const std::string& s) { return s.empty(); });
     }, 60s));
     REQUIRE(wait_until([&] { return past_its_checkpoint(first, ids[0]); }, 60s));
+    for (std::size_t i = 1; i < 3 && victim == 0; ++i)
+      if (job_status(first, ids[i]).at("status") == "running") victim = i;
     first.kill_hard();
   }
-  // The second child as if the daemon had died before it wrote its task's id down.
-  const std::string array_name = job_name_in_squeue(slurm_ids[1]);
+  REQUIRE(victim > 0);
+  // That child as if the daemon had died before it wrote its task's id down.
+  const std::string array_name = job_name_in_squeue(slurm_ids[victim]);
   REQUIRE(array_name.rfind("ghostflow-sweep-", 0) == 0);
-  const std::string task = slurm_ids[1].substr(slurm_ids[1].find('_') + 1);  // the order the children joined in
-  leave_as_if_died_right_after_sbatch(dir, ids[1], array_name + " " + task);
+  const std::string task = slurm_ids[victim].substr(slurm_ids[victim].find('_') + 1);  // the order they joined in
+  leave_as_if_died_right_after_sbatch(dir, ids[victim], array_name + " " + task);
   Daemon d(dir.path() / "data", args);
   INFO(d.log());
   for (std::size_t i = 0; i < 3; ++i) {
