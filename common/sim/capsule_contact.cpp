@@ -268,15 +268,26 @@ void ContactSchedule::load(StateReader& r) {
 
 CapsuleContact::CapsuleContact(std::vector<CapsuleNodes> capsules, double box, double h)
     : capsules_(std::move(capsules)), box_(box), h_(h) {
-  if (capsules_.size() < 2) return;
   for (const auto& c : capsules_) topology_.push_back(topology_of(c));
 }
 
 ContactMeasure CapsuleContact::measure(const Positions& x) const {
   ContactMeasure m;
-  if (capsules_.size() < 2) return m;
   std::vector<Sphere> spheres;
   for (const auto& c : capsules_) spheres.push_back(bounding_sphere(x, c));
+  // Each capsule against its own periodic images (a capsule stretched to the box's size): the
+  // 26 nearest, whichever its bounding sphere comes within h of. The capsule's nodes against the
+  // image at -s and against the one at +s are the two directions of the pair (capsule, image at -s).
+  for (std::size_t a = 0; a < capsules_.size(); ++a)
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k) {
+          const Vec3 shift = box_ * Vec3(i, j, k);
+          if ((i == 0 && j == 0 && k == 0) || shift.norm() > 2 * spheres[a].radius + h_) continue;
+          Sphere image = spheres[a];
+          image.centre -= shift;
+          search(x, capsules_[a], spheres[a], capsules_[a], topology_[a], image, shift, h_, int(a), int(a), m);
+        }
   for (std::size_t a = 0; a < capsules_.size(); ++a)
     for (std::size_t b = a + 1; b < capsules_.size(); ++b) {
       const Vec3 shift = nearest_image_shift(spheres[a].centre, spheres[b].centre, box_);

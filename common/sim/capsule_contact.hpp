@@ -1,5 +1,7 @@
 #pragma once
-// How close the membranes of different capsules come, and whether one has passed into another.
+// How close the membranes of different capsules come, and whether one has passed into another
+// (a capsule's own periodic images count as other capsules: one stretched to the box's size meets
+// itself through the boundary).
 // Nothing in the immersed boundary method keeps two membranes apart: they feel each other only
 // through the fluid, and once their gap is below about the grid spacing h the kernel's support
 // spans both, so the grid cannot resolve the film between them, the two membranes move with
@@ -44,9 +46,9 @@ struct SurfaceTopology {
 
 struct ContactMeasure {
   // The smallest distance from a node of one capsule to the membrane of another, units of a;
-  // infinite when no pair's bounding spheres come within h of each other (or there is one capsule).
+  // infinite when no pair's bounding spheres come within h of each other.
   double gap = std::numeric_limits<double>::infinity();
-  int capsule_a = -1, capsule_b = -1;  // the pair at that gap
+  int capsule_a = -1, capsule_b = -1;  // the pair at that gap (the same twice: a capsule and its image)
   // The deepest node of one capsule inside another (units of a), 0 when none is inside by more
   // than the tolerance; the node (its index within its capsule), its capsule and the one it is inside.
   double penetration = 0;

@@ -120,12 +120,16 @@ void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const Linea
 // prevent once their gap is below the grid spacing (capsule_contact.hpp).
 void fail_interpenetration(RunSummary& r, const Scene& sc, double h, long step, double t, const ContactMeasure& m) {
   std::ostringstream msg;
-  msg << "capsule " << m.inside_capsule << " has passed into capsule " << m.host_capsule << " at step " << step
+  const std::string host = m.host_capsule == m.inside_capsule ? "its own periodic image"
+                                                               : "capsule " + std::to_string(m.host_capsule);
+  msg << "capsule " << m.inside_capsule << " has passed into " << host << " at step " << step
       << " (gamma_dot t = " << t << "): its node " << m.inside_node << " is " << text(m.penetration)
       << " a inside the other's membrane. The immersed boundary keeps membranes apart only through the fluid, "
       << "which a grid of spacing h = " << text(h) << " a cannot resolve in a gap narrower than about h: refine the "
       << "grid (domain.grid " << sc.domain.grid << ") so that the narrowest gap spans several h, stiffen the "
-      << "membranes (lower G), or start the capsules further apart across the streamlines.";
+      << "membranes (lower G), or " << (m.host_capsule == m.inside_capsule ? "enlarge the box (domain.box)"
+                                                                           : "start the capsules further apart across the streamlines")
+      << ".";
   r.status = RunSummary::Status::failed;
   r.error_code = "capsules_interpenetrated";
   r.error_message = msg.str();
@@ -146,13 +150,18 @@ double largest_displacement(const Positions& x, const Positions& before) {
 // Two capsules closer than h at some time of the run: their interaction there is the grid's.
 void assess_contact(RunSummary& r, const ClosestApproach& closest, double h) {
   if (!(closest.gap < h)) return;
+  const std::string who = closest.capsule_a == closest.capsule_b
+                              ? "capsule " + std::to_string(closest.capsule_a) + " and its own periodic image"
+                              : "capsules " + std::to_string(closest.capsule_a) + " and " + std::to_string(closest.capsule_b);
   r.warnings.push_back(
       {"capsules_in_contact",
-       "capsules " + std::to_string(closest.capsule_a) + " and " + std::to_string(closest.capsule_b) + " came within " +
+       who + " came within " +
            text(closest.gap) + " a of each other (gamma_dot t = " + text(closest.t) +
            "), closer than the grid spacing h = " + text(h) +
            " a: there the kernel's support spans both membranes, so the film between them is not resolved and the "
-           "pair's interaction near its closest approach depends on h; refine the grid for a gap of several h"});
+           "pair's interaction near its closest approach depends on h; " +
+           (closest.capsule_a == closest.capsule_b ? "enlarge the box (domain.box), or refine the grid for a gap of several h"
+                                                   : "refine the grid for a gap of several h")});
 }
 
 // Area locking: with K far above the viscous stress, each flat triangle's area is all but fixed,
@@ -297,14 +306,12 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
     diags.emplace_back(sc, c, membranes, x, steps, r.work);
     watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size(), sc.numerics.threads);
   }
-  // Several capsules: how close their membranes come, and whether one passes into another.
-  std::optional<CapsuleContact> contact;
-  if (capsules > 1) {
-    std::vector<CapsuleNodes> parts;
-    for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c)
-      parts.push_back({first, meshes[c].nodes.size(), &membranes.elastic(c).triangles()});
-    contact.emplace(std::move(parts), sc.domain.box, sys.grid().h);
-  }
+  // How close the capsules' membranes come (to each other's and their own periodic images), and
+  // whether one passes into another.
+  std::vector<CapsuleNodes> capsule_nodes;
+  for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c)
+    capsule_nodes.push_back({first, meshes[c].nodes.size(), &membranes.elastic(c).triangles()});
+  const CapsuleContact contact(std::move(capsule_nodes), sc.domain.box, sys.grid().h);
   ClosestApproach closest;
   ContactSchedule contact_schedule;
   RunSnapshots snapshots(sc, membranes, steps, r.work);
@@ -421,8 +428,8 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
           alarm->capsule = int(c);
         }
     }
-    if (!alarm && contact && contact_schedule.due(largest_displacement(x, x_good))) {
-      const ContactMeasure m = contact->measure(x);
+    if (!alarm && contact_schedule.due(largest_displacement(x, x_good))) {
+      const ContactMeasure m = contact.measure(x);
       contact_schedule.measured(m.gap, r.h);
       closest.update(m, t);
       if (m.interpenetrated()) {

@@ -149,3 +149,25 @@ TEST_CASE("a node just above a coarse element's far corner is outside, and just 
   CHECK(inside_wrongly == 0);
   CHECK(missed == 0);
 }
+
+TEST_CASE("a capsule stretched to the box's size meets its own periodic image", "[contact]") {
+  // A sphere stretched along x to 3.9 a in a 4 a box: 0.1 a from its image through the boundary;
+  // to 4.2 a, 0.2 a inside it.
+  TriMesh s = make_cubed_sphere(12, 1.0);
+  const auto stretched = [&](double length) {
+    Positions x = s.nodes;
+    for (auto& p : x) p.x() *= 0.5 * length;
+    return x;
+  };
+  const CapsuleContact watch({{0, s.nodes.size(), &s.tris}}, 4.0, 0.25);
+  const ContactMeasure near = watch.measure(stretched(3.9));
+  CHECK(near.gap == Approx(0.1).margin(1e-9));
+  CHECK(near.capsule_a == 0);
+  CHECK(near.capsule_b == 0);
+  CHECK_FALSE(near.interpenetrated());
+  const ContactMeasure across = watch.measure(stretched(4.2));
+  REQUIRE(across.interpenetrated());
+  CHECK(across.inside_capsule == 0);
+  CHECK(across.host_capsule == 0);
+  CHECK(std::isinf(watch.measure(stretched(2.0)).gap));  // a lone sphere in its box: nothing near
+}

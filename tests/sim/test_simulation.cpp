@@ -335,6 +335,24 @@ TEST_CASE("capsules closer than the grid spacing get capsules_in_contact, and ca
   for (const auto& w : apart.warnings) CHECK(w.code != "capsules_in_contact");
 }
 
+TEST_CASE("a capsule closer to its own periodic image than the grid spacing gets capsules_in_contact",
+          "[simulation][capsules]") {
+  // A unit sphere in a 2.1 a box (the spec layer refuses boxes this small): 0.1 a from its
+  // images, with h = 0.13 a.
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 16, 0.002, 0.01);
+  sc.domain.box = 2.1;
+  sc.flow.driver = Driver::imposed;
+  sc.capsule().mesh.n = 8;
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  const auto contact = std::find_if(r.warnings.begin(), r.warnings.end(),
+                                    [](const RunWarning& w) { return w.code == "capsules_in_contact"; });
+  REQUIRE(contact != r.warnings.end());
+  CHECK_THAT(contact->message, Catch::Contains("capsule 0 and its own periodic image came within"));
+  CHECK_THAT(contact->message, Catch::Contains("refine the grid"));
+}
+
 TEST_CASE("a mesh coarser than the grid gets a warning that the kernel leaks between its nodes", "[simulation][warnings]") {
   Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 0.05, 32, 0.002, 0.01);
   sc.capsule().mesh.n = 4;  // edges of about 0.4 a on a grid of h = 0.125 a
