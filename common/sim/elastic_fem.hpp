@@ -11,6 +11,7 @@
 #include "mesh.hpp"
 #include "nodes_seen.hpp"
 #include "strain_energy.hpp"
+#include "target_clones.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
@@ -77,7 +78,7 @@ class ElasticFem final : public ForceTerm {
   // The derivative rows of elements [begin, end) (whole vectors) along v, from the kept
   // linearisation: the implicit steps' hot loop, vectorised across elements and compiled twice
   // like element_gradients.
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradient_derivatives(std::size_t begin,
+  GHOSTFLOW_TARGET_CLONES void element_gradient_derivatives(std::size_t begin,
                                                                                        std::size_t end,
                                                                                        const std::vector<Vec3>& v);
   // Adds minus the per-element gradient rows into out, node by node (gather, no atomics).
@@ -85,7 +86,7 @@ class ElasticFem final : public ForceTerm {
   // The energy gradient rows of elements [begin, end) (whole vectors), and their area ratios:
   // the hot loop, vectorised across elements and compiled twice (target_clones) for the
   // project's baseline and for x86-64-v3 (AVX2, FMA).
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void element_gradients(std::size_t begin, std::size_t end,
+  GHOSTFLOW_TARGET_CLONES void element_gradients(std::size_t begin, std::size_t end,
                                                                            const Positions& x);
 
   std::vector<Triangle> tris_;

@@ -19,6 +19,7 @@
 #include "force_term.hpp"
 #include "mesh.hpp"
 #include "scene.hpp"
+#include "target_clones.hpp"
 
 #include <array>
 
@@ -62,9 +63,9 @@ class HelfrichBending final : public ForceTerm {
   void measure(const Positions& x, Geometry& g) const;
   // The per-triangle loops of measure() and add_forces() over triangles [begin, end): compiled
   // twice (target_clones), for the project's baseline and for x86-64-v3 (AVX2, FMA).
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void measure_triangles(std::size_t begin, std::size_t end,
+  GHOSTFLOW_TARGET_CLONES void measure_triangles(std::size_t begin, std::size_t end,
                                                                            const Positions& x, Geometry& g) const;
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void triangle_gradients(std::size_t begin, std::size_t end,
+  GHOSTFLOW_TARGET_CLONES void triangle_gradients(std::size_t begin, std::size_t end,
                                                                             const Positions& x, const Geometry& g);
 
   BendingModulus modulus_;

@@ -6,6 +6,7 @@
 // grid indices are.
 #include "delta_kernel.hpp"
 #include "fluid_solver.hpp"
+#include "target_clones.hpp"
 #include "types.hpp"
 
 #include <array>
@@ -60,16 +61,16 @@ class IbCoupling {
   // The per-node kernels of spread and interpolate, compiled twice (target_clones): for the
   // baseline the project builds for, and for x86-64-v3 (AVX2, FMA), chosen once at load time by
   // what the CPU supports. The z-rows of a stencil are 4 doubles: one AVX2 register.
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void spread_nodes(
+  GHOSTFLOW_TARGET_CLONES static void spread_nodes(
       const Stencil* begin, const Stencil* end, Layout grid, const Vec3* force, double inv_h3, double* fx, double* fy,
       double* fz);
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void interpolate_nodes(
+  GHOSTFLOW_TARGET_CLONES static void interpolate_nodes(
       const Stencil* begin, const Stencil* end, Layout grid, const double* ux, const double* uy, const double* uz,
       Vec3* u);
   Layout layout() const { return {grid_.n, grid_.n * grid_.nz_pad, grid_.nz_pad}; }
   // The weights of the nodes in stencil slots [begin, end) (slot k holds node order_[k]),
   // vectorised across nodes and compiled twice like the kernels.
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void fill_stencils(std::size_t begin, std::size_t end, const Positions& x);
+  GHOSTFLOW_TARGET_CLONES void fill_stencils(std::size_t begin, std::size_t end, const Positions& x);
 
   PeriodicGrid grid_;
   KernelType kernel_;

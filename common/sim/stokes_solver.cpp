@@ -6,6 +6,7 @@
 #include "fluid_solver.hpp"
 #include "navier_stokes_solver.hpp"
 #include "pruned_transforms.hpp"
+#include "target_clones.hpp"
 
 #include <omp.h>
 
@@ -85,7 +86,7 @@ class StokesSolver final : public FluidSolver {
 
   // Selects of constants written as arithmetic on 0/1 flags: GCC turns `s2 > 0 ? s2 : 1` into
   // branches around the divisions, which stops the loop from vectorising.
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] void row_factors(int nzc, double lxy, double sxy, double keep_xy, double norm, double* __restrict green,
+  GHOSTFLOW_TARGET_CLONES void row_factors(int nzc, double lxy, double sxy, double keep_xy, double norm, double* __restrict green,
                    double* __restrict q) const {
     const double *__restrict dz = sz_.d.data(), *__restrict lz = sz_.lap.data();
     const char* __restrict kz = sz_.keep.data();
@@ -99,7 +100,7 @@ class StokesSolver final : public FluidSolver {
     }
   }
 
-  [[gnu::target_clones("arch=x86-64-v3", "default")]] static void update_row(int nzc, double ax, double ay, const double* __restrict dz, const double* __restrict green,
+  GHOSTFLOW_TARGET_CLONES static void update_row(int nzc, double ax, double ay, const double* __restrict dz, const double* __restrict green,
                          const double* __restrict q, double* __restrict fx, double* __restrict fy,
                          double* __restrict fz) {
     for (int k = 0; k < nzc; ++k) {
