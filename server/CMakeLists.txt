@@ -63,11 +63,15 @@ file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/store/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/auth/")
-add_executable(ghostflowd ${SERVER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_web_files.cpp
-                          ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_example_jobs.cpp)
+# The web page and the example jobs as a library of their own: the daemon and the API's fuzz
+# target (tests/fuzz) link the same generated files.
+add_library(ghostflow_embedded_files STATIC ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_web_files.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_example_jobs.cpp)
+target_include_directories(ghostflow_embedded_files PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(ghostflowd ${SERVER_SOURCES})
 target_compile_definitions(ghostflowd PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}")
 target_include_directories(ghostflowd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ghostflowd PRIVATE ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
+target_link_libraries(ghostflowd PRIVATE ghostflow_embedded_files ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11
                       spdlog::spdlog ghostflow_boost SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 

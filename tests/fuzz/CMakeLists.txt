@@ -38,7 +38,7 @@ add_library(ghostflow_fuzz_server STATIC ${GHOSTFLOW_FUZZ_SERVER_SOURCES} ${PROJ
 target_include_directories(ghostflow_fuzz_server PUBLIC ${PROJECT_SOURCE_DIR}/server ${PROJECT_BINARY_DIR}/server/generated)
 target_compile_definitions(ghostflow_fuzz_server PRIVATE GHOSTFLOW_VERSION="${PROJECT_VERSION}" ${ghostflow_fuzz_defines})
 target_compile_options(ghostflow_fuzz_server PRIVATE ${ghostflow_fuzz_sanitize} -fsanitize=fuzzer-no-link)
-target_link_libraries(ghostflow_fuzz_server PUBLIC ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim
+target_link_libraries(ghostflow_fuzz_server PUBLIC ghostflow_embedded_files ghostflow_auth ghostflow_store ghostflow_wire ghostflow_spec ghostflow_sim
                       spdlog::spdlog ghostflow_boost SQLite::SQLite3 Threads::Threads)
 
 function(ghostflow_fuzzer name)

@@ -55,6 +55,7 @@
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -248,6 +249,24 @@ void check_response(const gs::ApiRequest& req, const gs::ApiResponse& res) {
 
   if (res.content_type == "text/csv; charset=utf-8") {
     if (s != 200) finding("CSV with a status other than 200", req, res.body);
+    return;
+  }
+  // The web page's files (GET / and /static/...): a page type, served with its security headers,
+  // and nothing but the tag on a 304.
+  static const std::set<std::string> page_types = {"text/html; charset=utf-8", "text/javascript; charset=utf-8",
+                                                   "text/css; charset=utf-8", "image/svg+xml",
+                                                   "text/plain; charset=utf-8"};
+  if (page_types.count(res.content_type)) {
+    if (s != 200 && s != 304) finding("a page file with a status other than 200 or 304", req, std::to_string(s));
+    if (s == 304 && !res.body.empty()) finding("a 304 with a body", req, res.body);
+    for (const char* header : {"ETag", "Content-Security-Policy", "X-Content-Type-Options"})
+      if (!has_header(res, header)) finding("a page file without its security headers", req, header);
+    return;
+  }
+  // Snapshot downloads: VTK XML, or the raw bytes of a legacy file.
+  if (res.content_type == "application/xml" || res.content_type == "application/octet-stream") {
+    if (s != 200) finding("a download with a status other than 200", req, std::to_string(s));
+    if (!has_header(res, "Content-Disposition")) finding("a download without Content-Disposition", req, res.content_type);
     return;
   }
   if (res.content_type != "application/json") finding("unexpected content type", req, res.content_type);
