@@ -369,6 +369,14 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
     sink.on_checkpoint(Checkpoint{done, double(done) * dt, w.bytes()});
   };
 
+  // Every run that fails at step time t keeps the state it started that step from, so a user can
+  // see where it broke, and says what its membranes had become by then.
+  const auto keep_last_good_state = [&](double t) {
+    snapshots.write(t - dt, x_good, sink, "last good state before the failure");
+    r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
+    assess_membranes(r, sc, membranes, meshes, x_good);
+  };
+
   long first_step = 1;
   if (resumed) {
     Positions saved = state->positions();
@@ -416,9 +424,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
         record_solve(*r.implicit, *solve);
         if (!solve->converged) {
           fail_solve(r, sc, step, t, *solve);
-          snapshots.write(t - dt, x_good, sink, "last good state before the failure");
-          r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
-          assess_membranes(r, sc, membranes, meshes, x_good);
+          keep_last_good_state(t);
           break;
         }
       }
@@ -434,19 +440,14 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
       closest.update(m, t);
       if (m.interpenetrated()) {
         fail_interpenetration(r, sc, r.h, step, t, m);
-        snapshots.write(t - dt, x_good, sink, "last good state before the failure");
-        r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
-        assess_membranes(r, sc, membranes, meshes, x_good);
+        keep_last_good_state(t);
         break;
       }
     }
     if (!alarm) alarm = diagnose(step, t);
     if (alarm) {
       fail_unstable(r, sc, sys, mesh, step, t, *alarm);
-      // Every failed run keeps its last good state, so a user can see where it broke.
-      snapshots.write(t - dt, x_good, sink, "last good state before the failure");
-      r.error_message += " Its last good state (gamma_dot t = " + text(t - dt) + ") is saved as a VTK snapshot.";
-      assess_membranes(r, sc, membranes, meshes, x_good);
+      keep_last_good_state(t);
       break;
     }
     r.steps = step;

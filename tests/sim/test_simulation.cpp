@@ -262,6 +262,13 @@ Scene capsule_pair(double separation) {
   return sc;
 }
 
+// The run's contact warning, or null.
+const RunWarning* contact_warning(const RunSummary& r) {
+  for (const auto& w : r.warnings)
+    if (w.code == "capsules_in_contact") return &w;
+  return nullptr;
+}
+
 }  // namespace
 
 TEST_CASE("several capsules: one pass over all nodes, diagnostics and outcomes per capsule", "[simulation][capsules]") {
@@ -314,7 +321,7 @@ TEST_CASE("capsules whose membranes have crossed stop the run with capsules_inte
   CHECK_THAT(r.error_message, Catch::Contains("has passed into capsule"));
   CHECK_THAT(r.error_message, Catch::Contains("refine the grid"));
   REQUIRE(sink.snapshots.size() == 1);  // the last good state
-  for (const auto& w : r.warnings) CHECK(w.code != "capsules_in_contact");  // the failure says it all
+  CHECK(contact_warning(r) == nullptr);  // the failure says it all
 }
 
 TEST_CASE("capsules closer than the grid spacing get capsules_in_contact, and capsules apart do not", "[simulation][capsules]") {
@@ -324,15 +331,14 @@ TEST_CASE("capsules closer than the grid spacing get capsules_in_contact, and ca
   MemorySink sink;
   const RunSummary close = run_simulation(sc, sink);
   REQUIRE(close.status == RunSummary::Status::succeeded);
-  const auto contact = std::find_if(close.warnings.begin(), close.warnings.end(),
-                                    [](const RunWarning& w) { return w.code == "capsules_in_contact"; });
-  REQUIRE(contact != close.warnings.end());
+  const RunWarning* contact = contact_warning(close);
+  REQUIRE(contact);
   CHECK_THAT(contact->message, Catch::Contains("capsules 0 and 1 came within"));
   // 4a apart: never within h, not a word.
   MemorySink far_sink;
   const RunSummary apart = run_simulation(capsule_pair(4.0), far_sink);
   REQUIRE(apart.status == RunSummary::Status::succeeded);
-  for (const auto& w : apart.warnings) CHECK(w.code != "capsules_in_contact");
+  CHECK(contact_warning(apart) == nullptr);
 }
 
 TEST_CASE("a capsule closer to its own periodic image than the grid spacing gets capsules_in_contact",
@@ -346,9 +352,8 @@ TEST_CASE("a capsule closer to its own periodic image than the grid spacing gets
   MemorySink sink;
   const RunSummary r = run_simulation(sc, sink);
   REQUIRE(r.status == RunSummary::Status::succeeded);
-  const auto contact = std::find_if(r.warnings.begin(), r.warnings.end(),
-                                    [](const RunWarning& w) { return w.code == "capsules_in_contact"; });
-  REQUIRE(contact != r.warnings.end());
+  const RunWarning* contact = contact_warning(r);
+  REQUIRE(contact);
   CHECK_THAT(contact->message, Catch::Contains("capsule 0 and its own periodic image came within"));
   CHECK_THAT(contact->message, Catch::Contains("refine the grid"));
 }
