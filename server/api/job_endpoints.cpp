@@ -6,6 +6,7 @@
 #include "api/job_admission.hpp"
 #include "api/job_json.hpp"
 #include "api/known_fft_plans.hpp"
+#include "api/list_page.hpp"
 #include "api/sweep_endpoints.hpp"
 #include "api/user_quota.hpp"
 #include "log_text.hpp"
@@ -14,15 +15,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <limits>
-
 namespace ghostflow::server {
 
 namespace {
 
 using json = nlohmann::json;
-
-constexpr long long default_page = 50, max_page = 1000;
 
 // A client that gets 503 queue_full may try again after this many seconds.
 constexpr const char* queue_full_retry_after_s = "30";
@@ -96,12 +93,9 @@ ApiResponse list_jobs(ApiContext& ctx, const ApiCall& call) {
       statuses.push_back(*s);
     }
   }
-  const auto limit = integer_param(call.target, "limit", 1, max_page);
-  if (const auto* refusal = std::get_if<ApiResponse>(&limit)) return *refusal;
-  const auto offset = integer_param(call.target, "offset", 0, std::numeric_limits<long long>::max());
-  if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
-
-  const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
+  const auto paging = list_page(call.target);
+  if (const auto* refusal = std::get_if<ApiResponse>(&paging)) return *refusal;
+  const auto [lim, off] = std::get<ListPage>(paging);
   const auto owner = list_owner_filter(call);
   if (const auto* refusal = std::get_if<ApiResponse>(&owner)) return *refusal;
   const auto page = ctx.store.list(statuses, lim, off, std::get<OwnerFilter>(owner));

@@ -7,6 +7,7 @@
 #include "api/job_endpoints.hpp"
 #include "api/job_json.hpp"
 #include "api/known_fft_plans.hpp"
+#include "api/list_page.hpp"
 #include "api/user_quota.hpp"
 #include "log_text.hpp"
 #include "spec/sweep.hpp"
@@ -15,15 +16,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <limits>
-
 namespace ghostflow::server {
 
 namespace {
 
 using json = nlohmann::json;
-
-constexpr long long default_page = 50, max_page = 1000;
 
 // In the order expand_sweep varies them (the keys of the "sweep" object, first slowest).
 json axes_of(const json& sweep) {
@@ -153,11 +150,9 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
 }
 
 ApiResponse list_sweeps(ApiContext& ctx, const ApiCall& call) {
-  const auto limit = integer_param(call.target, "limit", 1, max_page);
-  if (const auto* refusal = std::get_if<ApiResponse>(&limit)) return *refusal;
-  const auto offset = integer_param(call.target, "offset", 0, std::numeric_limits<long long>::max());
-  if (const auto* refusal = std::get_if<ApiResponse>(&offset)) return *refusal;
-  const long long lim = std::get<0>(limit).value_or(default_page), off = std::get<0>(offset).value_or(0);
+  const auto paging = list_page(call.target);
+  if (const auto* refusal = std::get_if<ApiResponse>(&paging)) return *refusal;
+  const auto [lim, off] = std::get<ListPage>(paging);
   const auto owner = list_owner_filter(call);
   if (const auto* refusal = std::get_if<ApiResponse>(&owner)) return *refusal;
   const auto page = ctx.store.list_sweeps(lim, off, std::get<OwnerFilter>(owner));

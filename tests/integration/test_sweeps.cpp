@@ -51,6 +51,15 @@ TEST_CASE("a time-step sweep runs as three jobs and tabulates their Richardson e
   REQUIRE(sweep.at("jobs").size() == 3);
   CHECK(sweep["jobs"][2].at("settings") == json{{"time.dt", 0.0005}});
   CHECK(total(d, "/v1/sweeps") == 1);
+  // Listings page as the job list does: ?limit from 1 to 1000, ?offset from 0.
+  const json past_end = d.get("/v1/sweeps?limit=1&offset=1").json();
+  CHECK(past_end.at("total") == 1);
+  CHECK(past_end.at("sweeps").empty());
+  CHECK(d.get("/v1/sweeps?limit=1").json().at("sweeps").at(0).at("id") == sweep_id);
+  const auto zero = d.get("/v1/sweeps?limit=0");
+  CHECK(zero.status == 400);
+  CHECK(zero.json().at("error").at("code") == "invalid_parameter");
+  CHECK(d.get("/v1/sweeps?offset=-1").status == 400);
 
   const auto t = d.get("/v1/sweeps/" + sweep_id + "/table");
   REQUIRE(t.status == 200);
