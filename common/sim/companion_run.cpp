@@ -1,5 +1,7 @@
 #include "companion_run.hpp"
 
+#include "periodic_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,16 +29,20 @@ double largest_extent(const Scene& sc) {
 
 int even(double n) { return 2 * int(std::lround(n / 2)); }
 
-// The coarser grid: N/2, else 2N/3, as long as the capsule plus the kernel's reach (4h) fits.
+// The coarser grid: N/2, else 2N/3, as long as the capsule plus the kernel's reach (4h) fits and
+// h stays within what a job may have.
 std::optional<int> coarser_grid(const Scene& sc, std::string* why_not) {
   const double extent = largest_extent(sc);
   for (const double ratio : {2.0, 1.5}) {
     const int n = even(sc.domain.grid / ratio);
-    if (n >= min_grid && n < sc.domain.grid && extent + 4 * sc.domain.box / n < sc.domain.box) return n;
+    if (n >= min_grid && n < sc.domain.grid && extent + 4 * sc.domain.box / n < sc.domain.box &&
+        sc.domain.box / n <= max_grid_spacing)
+      return n;
   }
   if (why_not)
     *why_not = "no coarser grid than " + std::to_string(sc.domain.grid) +
-               " is even, at least 8 and leaves room in the box for the capsule plus 4 grid spacings: use "
+               " is even, at least 8, no coarser than a and leaves room in the box for the capsule plus 4 grid "
+               "spacings: use "
                "{\"companion\": \"dt\"} or \"mesh\", or refine the grid";
   return std::nullopt;
 }

@@ -69,9 +69,10 @@ MembranePhaseSummary MembranePhase::summary() const {
   s.half_turns = int(crossings.size());
   // The period from the late half turns: those that start in the last half of the run, when there
   // are at least two; otherwise every half turn after the first (which carries the start-up).
+  // crossings[k] ends half turn k + 1, so the second half turn runs from crossings[0].
   if (crossings.size() < 3) return s;
   const double t_late = t_.front() + 0.5 * (t_.back() - t_.front());
-  std::size_t from = 1;
+  std::size_t from = 0;
   const auto late = std::find_if(crossings.begin(), crossings.end(), [&](double tc) { return tc >= t_late; });
   if (crossings.end() - late >= 3) from = std::size_t(late - crossings.begin());
   const double half = (crossings.back() - crossings[from]) / double(crossings.size() - 1 - from);

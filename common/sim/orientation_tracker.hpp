@@ -11,10 +11,16 @@
 // enough that the axis turns by less than 90 degrees between them (a tumbling capsule turns at most
 // at about gamma_dot/2: 29 degrees per unit of gamma_dot*t).
 //
-// Regimes: "tumbling" (the axis flipped), "steady", "swinging" (at least two reversals in the
-// last half), "settling" (still turning towards its angle, its membrane having turned at least a
-// half turn) and "undetermined" (neither flipped nor settled, its membrane not yet a half turn
-// round: too short to say; classify_motion adds the membrane's part).
+// A flip is the axis passing from one half-plane about the flow direction into the next, counted
+// once the angle is flip_margin_deg past the gradient direction, at the time of its last crossing:
+// an axis that starts on the gradient direction (tilt 90) or wavers across it by the section's
+// noise has not flipped.
+//
+// Regimes: "tumbling" (the axis flipped), "steady" (inclination and D settled over the last half),
+// "swinging" (at least two reversals in the last half), "settling" (still turning towards its
+// angle, or still deforming, its membrane having turned at least a half turn) and "undetermined"
+// (neither flipped nor settled, its membrane not yet a half turn round: too short to say;
+// classify_motion adds the membrane's part).
 #include "state_archive.hpp"
 
 #include <optional>
@@ -31,7 +37,8 @@ struct MotionSummary {
   int late_flips = 0;                 // of those, in the last half of the run: 0 with flips > 0 is a
                                       // capsule that flipped early and has not since (still "tumbling")
   std::optional<double> flip_period;  // gamma_dot*t between successive flips (a half turn)
-  double late_min_deg = 0, late_max_deg = 0;  // inclination range over the last half of the run
+  double late_min_deg = 0, late_max_deg = 0;  // inclination range over the last half of the run,
+                                              // its middle shifted by half turns into (-90, 90]
   // From the membrane's material points (membrane_phase.hpp), when the run followed them.
   std::optional<double> membrane_rotation_deg;  // net turn of the membrane, negative clockwise
   int membrane_half_turns = 0;
@@ -55,17 +62,22 @@ class OrientationTracker {
   // Nothing before two samples.
   std::optional<MotionSummary> summary() const;
 
-  // A range below this over the last half is "steady" (the section's own noise is ~1 degree).
+  // A range below this over the last half is "steady" (the section's own noise is ~1 degree)...
   static constexpr double steady_range_deg = 2.0;
+  // ... when D's range over the last half is below this fraction of its mean as well (a capsule
+  // still deforming towards its shape holds its inclination near 45 degrees meanwhile).
+  static constexpr double steady_D_fraction = 0.05;
   // A change of direction counts when the angle comes back by more than this.
   static constexpr double reversal_deg = 0.5;
+  // A flip counts once the axis is this far past the gradient direction.
+  static constexpr double flip_margin_deg = 5.0;
   // What the tracker has seen, for a checkpoint (state_archive.hpp).
   void save(StateWriter& w) const;
   void load(StateReader& r);
 
  private:
-  std::vector<double> t_, unwrapped_;
-  std::vector<double> flip_times_;
+  std::vector<double> flip_times() const;
+  std::vector<double> t_, unwrapped_, D_;
 };
 
 }  // namespace ghostflow::sim

@@ -5,6 +5,11 @@
 
 namespace ghostflow::sim {
 
+// The coarsest grid spacing a job may have, in units of a: past it the kernel's support (4 h)
+// spans twice the capsule's diameter and the membrane is not resolved at all; no accuracy claim
+// could be made for it.
+constexpr double max_grid_spacing = 1.0;
+
 struct PeriodicGrid {
   int n = 0;         // nodes per side
   double box = 0;    // side length L

@@ -8,8 +8,9 @@ namespace {
 // Bump when anything written changes order or meaning: an older checkpoint is then refused and
 // its job runs again from t = 0 instead of resuming from a misread state.
 constexpr std::string_view magic = "ghostflow-checkpoint";
-// 2: the integrator's state; 3: its first guesses' two-step history; 4: the capsules' closest approach
-constexpr std::int64_t format_version = 4;
+// 2: the integrator's state; 3: its first guesses' two-step history; 4: the capsules' closest approach;
+// 5: the orientation tracker's D samples in place of its flip times
+constexpr std::int64_t format_version = 5;
 
 void write_work(StateWriter& w, const WorkCounters& c) {
   for (const long v : {c.force_evaluations, c.spreads, c.fluid_solves, c.interpolations, c.section_cuts, c.histograms,

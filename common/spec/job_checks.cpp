@@ -4,6 +4,7 @@
 #include "job_spec.hpp"
 #include "json_input.hpp"
 #include "sim/inertia_limits.hpp"
+#include "sim/periodic_grid.hpp"
 #include "sim/time_step_choice.hpp"
 
 #include <array>
@@ -54,6 +55,12 @@ void check_auto_time_step(FieldReader& r, sim::Scene& s) {
 // membrane would feel its own periodic image through the kernel.
 void check_box(FieldReader& r, const sim::Scene& s) {
   const double h = s.domain.box / s.domain.grid;
+  if (!(h <= sim::max_grid_spacing)) {
+    r.error(doc::box.path, "out_of_range",
+            "box / grid = h = " + format_number(h) + " a is coarser than " + format_number(sim::max_grid_spacing) +
+                " a: the kernel (4 h wide) would not resolve the capsule at all; refine grid or shrink box");
+    return;
+  }
   for (const auto& c : s.capsules) {
     const double extent = capsule_extent(c.shape);
     const double needed = extent + 4 * h;
@@ -78,6 +85,15 @@ void check_placement(FieldReader& r, const sim::Scene& s, bool several) {
     const auto& a = s.capsules[i];
     const double ra = 0.5 * capsule_extent(a.shape);
     const std::string where = child_path(capsule_path(i, several), "center");
+    // x and z are periodic: any centre is one within the half box, and far beyond it the node
+    // positions lose their digits.
+    if (!(std::abs(a.center[0]) <= 0.5 * L && std::abs(a.center[2]) <= 0.5 * L)) {
+      r.error(where, "out_of_range",
+              "x and z are periodic with the box " + format_number(L) + ": keep |center x| and |center z| within " +
+                  format_number(0.5 * L) + " (got [" + format_number(a.center[0]) + ", " + format_number(a.center[1]) +
+                  ", " + format_number(a.center[2]) + "])");
+      continue;
+    }
     if (a.center != std::array<double, 3>{0, 0, 0}) {
       const double lo = y0 + a.center[1] - ra - 2 * h, hi = y0 + a.center[1] + ra + 2 * h;
       if (!(lo > h && hi < L))

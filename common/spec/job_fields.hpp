@@ -58,10 +58,13 @@ inline const FieldDoc mesh_n = declare(field("/capsule/mesh/n", F::integer, "cub
 inline const FieldDoc membrane = declare(field("/capsule/membrane", F::object, "strain-energy law and its moduli").mandatory());
 inline const FieldDoc law = declare(field("/capsule/membrane/law", F::string, "strain-energy law")
                                  .one_of({"neo_hookean", "evans_skalak", "skalak", "quadratic"}).mandatory());
+// G below 1e-9 is a rigid body to nine digits, and 1/G (the moduli in units of eta gamma_dot a)
+// must stay a finite number: the same bounds hold for a G or beta derived from physical inputs.
+inline constexpr double min_G = 1e-9, max_beta = 1e9;
 inline const FieldDoc G = declare(field("/capsule/membrane/G", F::number, "eta*gamma_dot*a/M with M the law's modulus (Eh, mu, G_s); required unless physical is given")
-                               .gt(0).mandatory());
+                               .ge(min_G).mandatory());
 inline const FieldDoc beta = declare(field("/capsule/membrane/beta", F::number, "K/mu, area over shear modulus; evans_skalak only, required unless physical.area_modulus_dyn_per_cm is given")
-                                  .gt(0).mandatory());
+                                  .gt(0).le(max_beta).mandatory());
 inline const FieldDoc C = declare(field("/capsule/membrane/C", F::number, "Skalak area constant (area modulus G_s (1 + 2C)); skalak only").gt(0).by_default(1.0));
 inline const FieldDoc alpha = declare(field("/capsule/membrane/alpha", F::array, "[a1, a2, a3] in units of the modulus G uses, a3 > 0 the shear modulus; quadratic only, or give preset")
                                    .of(F::number).at_most_items(3));

@@ -132,9 +132,19 @@ void read_membrane(FieldReader r, sim::MembraneSpec& m) {
       r.number(doc::G);
     }
     const auto p = read_physical(r.object(doc::physical), m.law);
-    if (p.eta_cP && p.shear_rate && p.radius && p.modulus)
+    if (p.eta_cP && p.shear_rate && p.radius && p.modulus) {
       m.G = capillary_G(*p.eta_cP, *p.shear_rate, *p.radius, *p.modulus);
-    if (p.area_modulus && p.modulus) K_over_M = *p.area_modulus / *p.modulus;
+      if (!(m.G >= doc::min_G))
+        r.error(r.path_of(doc::physical), "out_of_range",
+                "gives G = eta gamma_dot a / M = " + format_number(m.G) + ", below " + format_number(doc::min_G) +
+                    " (a rigid body to nine digits)");
+    }
+    if (p.area_modulus && p.modulus) {
+      K_over_M = *p.area_modulus / *p.modulus;
+      if (!(*K_over_M <= doc::max_beta))
+        r.error(r.path_of(doc::physical), "out_of_range",
+                "gives beta = K / mu = " + format_number(*K_over_M) + ", above " + format_number(doc::max_beta));
+    }
     // kappa / (M a^2): erg = dyn cm over (dyn/cm) cm^2, dimensionless.
     if (p.bending_erg && p.modulus && p.radius) kb = *p.bending_erg / (*p.modulus * *p.radius * *p.radius);
   } else {

@@ -1,5 +1,6 @@
 #include "sweep.hpp"
 
+#include "field_reader.hpp"
 #include "job_spec.hpp"
 
 #include <cctype>
@@ -81,7 +82,7 @@ SweepPlan::SweepPlan(const json& job) {
                           "{\"domain.grid\": [32, 64]}"}});
   std::vector<SpecError> errors;
   for (const auto& [key, values] : sweep.items()) {
-    const std::string where = "/sweep/" + key;
+    const std::string where = child_path("/sweep", key);
     if (key == "sweep" || key.rfind("sweep.", 0) == 0) {
       report(errors, {where, "invalid_path", "a sweep cannot sweep itself"});
       continue;

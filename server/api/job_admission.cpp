@@ -51,7 +51,7 @@ std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::o
 
 std::variant<AdmittedJob, ApiResponse> admit_job_value(json spec, std::optional<long long> query_priority,
                                                        const ServerLimits& limits, int threads_per_job,
-                                                       const std::string& context) {
+                                                       const std::string& context, const std::string& path_prefix) {
   AdmittedJob job;
   job.spec = std::move(spec);
   std::vector<spec::SpecError> errors;
@@ -64,7 +64,10 @@ std::variant<AdmittedJob, ApiResponse> admit_job_value(json spec, std::optional<
   }
   if (errors.empty()) errors = check_limits(job.scene, limits);
   if (!errors.empty()) {
-    for (auto& e : errors) e.message = context + e.message;
+    for (auto& e : errors) {
+      e.message = context + e.message;
+      e.path = path_prefix + e.path;
+    }
     return spec_error_response(spec::SpecException(std::move(errors)));
   }
 

@@ -36,10 +36,12 @@ std::variant<AdmittedJob, ApiResponse> admit_job(const std::string& body, std::o
                                                  const ServerLimits& limits, int threads_per_job);
 
 // The same for a body already parsed (a sweep's children). `context` prefixes every error message
-// (e.g. "with domain.grid = 64: ").
+// (e.g. "with domain.grid = 64: "), `path_prefix` every error path (a job inside a larger body,
+// e.g. "/job" for a plan's).
 std::variant<AdmittedJob, ApiResponse> admit_job_value(nlohmann::json job, std::optional<long long> query_priority,
                                                        const ServerLimits& limits, int threads_per_job,
-                                                       const std::string& context = "");
+                                                       const std::string& context = "",
+                                                       const std::string& path_prefix = "");
 
 // Takes "priority" out of a job; records an error (path /priority) if it is not an integer in
 // [min_priority, max_priority]. Nothing when the job has none.

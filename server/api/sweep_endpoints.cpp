@@ -89,6 +89,13 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   const auto body_priority = take_priority(body, priority_errors);
   if (!priority_errors.empty()) return spec_error_response(spec::SpecException(std::move(priority_errors)));
   if (!query_priority && body_priority) query_priority = *body_priority;
+  // Nor may a sweep vary it: one priority for the whole sweep, checked once against the caller's
+  // ceiling below.
+  if (body.contains("sweep") && body["sweep"].is_object() && body["sweep"].contains("priority"))
+    return spec_error_response(spec::SpecException(
+        {{"/sweep/priority", "invalid_path",
+          "the priority is the queue's, not the job's: give it once for the whole sweep (\"priority\" or "
+          "?priority=)"}}));
   std::optional<spec::SweepPlan> plan;
   try {
     plan.emplace(body);
@@ -110,9 +117,9 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
     if (auto* refusal = std::get_if<ApiResponse>(&a)) return *refusal;
     admitted.push_back({std::move(std::get<AdmittedJob>(a)), settings_json(c)});
   }
-  // Every child has the same priority.
-  if (!admitted.empty())
-    if (auto refusal = refuse_if_priority_too_high(ctx, caller, admitted.front().job.priority)) return *refusal;
+  // Every child has the same priority; each is checked all the same.
+  for (const auto& a : admitted)
+    if (auto refusal = refuse_if_priority_too_high(ctx, caller, a.job.priority)) return *refusal;
   const json axes = axes_of(body.at("sweep"));
   const std::string name =
       body.contains("name") && body["name"].is_string() ? body["name"].get<std::string>() : "sweep";

@@ -75,7 +75,7 @@ ApiResponse plan_job(ApiContext& ctx, const ApiCall& call) {
 
   // The job as given must be a valid job: its errors, not a plan's, are what the user must fix.
   auto as_given = admit_job_value(r.job, std::nullopt, ServerLimits{.max_grid = 512, .max_mesh_n = 160},
-                                  ctx.threads_per_job);
+                                  ctx.threads_per_job, "", "/job");
   if (auto* refusal = std::get_if<ApiResponse>(&as_given)) return *refusal;
   const AdmittedJob& given = std::get<AdmittedJob>(as_given);
   const json& capsule = given.normalised.contains("capsule") ? given.normalised["capsule"] : given.normalised["capsules"][0];

@@ -193,6 +193,13 @@ TEST_CASE("per-user quotas: 429 with Retry-After past the job count, 422 past th
   CHECK(high.json().at("error").at("path") == "/priority");
   CHECK(alice.post("/v1/jobs?dry_run=true&priority=1", longish.dump()).status == 200);
   CHECK(admin.post("/v1/jobs?dry_run=true&priority=5", longish.dump()).status == 200);
+  // Nor can a sweep vary the priority past the ceiling (or at all: it is the queue's, one per sweep).
+  json varied = sweep_of(20);
+  varied["sweep"]["priority"] = {0, 1000};
+  const auto sneaky = alice.post("/v1/jobs?dry_run=true", varied.dump());
+  INFO(sneaky.body);
+  CHECK(sneaky.status == 422);
+  CHECK(sneaky.json().at("error").at("path") == "/sweep/priority");
 
   // Cancelling one of hers frees a slot.
   REQUIRE(alice.post("/v1/jobs/" + started[1] + "/cancel").status / 100 == 2);

@@ -57,6 +57,12 @@ TEST_CASE("a tolerance no resolution within the limits meets is 422 tolerance_un
   const auto bad = d.post("/v1/plan", json{{"job", tiny_job(0.05)}, {"tolerance", 2}}.dump());
   CHECK(bad.status == 422);
   CHECK(bad.json().at("error").at("path") == "/tolerance");
+  // The job's own errors are named where they stand in the plan's body.
+  json bad_job = tiny_job(0.05);
+  bad_job["capsule"]["membrane"]["G"] = -1;
+  const auto wrong = d.post("/v1/plan", json{{"job", bad_job}, {"tolerance", 0.05}}.dump());
+  CHECK(wrong.status == 422);
+  CHECK(wrong.json().at("error").at("path") == "/job/capsule/membrane/G");
 }
 
 TEST_CASE("a job with a companion reports its estimated error, and the plan's model learns from it", "[integration][plan]") {

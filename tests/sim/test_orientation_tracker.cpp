@@ -41,6 +41,59 @@ TEST_CASE("an axis that settles exponentially is steady at the end, still settli
   CHECK(early.summary()->regime == "settling");
 }
 
+TEST_CASE("a section still deforming at a constant angle is settling, not steady", "[orientation]") {
+  // The first moments of a sheared sphere: the axis at 45 degrees while D grows.
+  OrientationTracker tr;
+  for (int i = 1; i <= 6; ++i) tr.add(0.01 * i, 45.0, 0.005 * i);
+  CHECK(tr.summary()->regime == "settling");
+  OrientationTracker done;
+  for (int i = 1; i <= 6; ++i) done.add(0.01 * i, 45.0, 0.3 + 1e-4 * i);
+  CHECK(done.summary()->regime == "steady");
+}
+
+TEST_CASE("an axis that starts on the gradient direction and swings has not flipped", "[orientation]") {
+  // Tilt 90: the first section reads 90 or, by round-off, -89.999...; the capsule then turns
+  // clockwise by 71 degrees to its mean of 19 degrees and swings 6 degrees about it.
+  for (const double start : {90.0, -89.99999999999999, 89.99999999999999}) {
+    OrientationTracker tr;
+    for (int i = 0; i <= 500; ++i) {
+      const double t = 0.05 * i;
+      tr.add(t, folded(start + (-71 + 6 * std::sin(t)) * (1 - std::exp(-t))), 0.3);
+    }
+    const auto m = tr.summary();
+    INFO("start " << start);
+    CHECK(m->flips == 0);
+    CHECK(m->regime == "swinging");
+    // Read as the section reads angles, whichever side of the gradient direction it started on.
+    CHECK(m->late_min_deg == Approx(13).margin(0.1));
+    CHECK(m->late_max_deg == Approx(25).margin(0.1));
+  }
+}
+
+TEST_CASE("an axis wavering across the gradient direction flips once, when it last crossed", "[orientation]") {
+  // Turning clockwise by a degree a sample, the axis wavers 1.5 degrees either side of -90 for 40
+  // samples before it goes on, and again at -270: two flips, each at its last crossing.
+  OrientationTracker tr;
+  double t = 0;
+  std::vector<double> last_crossings;
+  const auto waver = [&](double edge) {
+    for (int i = 0; i < 40; ++i, t += 0.05) {
+      if (i == 39) last_crossings.push_back(t - 0.025);  // halfway from edge + 1.5 to edge - 1.5
+      tr.add(t, folded(i % 2 ? edge - 1.5 : edge + 1.5), 0.3);
+    }
+  };
+  for (double a = 45; a > -88; a -= 1, t += 0.05) tr.add(t, folded(a), 0.3);
+  waver(-90);
+  for (double a = -92.5; a > -268; a -= 1, t += 0.05) tr.add(t, folded(a), 0.3);
+  waver(-270);
+  for (double a = -272.5; a > -300; a -= 1, t += 0.05) tr.add(t, folded(a), 0.3);
+  const auto m = tr.summary();
+  CHECK(m->flips == 2);
+  CHECK(m->regime == "tumbling");
+  REQUIRE(m->flip_period);
+  CHECK(*m->flip_period == Approx(last_crossings[1] - last_crossings[0]).margin(1e-9));
+}
+
 TEST_CASE("an oscillation about a mean is swinging", "[orientation]") {
   OrientationTracker tr;
   for (int i = 0; i <= 400; ++i) tr.add(0.05 * i, 20 + 6 * std::sin(0.05 * i), 0.3);

@@ -27,6 +27,13 @@ TEST_CASE("a box smaller than the capsule plus the kernel's reach names /domain/
   CHECK(has_error(job, "/domain/box", "box_too_small"));
   job["domain"] = {{"box", 4.0}, {"grid", 32}};
   CHECK(errors_of(job).empty());
+
+  // A box so large that h passes a: the kernel's 4h would span twice the capsule.
+  job = minimal_job();
+  job["domain"] = {{"box", 1e20}, {"grid", 16}};
+  CHECK(has_error(job, "/domain/box", "out_of_range"));
+  job["domain"] = {{"box", 16.0}, {"grid", 16}};  // h = a: the coarsest allowed
+  CHECK(errors_of(job).empty());
 }
 
 TEST_CASE("a name is at most 100 bytes of letters, digits, space and . _ - + = , : ( )", "[spec]") {
@@ -61,6 +68,13 @@ TEST_CASE("capsules must not overlap at t = 0, periodic images included, nor rea
 
   job = two_capsule_job();
   job["capsules"][1]["center"] = {1.5, 2.9, 0};  // reaches the top of the box, where the planes are
+  CHECK(has_error(job, "/capsules/1/center", "out_of_range"));
+
+  // x and z are periodic: a centre past the half box is refused, not wrapped.
+  job = two_capsule_job();
+  job["capsules"][1]["center"] = {1e15, 0, 0};
+  CHECK(has_error(job, "/capsules/1/center", "out_of_range"));
+  job["capsules"][1]["center"] = {0, 0, -4.5};
   CHECK(has_error(job, "/capsules/1/center", "out_of_range"));
 
   job = two_capsule_job();

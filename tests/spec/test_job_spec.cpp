@@ -93,6 +93,14 @@ TEST_CASE("physical inputs give G = eta*gamma_dot*a/mu = 0.0100 and beta = K/mu"
   CHECK(n["capsule"]["membrane"]["G"].get<double>() == Approx(s.capsule().membrane.G));
   CHECK(n["capsule"]["membrane"]["beta"].get<double>() == Approx(10.0));
   CHECK(n["capsule"]["membrane"]["physical"]["viscosity_cP"] == 1.2);
+
+  // Moduli that would make G a denormal (1/G infinite) or beta past 1e9 are refused where they come from.
+  job["capsule"]["membrane"]["physical"]["modulus_dyn_per_cm"] = 1e300;
+  CHECK(has_error(job, "/capsule/membrane/physical", "out_of_range"));
+  job["capsule"]["membrane"]["physical"]["modulus_dyn_per_cm"] = 1e-12;
+  CHECK(has_error(job, "/capsule/membrane/physical", "out_of_range"));  // beta = 6e10
+  job["capsule"]["membrane"] = {{"law", "neo_hookean"}, {"G", 5e-324}};
+  CHECK(has_error(job, "/capsule/membrane/G", "out_of_range"));
 }
 
 TEST_CASE("physical inputs for a neo-Hookean membrane give Ca = 3 G", "[spec]") {
@@ -308,7 +316,7 @@ TEST_CASE("every declared field is documented with a path, type and help line", 
     CHECK_FALSE(f.help.empty());
     if (f.path == "/capsule/membrane/G") {
       has_G = true;
-      CHECK(ghostflow::spec::to_json(f)["exclusive_minimum"] == 0.0);
+      CHECK(ghostflow::spec::to_json(f)["minimum"] == 1e-9);
     }
   }
   CHECK(has_G);

@@ -1,5 +1,6 @@
 #include "spec/sweep.hpp"
 
+#include "spec/field_reader.hpp"
 #include "spec/job_spec.hpp"
 
 #include <catch2/catch.hpp>
@@ -89,7 +90,8 @@ TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no
     try {
       expand_sweep(job);
     } catch (const SpecException& e) {
-      return e.errors().front().path == "/sweep/" + key && e.errors().front().code == "invalid_path";
+      return e.errors().front().path == ghostflow::spec::child_path("/sweep", key) &&
+             e.errors().front().code == "invalid_path";
     }
     return false;
   };
@@ -103,6 +105,15 @@ TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no
   CHECK(refused("o.h.~"));
   CHECK(refused("o.h..t"));
   CHECK(refused("a.b.100000000"));
+  // The key stands in the error's path as a JSON pointer token: '~' and '/' escaped.
+  json job = quick();
+  job["sweep"] = {{"a~b/c", {1}}};
+  try {
+    expand_sweep(job);
+    FAIL("accepted");
+  } catch (const SpecException& e) {
+    CHECK(e.errors().front().path == "/sweep/a~0b~1c");
+  }
 }
 
 TEST_CASE("many small axes cannot overflow the child count past its limit", "[spec][sweep]") {
