@@ -1,7 +1,7 @@
 #include "linear_theory.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <Eigen/Core>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace ghostflow::sim {
 
@@ -20,30 +20,17 @@ LinearTheory::LinearTheory(double a1, double K, double mu) {
 }
 
 std::vector<double> LinearTheory::taylor_D(const std::vector<double>& times) const {
-  // Forcing of eq 17: (1/2) 5/(2 lambda + 3) = 1/2 for lambda = 1.
-  auto rhs = [&](double k, double jk, double& dk, double& djk) {
-    dk = A_ * k + B_ * jk + 0.5;
-    djk = C_ * k + D_ * jk;
-  };
-  // The step resolves the fastest relaxation time (the stiffer eigenvalue of the matrix).
-  const double tr = std::abs(A_ + D_);
-  const double hmax = std::min(1e-3, 0.05 / std::max(tr, 1e-12));
+  // x' = M x + f with x = (K, J-K), f = (1/2, 0) (eq 17's forcing, (1/2) 5/(2 lambda + 3) for
+  // lambda = 1), x(0) = 0: exactly x(t) = integral_0^t exp(M s) ds f, the top right column of
+  // exp([[M, f], [0, 0]] t). Closed form rather than time stepping: a stiff membrane's fastest
+  // relaxation time (~35 G / (22 beta) for Evans-Skalak) would need millions of small steps.
+  Eigen::Matrix3d aug = Eigen::Matrix3d::Zero();
+  aug << A_, B_, 0.5, C_, D_, 0.0, 0.0, 0.0, 0.0;
   std::vector<double> out;
   out.reserve(times.size());
-  double t = 0, k = 0, jk = 0;
-  for (double target : times) {
-    while (t < target - 1e-15) {
-      const double h = std::min(hmax, target - t);
-      double k1, j1, k2, j2, k3, j3, k4, j4;
-      rhs(k, jk, k1, j1);
-      rhs(k + 0.5 * h * k1, jk + 0.5 * h * j1, k2, j2);
-      rhs(k + 0.5 * h * k2, jk + 0.5 * h * j2, k3, j3);
-      rhs(k + h * k3, jk + h * j3, k4, j4);
-      k += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-      jk += h / 6.0 * (j1 + 2 * j2 + 2 * j3 + j4);
-      t += h;
-    }
-    out.push_back(k + jk);
+  for (const double t : times) {
+    const Eigen::Matrix3d e = (aug * t).exp();
+    out.push_back(e(0, 2) + e(1, 2));
   }
   return out;
 }

@@ -14,7 +14,8 @@ class LinearTheory {
   explicit LinearTheory(const StrainEnergy& law);
   LinearTheory(double alpha1, double area_modulus, double shear_modulus);
 
-  // Taylor parameter at each time (gamma_dot t), integrated with RK4 from t = 0.
+  // Taylor parameter at each time (gamma_dot t) from rest at t = 0: the linear system's exact
+  // solution (a matrix exponential), however stiff the membrane.
   std::vector<double> taylor_D(const std::vector<double>& times) const;
   double steady_taylor_D() const;
 

@@ -36,6 +36,8 @@ bool matches(const PaperScene& p, const Scene& s) {
   if (s.flow.reynolds > max_paper_reynolds) return false;
   if (c.membrane.bending.modulus > 0) return false;  // the paper's membranes have no bending stiffness
   if (c.membrane.inflation > 0) return false;        // nor prestress
+  // Nor a global area penalty, and its area term is the per-element one of eq 12.
+  if (c.membrane.global_area_modulus > 0 || c.membrane.area_discretisation != AreaDiscretisation::element) return false;
   if (p.tilt_deg && !same(c.shape.tilt_deg, *p.tilt_deg)) return false;
   if (p.law == LawType::quadratic &&
       !(std::abs(c.membrane.alpha[0]) < 1e-12 && same(c.membrane.alpha[1], 2.0 / 3) && same(c.membrane.alpha[2], 1.0 / 3)))

@@ -273,6 +273,10 @@ bool read_time(FieldReader r, sim::TimeSpec& t) {
       r.error(r.path_of(doc::dt), "too_many_steps",
               "end/dt = " + format_number(steps) + " steps exceeds the limit of " +
                   format_number(max_steps) + " steps; increase dt or shorten end");
+    else if (steps < 1)
+      r.error(r.path_of(doc::end), "out_of_range",
+              "end = " + format_number(t.end) + " is less than half a step (dt = " + format_number(t.dt) +
+                  "): the run would take no step; make end at least dt");
   }
   r.finish();
   return mark.clean();

@@ -57,9 +57,13 @@ FinalValues final_values(const sim::RunSummary& summary, const sim::MemorySink& 
                    : capsule < summary.capsules.size() ? summary.capsules[capsule].tank_treading
                                                         : std::optional<sim::TankTreading>();
   if (tt) put(f, "tank_treading_period", tt->period);
+  // The last histogram, when it is the end's: one of outputs.histograms.times before the end is no
+  // final value (nor comparable with Table IV's steady one).
   for (auto h = sink.histograms.rbegin(); h != sink.histograms.rend(); ++h)
     if (std::size_t(h->second.capsule) == capsule) {
-      if (const auto within = strain_fraction_within(h->second, 0.0075)) put(f, "strain_fraction_within_0.75pct", *within);
+      const bool at_end = std::abs(h->first - summary.final_t) <= 1e-9 * std::max(1.0, std::abs(summary.final_t));
+      if (const auto within = strain_fraction_within(h->second, 0.0075); within && at_end)
+        put(f, "strain_fraction_within_0.75pct", *within);
       break;
     }
   return f;

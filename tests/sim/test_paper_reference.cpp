@@ -54,6 +54,13 @@ TEST_CASE("grid, beta, reference radius and shape must all match", "[paper_refer
   Scene fine_mesh = oblate_ghost(60, 64);
   fine_mesh.capsule().mesh.n = 100;
   CHECK(paper_values_for(fine_mesh).empty());
+  // Membrane models the paper did not have: a global area penalty, the nodal area term.
+  Scene penalised = oblate_ghost(60, 64);
+  penalised.capsule().membrane.global_area_modulus = 100;
+  CHECK(paper_values_for(penalised).empty());
+  Scene nodal = oblate_ghost(60, 64);
+  nodal.capsule().membrane.area_discretisation = AreaDiscretisation::node;
+  CHECK(paper_values_for(nodal).empty());
 }
 
 TEST_CASE("Table IV's misprinted '10, 64^3' row is beta 100 on 64^3", "[paper_reference]") {

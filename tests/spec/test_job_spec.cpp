@@ -279,6 +279,10 @@ TEST_CASE("time limits: positive dt and end, at most 1e7 steps, outputs within t
 
   job["time"] = {{"dt", 0}, {"end", 1.0}};
   CHECK(has_error(job, "/time/dt", "out_of_range"));
+  job["time"] = {{"dt", 0.002}, {"end", 0.0009}};  // no step at all
+  CHECK(has_error(job, "/time/end", "out_of_range"));
+  job["time"] = {{"dt", 0.002}, {"end", 0.002}};
+  CHECK(errors_of(job).empty());
   job["time"] = {{"dt", 0.02}, {"end", 1.0}};
   CHECK(has_error(job, "/outputs/every", "out_of_range"));  // the default 0.01 < dt
   job["time"] = {{"dt", 0.001}, {"end", 1.0}};

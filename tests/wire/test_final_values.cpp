@@ -47,3 +47,18 @@ TEST_CASE("the fraction within 0.75 % sums the bins inside the bound, when edges
   h.bin_width = 0.004;  // edges at 0.006, 0.010: the bound cuts a bin, no honest answer
   CHECK_FALSE(wire::strain_fraction_within(h, 0.0075));
 }
+
+TEST_CASE("the Table IV fraction is a final value only from a histogram at the end", "[final_values]") {
+  sim::StrainHistogram h;
+  h.bin_width = 0.005;
+  h.centres = {0.0};
+  h.weights = {1.0};
+  sim::MemorySink sink;
+  sink.samples = {sample(0.0, 0.0, 1.0), sample(5.0, 0.2, 1.004)};
+  sink.histograms = {{0.5, h}};  // outputs.histograms.times [0.5] in a run to 5
+  sim::RunSummary summary;
+  summary.final_t = 5.0;
+  CHECK_FALSE(wire::final_values(summary, sink).values.count("strain_fraction_within_0.75pct"));
+  sink.histograms.emplace_back(5.0, h);
+  CHECK(wire::final_values(summary, sink).values.at("strain_fraction_within_0.75pct") == 1.0);
+}

@@ -217,6 +217,7 @@ TEST_CASE("a job of several capsules gets a capsules array, capsule 0 stays at t
   h.capsule = 1;
   sink.histograms = {{0.2, h}};
   sim::RunSummary r = plain_summary();
+  r.final_t = 0.2;  // the histogram is the end's
   sim::MotionSummary steady;
   steady.regime = "steady";
   r.capsules = {{steady, std::nullopt}, {steady, std::nullopt}};
