@@ -1,21 +1,15 @@
 #include "csv_export.hpp"
 
-#include <cstdio>
-
 namespace ghostflow::cli {
 
 namespace {
 
 using json = nlohmann::json;
 
-// Full precision: a CSV that loses digits is not the data any more.
-std::string cell(const json& v) {
-  if (!v.is_number()) return "";
-  if (v.is_number_integer()) return v.dump();
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
-  return buf;
-}
+// Full precision in the shortest form, as the daemon's series CSV: nlohmann writes the shortest
+// text that reads back as the same double (0.1, not 0.10000000000000001). A CSV that loses digits
+// is not the data any more.
+std::string cell(const json& v) { return v.is_number() ? v.dump() : ""; }
 
 const json& list_in(const json& answer, const char* key) {
   static const json empty = json::array();

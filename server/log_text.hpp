@@ -11,4 +11,8 @@ namespace ghostflow::server {
 // (control characters, DEL, the bytes of non-ASCII UTF-8) written as \xNN.
 std::string log_quoted(std::string_view text);
 
+// The daemon's log line: `<UTC time> <level> event key=value ...`. Its job processes write to the
+// same stderr, so they use it too.
+inline constexpr const char* daemon_log_pattern = "%Y-%m-%dT%H:%M:%S.%fZ %l %v";
+
 }  // namespace ghostflow::server

@@ -1,6 +1,7 @@
 // ghostflowd: the ghostflow daemon (`serve`, the HTTP job service) and its one-shot runner (`run`).
 #include "fields_command.hpp"
 #include "job_process_command.hpp"
+#include "log_text.hpp"
 #include "run_command.hpp"
 #include "serve_command.hpp"
 #include "token_command.hpp"
@@ -39,7 +40,10 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   if (argc > 1 && std::string_view(argv[1]) == "serve") return serve_main(argc - 1, argv + 1);
   // The daemon's own child (one per job); not for people, so not in the help.
-  if (argc == 2 && std::string_view(argv[1]) == "job-process") return ghostflow::server::job_process_command();
+  if (argc == 2 && std::string_view(argv[1]) == "job-process") {
+    spdlog::set_pattern(ghostflow::server::daemon_log_pattern, spdlog::pattern_time_type::utc);
+    return ghostflow::server::job_process_command();
+  }
 
   CLI::App app{
       "ghostflowd - elastic capsules and red-cell ghosts in shear flow\n"

@@ -43,7 +43,7 @@ constexpr auto shutdown_grace = std::chrono::seconds(10);
 std::filesystem::path this_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
 
 void configure_logging(const std::string& level) {
-  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%fZ %l %v", spdlog::pattern_time_type::utc);
+  spdlog::set_pattern(daemon_log_pattern, spdlog::pattern_time_type::utc);
   spdlog::set_level(spdlog::level::from_str(level));
 }
 

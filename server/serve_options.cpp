@@ -120,9 +120,9 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       ->configurable(false);
   serve.footer(
       "The daemon keeps every job, its progress and its outputs in <data>/ghostflow.db: results survive a\n"
-      "restart, and a job that was running when the daemon died runs again from the start. SIGTERM or\n"
-      "Ctrl-C stops it cleanly: answers being sent are finished, running jobs are queued again for the\n"
-      "next start. DELETE /v1/jobs/ID removes a job that is not running, with its outputs and files.\n"
+      "restart, and a job that was running when the daemon died resumes from its last checkpoint\n"
+      "(--checkpoint-every; from the start if it had none). SIGTERM or Ctrl-C stops it cleanly: answers\n"
+      "being sent are finished, running jobs are queued again for the next start. DELETE /v1/jobs/ID removes a job that is not running, with its outputs and files.\n"
       "Once a token exists ('ghostflowd token create'), or when listening beyond loopback, every API\n"
       "request but GET /v1/health needs 'Authorization: Bearer TOKEN' (401 without).\n"
       "\n"

@@ -1,6 +1,10 @@
 #include "json_input.hpp"
 
+#include "field_reader.hpp"
+
 #include <cstdio>
+#include <set>
+#include <vector>
 
 namespace ghostflow::spec {
 
@@ -11,6 +15,54 @@ using json = nlohmann::json;
 // Thrown from inside the parser callback: it unwinds the parse before the value is built.
 struct LimitReached {
   std::string message;
+};
+
+// Thrown when an object names a key twice: JSON allows it (RFC 8259: names SHOULD be unique) and
+// nlohmann keeps the last, so {"grid": 9999, ..., "grid": 16} would quietly run on 16. A request
+// with a doubled key is ambiguous, and refused.
+struct DuplicateKey {
+  std::string key;
+  std::string where;  // JSON pointer of the object
+};
+
+// The containers open while parsing, innermost last: an object's keys so far and the key being
+// read, an array's element count, so that a doubled key is caught and named by its pointer. The
+// depth limit bounds the stack; the key sets hold at most the body's own keys.
+class OpenContainers {
+ public:
+  void enter(bool object) {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    frames_.push_back({object, {}, {}, 0});
+  }
+  // False if the innermost object already has this key.
+  bool key(const std::string& k) {
+    frames_.back().key = k;
+    return frames_.back().keys.insert(k).second;
+  }
+  void element_done() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  void leave() {
+    if (!frames_.empty()) frames_.pop_back();
+  }
+  // The innermost object's pointer, for the message.
+  std::string pointer() const {
+    std::string p;
+    for (std::size_t i = 0; i + 1 < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      p = f.object ? child_path(p, f.key) : p + "/" + std::to_string(f.index - 1);
+    }
+    return p;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t index;
+  };
+  std::vector<Frame> frames_;
 };
 
 bool contains(const char* text, const char* part) { return std::string_view(text).find(part) != std::string_view::npos; }
@@ -49,7 +101,8 @@ std::string quote_excerpt(std::string_view text, std::size_t offset, std::size_t
 std::variant<json, JsonInputError> parse_json_input(std::string_view text, std::string_view subject,
                                                    const JsonLimits& limits) {
   std::size_t values = 0;
-  const json::parser_callback_t guard = [&](int depth, json::parse_event_t event, json&) {
+  OpenContainers open;
+  const json::parser_callback_t guard = [&](int depth, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start:
@@ -57,12 +110,21 @@ std::variant<json, JsonInputError> parse_json_input(std::string_view text, std::
         if (depth >= limits.max_depth)
           throw LimitReached{"nests objects and arrays more than " + std::to_string(limits.max_depth) +
                              " levels deep (the limit)"};
-        [[fallthrough]];
+        if (++values > limits.max_values)
+          throw LimitReached{"holds more than " + std::to_string(limits.max_values) + " values (the limit)"};
+        open.enter(event == json::parse_event_t::object_start);
+        break;
+      case json::parse_event_t::key:
+        if (!open.key(parsed.get_ref<const std::string&>()))
+          throw DuplicateKey{parsed.get<std::string>(), open.pointer()};
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: open.leave(); break;
       case json::parse_event_t::value:
         if (++values > limits.max_values)
           throw LimitReached{"holds more than " + std::to_string(limits.max_values) + " values (the limit)"};
+        open.element_done();
         break;
-      default: break;
     }
     return true;
   };
@@ -70,6 +132,11 @@ std::variant<json, JsonInputError> parse_json_input(std::string_view text, std::
     return json::parse(text.begin(), text.end(), guard);
   } catch (const LimitReached& e) {
     return JsonInputError{"json_too_complex", std::string(subject) + " " + e.message};
+  } catch (const DuplicateKey& e) {
+    return JsonInputError{"malformed_json",
+                          std::string(subject) + " has the key \"" + quote_excerpt(e.key, 0, 64) +
+                              "\" twice in the object at " + (e.where.empty() ? "the top level" : e.where) +
+                              ": keys must be unique (a parser would silently keep one of them)"};
   } catch (const json::parse_error& e) {
     return syntax_error(text, subject, e);
   } catch (const json::out_of_range&) {

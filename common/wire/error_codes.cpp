@@ -8,7 +8,7 @@ namespace ghostflow::wire {
 const std::vector<ErrorCode>& error_codes() {
   using S = ErrorSource;
   static const std::vector<ErrorCode> table = {
-      {"malformed_json", S::request, 400, "the body is not JSON: a syntax error, bytes that are not UTF-8, a number beyond a double"},
+      {"malformed_json", S::request, 400, "the body is not JSON: a syntax error, bytes that are not UTF-8, a number beyond a double, a key twice in one object"},
       {"json_too_complex", S::request, 400, "the body nests deeper than 32 levels or holds more than 100,000 values"},
       {"invalid_parameter", S::request, 400, "a query parameter is not understood"},
       {"bad_target", S::request, 400, "the request target cannot be parsed"},

@@ -12,6 +12,7 @@
 #include "api/sweep_endpoints.hpp"
 #include "plan/plan_endpoint.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <string_view>
 
@@ -23,11 +24,19 @@ using Handler = ApiResponse (*)(ApiContext&, const ApiCall&);
 
 constexpr bool heavy = true;
 
+// The query parameters an endpoint reads: any other is refused (invalid_parameter), so that a
+// misspelt ?limt=10 or a parameter of another endpoint is not silently ignored.
+using Params = std::vector<std::string_view>;
+const Params none;
+const Params list_params = {"limit", "offset", "owner"};
+const Params page_params = {"after_seq", "limit", "format"};
+
 struct Route {
   std::string_view method;
   std::vector<std::string_view> pattern;  // after "/v1"; "{id}" matches a job id, "{name}" any segment
   Handler handler;
   bool heavy = false;
+  Params params = none;
 };
 
 const std::vector<Route>& routes() {
@@ -37,19 +46,19 @@ const std::vector<Route>& routes() {
       {"GET", {"health"}, health},
       {"GET", {"schema"}, job_schema},
       {"GET", {"examples"}, example_jobs},
-      {"POST", {"jobs"}, submit_job},
-      {"GET", {"jobs"}, list_jobs},
+      {"POST", {"jobs"}, submit_job, false, {"dry_run", "priority"}},
+      {"GET", {"jobs"}, list_jobs, false, {"status", "limit", "offset", "owner"}},
       {"GET", {"jobs", "{id}"}, get_job},
       {"DELETE", {"jobs", "{id}"}, delete_job, heavy},
       {"POST", {"jobs", "{id}", "cancel"}, cancel_job},
       {"GET", {"jobs", "{id}", "result"}, job_result, heavy},
-      {"GET", {"jobs", "{id}", "series"}, job_series, heavy},
-      {"GET", {"jobs", "{id}", "histograms"}, job_histograms, heavy},
-      {"GET", {"jobs", "{id}", "profiles"}, job_profiles, heavy},
+      {"GET", {"jobs", "{id}", "series"}, job_series, heavy, {"after_seq", "limit", "format", "capsule", "fields"}},
+      {"GET", {"jobs", "{id}", "histograms"}, job_histograms, heavy, page_params},
+      {"GET", {"jobs", "{id}", "profiles"}, job_profiles, heavy, page_params},
       {"GET", {"jobs", "{id}", "events"}, job_events},
       {"GET", {"jobs", "{id}", "snapshots"}, job_snapshots, heavy},
       {"GET", {"jobs", "{id}", "snapshots", "{name}"}, job_snapshot_file, heavy},
-      {"GET", {"sweeps"}, list_sweeps},
+      {"GET", {"sweeps"}, list_sweeps, false, list_params},
       {"GET", {"sweeps", "{id}"}, get_sweep, heavy},
       {"GET", {"sweeps", "{id}", "table"}, sweep_table, heavy},
       {"POST", {"sweeps", "{id}", "cancel"}, cancel_sweep},
@@ -69,6 +78,20 @@ bool matches(const Route& r, const std::vector<std::string>& segments) {
 std::optional<std::string> id_segment(const Route& r, const std::vector<std::string>& segments) {
   for (std::size_t i = 0; i < r.pattern.size(); ++i)
     if (r.pattern[i] == "{id}") return segments[i + 1];
+  return std::nullopt;
+}
+
+// The first query parameter `route` does not read, as its refusal.
+std::optional<ApiResponse> refuse_unknown_params(const Route& route, const RequestTarget& target) {
+  for (const auto& [key, value] : target.params) {
+    if (std::find(route.params.begin(), route.params.end(), key) != route.params.end()) continue;
+    std::string takes;
+    for (const auto p : route.params) takes.append(takes.empty() ? "" : ", ").append(p);
+    std::string where(route.method);
+    where.append(" /v1");
+    for (const auto segment : route.pattern) where.append("/").append(segment);
+    return invalid_parameter(key, "not a parameter of " + where + (takes.empty() ? ", which takes none" : "; it takes " + takes));
+  }
   return std::nullopt;
 }
 
@@ -132,6 +155,7 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
       call.id = *id;
       if (auto refusal = refuse_unless_visible(ctx, caller, route.pattern[0], call.id)) return std::move(*refusal);
     }
+    if (auto refusal = refuse_unknown_params(route, *target)) return std::move(*refusal);
     return route.handler(ctx, call);
   }
   if (!allowed.empty()) {

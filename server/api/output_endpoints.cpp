@@ -54,6 +54,10 @@ template <class Row, class Read, class Entry>
 ApiResponse output_list(ApiContext& ctx, const ApiCall& call, const char* key, Read read, Entry entry) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
+  if (const std::string* format = call.target.param("format"); format && *format != "json")
+    return invalid_parameter("format", std::string("the ") + key +
+                                           " are served as JSON only (got '" + *format +
+                                           "'); ghostflow fetch --what " + key + " --format csv writes their CSV");
   const auto page = page_request(call.target);
   if (const auto* refusal = std::get_if<ApiResponse>(&page)) return *refusal;
   const auto& p = std::get<PageRequest>(page);
@@ -122,10 +126,16 @@ ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {
   const auto next = cut_to_page(table.rows, p);
   const auto available = available_columns(*job, table.rows, table.capsule);
   if (const auto fields = list_param(call.target, "fields")) {
-    for (const auto& f : *fields)
+    if (fields->empty())
+      return invalid_parameter("fields", "names no column; leave it out for all of them: " + joined(available));
+    for (std::size_t i = 0; i < fields->size(); ++i) {
+      const std::string& f = (*fields)[i];
       if (std::find(available.begin(), available.end(), f) == available.end())
         return invalid_parameter("fields", "job " + std::to_string(call.id) + " records no series '" + f +
                                                "'; it records: " + joined(available));
+      if (std::find(fields->begin(), fields->begin() + long(i), f) != fields->begin() + long(i))
+        return invalid_parameter("fields", "names '" + f + "' twice");
+    }
     table.columns = *fields;
   } else {
     table.columns = available;

@@ -46,7 +46,7 @@ ParamOr<bool> bool_param(const RequestTarget& t, const std::string& key) {
   // "?dry_run" alone means true, as a flag would.
   if (s->empty() || *s == "true" || *s == "1") return std::optional<bool>(true);
   if (*s == "false" || *s == "0") return std::optional<bool>(false);
-  return invalid_parameter(key, "must be true or false (got '" + *s + "')");
+  return invalid_parameter(key, "must be true or false (or 1, 0; alone, as ?" + key + ", it is true) (got '" + *s + "')");
 }
 
 std::optional<std::vector<std::string>> list_param(const RequestTarget& t, const std::string& key) {

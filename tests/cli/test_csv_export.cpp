@@ -13,9 +13,12 @@ TEST_CASE("histograms become one row per bin", "[cli][csv]") {
       {"t": 1, "bin_width": 0.005, "centres": [0.0025], "weights": [1]}]})");
   CHECK(histograms_csv(answer) ==
         "t,bin_width,centre,weight\n"
-        "0.5,0.0050000000000000001,-0.0025000000000000001,0.25\n"
-        "0.5,0.0050000000000000001,0.0025000000000000001,0.75\n"
-        "1,0.0050000000000000001,0.0025000000000000001,1\n");
+        "0.5,0.005,-0.0025,0.25\n"
+        "0.5,0.005,0.0025,0.75\n"
+        "1,0.005,0.0025,1\n");
+  // The shortest text that reads back as the same double: every digit that matters stays.
+  const json odd = {{"histograms", {{{"t", 0.1 + 0.2}, {"bin_width", 1e-3}, {"centres", {1.0 / 3}}, {"weights", {1}}}}}};
+  CHECK(histograms_csv(odd) == "t,bin_width,centre,weight\n0.30000000000000004,0.001,0.3333333333333333,1\n");
   CHECK(histograms_csv(json::parse(R"({"histograms": []})")) == "t,bin_width,centre,weight\n");
 }
 

@@ -47,6 +47,12 @@ TEST_CASE("malformed JSON is 400, an invalid spec is 422 with the path of every 
   CHECK(refusal(d.post("/v1/jobs", job.dump()), 422, "wrong_type").at("path") == "/priority");
   refusal(d.post("/v1/jobs?priority=abc", tiny_job(0.2).dump()), 400, "invalid_parameter");
 
+  // A key given twice would run on whichever the parser kept: refused, naming key and object.
+  std::string doubled = tiny_job(0.2).dump();
+  doubled.insert(doubled.find("\"grid\""), "\"grid\": 9999, ");
+  const json twice = refusal(d.post("/v1/jobs", doubled), 400, "malformed_json");
+  CHECK_THAT(twice.at("message").get<std::string>(), Catch::Contains("\"grid\" twice") && Catch::Contains("/domain"));
+
   CHECK(d.get("/v1/jobs").json().at("total") == 0);  // nothing refused was queued
 }
 

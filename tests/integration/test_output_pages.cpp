@@ -102,3 +102,29 @@ TEST_CASE("a limit or after_seq out of range is a 400 naming the parameter", "[i
     CHECK(r.json().at("error").at("code") == "invalid_parameter");
   }
 }
+
+TEST_CASE("a query parameter the endpoint does not read is a 400 naming it, not ignored", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  const std::string id = submit(d, tiny_job(0.02));
+  // A misspelling, another endpoint's parameter, a format the endpoint does not serve, a column
+  // named twice, an empty column list.
+  for (const auto& [target, key] : std::vector<std::pair<std::string, std::string>>{
+           {"/v1/jobs?limt=10", "limt"},
+           {"/v1/jobs/" + id + "/events?limit=1", "limit"},
+           {"/v1/sweeps?status=queued", "status"},
+           {"/v1/jobs/" + id + "/histograms?format=csv", "format"},
+           {"/v1/jobs/" + id + "/series?fields=taylor_D,taylor_D", "fields"},
+           {"/v1/jobs/" + id + "/series?fields=", "fields"}}) {
+    const auto r = d.get(target);
+    INFO(target << " -> " << r.body);
+    REQUIRE(r.status == 400);
+    CHECK(r.json().at("error").at("code") == "invalid_parameter");
+    CHECK_THAT(r.json().at("error").at("message").get<std::string>(), Catch::Contains("'" + key + "'"));
+  }
+  const auto unknown = d.get("/v1/jobs?limt=10").json().at("error").at("message").get<std::string>();
+  CHECK_THAT(unknown, Catch::Contains("GET /v1/jobs") && Catch::Contains("status, limit, offset, owner"));
+  // What the clients send stays accepted.
+  CHECK(d.get("/v1/jobs/" + id + "/histograms?format=json").status == 200);
+  CHECK(d.get("/v1/jobs?limit=100").status == 200);
+}

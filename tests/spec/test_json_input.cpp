@@ -87,6 +87,18 @@ TEST_CASE("a syntax error names its byte and quotes the text there safely", "[sp
   CHECK_THAT(cut.message, Catch::Contains("ends before"));
 }
 
+TEST_CASE("a key given twice in one object is refused, naming the key and the object", "[spec][json_input]") {
+  const JsonInputError e = refusal(R"({"domain": {"grid": 9999, "box": 4, "grid": 16}})");
+  CHECK(e.code == "malformed_json");
+  CHECK_THAT(e.message, Catch::Contains("\"grid\" twice") && Catch::Contains("/domain"));
+  // Inside arrays the object is named by its index; a key escaped as a pointer token.
+  const JsonInputError in_array = refusal(R"({"capsules": [{}, 7, {"a/b": 1, "a/b": 2}]})");
+  CHECK_THAT(in_array.message, Catch::Contains("/capsules/2"));
+  CHECK_THAT(refusal(R"({"x": 1, "x": 1})").message, Catch::Contains("the top level"));
+  // The same key in different objects, or in an object and its parent, is fine.
+  CHECK(std::holds_alternative<json>(parse_json_input(R"({"a": {"a": 1}, "b": [{"a": 1}, {"a": 2}]})")));
+}
+
 TEST_CASE("quote_excerpt keeps printable ASCII and escapes everything else", "[spec][json_input]") {
   CHECK(quote_excerpt("ab\"c", 0) == "ab\"c");
   CHECK(quote_excerpt("a\nb\xC3\xA9", 0) == "a\\x0Ab\\xC3\\xA9");
