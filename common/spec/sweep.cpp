@@ -3,6 +3,7 @@
 #include "field_reader.hpp"
 #include "job_spec.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -95,6 +96,17 @@ SweepPlan::SweepPlan(const json& job) {
       report(errors, {where, "wrong_type", "must be a non-empty array of the values to try"});
       continue;
     }
+    // Two equal values are two identical children: twice the cost, and a refinement table
+    // whose "levels" are one level counted twice. Compared as JSON values (16 and 16.0 are equal).
+    // Quadratic in the axis length, which the child limit bounds (256).
+    if (values.size() <= max_sweep_children)
+      for (std::size_t i = 1; i < values.size(); ++i)
+        if (std::find(values.begin(), values.begin() + long(i), values[i]) != values.begin() + long(i)) {
+          std::string v = values[i].dump(-1, ' ', false, json::error_handler_t::replace);
+          if (v.size() > 64) v = v.substr(0, 60) + " ...";
+          report(errors, {where, "repeated_value", "lists " + v + " twice: each value once"});
+          break;
+        }
     // Checked at each factor: the product of many axes would overflow long before it is formed.
     count_ = count_ > max_sweep_children ? count_ : count_ * values.size();
     if (count_ > max_sweep_children) break;

@@ -49,6 +49,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"invalid_name", S::spec, 422, "a name with characters outside its alphabet"},
       {"invalid_path", S::spec, 422, "a sweep key that is not a settable dotted path"},
       {"too_many_children", S::spec, 422, "a sweep that expands into more than 256 jobs"},
+      {"repeated_value", S::spec, 422, "a sweep axis that lists one value twice (two identical children)"},
       {"too_many_errors", S::spec, 422, "more than 100 errors: the first 100 are listed"},
       {"unstable_time_step", S::spec, 422, "a time step the explicit advection of a Navier-Stokes run cannot take"},
 

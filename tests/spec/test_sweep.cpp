@@ -116,6 +116,21 @@ TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no
   }
 }
 
+TEST_CASE("an axis that lists a value twice is refused: two identical children", "[spec][sweep]") {
+  json job = quick();
+  job["sweep"] = {{"domain.grid", {16, 24, 16.0}}};
+  try {
+    expand_sweep(job);
+    FAIL("accepted");
+  } catch (const SpecException& e) {
+    CHECK(e.errors().front().path == "/sweep/domain.grid");
+    CHECK(e.errors().front().code == "repeated_value");
+    CHECK_THAT(e.errors().front().message, Catch::Contains("16"));
+  }
+  job["sweep"] = {{"domain.grid", {16, 24}}, {"time.dt", {0.001, 0.002}}};
+  CHECK(expand_sweep(job).size() == 4);
+}
+
 TEST_CASE("many small axes cannot overflow the child count past its limit", "[spec][sweep]") {
   json job = quick();
   job["sweep"] = json::object();
