@@ -1,6 +1,7 @@
 #include "field_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -103,6 +104,12 @@ std::string child_path(const std::string& parent, const std::string& key) {
   return parent + "/" + escaped;
 }
 
+std::string format_given(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : format_number(v);
+}
+
 std::string format_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -152,11 +159,11 @@ bool FieldReader::check_number(const std::string& path, const FieldDoc& f, const
   }
   const double x = v.get<double>();
   if (f.min && (x < f.min->value || (f.min->exclusive && x == f.min->value))) {
-    error(path, "out_of_range", "must be " + bound_text(">", ">=", *f.min) + " (got " + format_number(x) + ")");
+    error(path, "out_of_range", "must be " + bound_text(">", ">=", *f.min) + " (got " + format_given(x) + ")");
     return false;
   }
   if (f.max && (x > f.max->value || (f.max->exclusive && x == f.max->value))) {
-    error(path, "out_of_range", "must be " + bound_text("<", "<=", *f.max) + " (got " + format_number(x) + ")");
+    error(path, "out_of_range", "must be " + bound_text("<", "<=", *f.max) + " (got " + format_given(x) + ")");
     return false;
   }
   return true;
@@ -219,7 +226,7 @@ std::optional<int> FieldReader::integer(const FieldDoc& f) {
   const double x = v->get<double>();
   // Bounds are optional: an unbounded integer could still overflow an int.
   if (std::abs(x) > std::numeric_limits<int>::max()) {
-    error(path_of(f), "out_of_range", "integer too large (got " + format_number(x) + ")");
+    error(path_of(f), "out_of_range", "integer too large (got " + format_given(x) + ")");
     return std::nullopt;
   }
   return static_cast<int>(x);

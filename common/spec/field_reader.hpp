@@ -68,6 +68,9 @@ nlohmann::json to_json(const FieldDoc& doc);
 // JSON pointer of `key` inside the object at `parent` (escapes '~' and '/').
 std::string child_path(const std::string& parent, const std::string& key);
 // Shortest readable form of a number for messages ("0.01", "4", "1e+07").
+// A value the job gave, quoted back in a message: the shortest text that reads back as the same
+// double, so that 0.2000000001 is not shown as 0.2 beside a bound of 0.2.
+std::string format_given(double v);
 std::string format_number(double v);
 
 // Reads one JSON object. Each getter returns the value if present and valid, the declared default

@@ -32,7 +32,7 @@ void check_inertia(FieldReader& r, const sim::Scene& s) {
             "with reynolds " + format_number(s.flow.reynolds) + " and a shear of speed up to " + format_number(in.speed) +
                 " the explicit advection is stable only for dt <= " + format_number(in.dt_max()) +
                 " (2/(reynolds U^2) = " + format_number(in.dt_advective) + ", h/U = " + format_number(in.dt_cfl) +
-                "; got " + format_number(s.time.dt) + "): reduce dt or reynolds");
+                "; got " + format_given(s.time.dt) + "): reduce dt or reynolds");
 }
 
 // "dt": "auto" is resolved by the run (sim/time_step_choice.hpp); the job is admitted on the

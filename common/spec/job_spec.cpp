@@ -289,18 +289,21 @@ std::vector<double> read_times(FieldReader& r, const FieldDoc& f, double end) {
   for (std::size_t i = 0; i < times->size(); ++i)
     if ((*times)[i] > end)
       r.error(child_path(f.path, std::to_string(i)), "out_of_range",
-              "must be <= time.end = " + format_number(end) + " (got " + format_number((*times)[i]) + ")");
+              "must be <= time.end = " + format_number(end) + " (got " + format_given((*times)[i]) + ")");
   std::sort(times->begin(), times->end());
   times->erase(std::unique(times->begin(), times->end()), times->end());
   return *times;
 }
 
-void read_series(FieldReader& r, sim::OutputSpec& o) {
+// False when outputs.series is given but invalid (its error reported): the checks that ask
+// whether a series was requested then say nothing, rather than ask for one the job did list.
+bool read_series(FieldReader& r, sim::OutputSpec& o) {
   const auto names = r.strings(doc::series);
-  if (!names) return;
+  if (!names) return !r.has(doc::series);
   // In the registry's order, each once, whatever order the job lists them in.
   for (const auto& info : sim::observables())
     if (std::find(names->begin(), names->end(), info.name) != names->end()) o.add(info.id);
+  return true;
 }
 
 // Whether a job's outputs give the final value `key` (sim/observables.hpp, wire/final_values.hpp).
@@ -314,7 +317,7 @@ bool produces_final(const sim::OutputSpec& o, const std::string& key) {
 }
 
 // outputs.error_estimate: "companion" (the grid axis) or the object.
-void read_error_estimate(FieldReader& r, sim::OutputSpec& o) {
+void read_error_estimate(FieldReader& r, sim::OutputSpec& o, bool series_ok) {
   if (!r.has(doc::error_estimate)) return;
   if (r.word(doc::error_estimate)) {
     o.companion = sim::CompanionAxis::grid;
@@ -326,7 +329,7 @@ void read_error_estimate(FieldReader& r, sim::OutputSpec& o) {
   o.tolerance = e.number(doc::tolerance).value_or(0.0);
   if (const auto q = e.string(doc::tolerance_quantity)) {
     o.tolerance_quantity = *q;
-    if (!produces_final(o, *q))
+    if (series_ok && !produces_final(o, *q))
       e.error(e.path_of(doc::tolerance_quantity), "incompatible_fields",
               "this job's outputs give no final " + *q + " (add its series, tank_treading or histograms)");
   }
@@ -350,7 +353,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
     o.every = *every;
     if (time_ok && !s.time.dt_auto && o.every < s.time.dt)
       r.error(r.path_of(doc::every), "out_of_range",
-              "must be >= time.dt = " + format_number(s.time.dt) + " (got " + format_number(o.every) +
+              "must be >= time.dt = " + format_number(s.time.dt) + " (got " + format_given(o.every) +
                   (every_given ? ")" : ", the default; set outputs.every)"));
     else if (time_ok && s.time.end / o.every > max_samples)
       r.error(r.path_of(doc::every), "too_many_samples",
@@ -358,7 +361,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
                   format_number(max_samples) + (every_given ? "" : " (every is the default 0.01)") +
                   "; raise outputs.every to at least " + format_number(s.time.end / max_samples));
   }
-  read_series(r, o);
+  const bool series_ok = read_series(r, o);
 
   const bool reference_ok = read_enum(r, doc::reference, o.reference);
   if (reference_ok && o.reference == sim::Reference::linear_theory) {
@@ -370,7 +373,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
       r.error(r.path_of(doc::reference), "incompatible_fields",
               std::string("linear_theory applies to an initially spherical capsule only (shape is ") +
                   name_of(s.capsule().shape.type) + ")");
-    else if (!o.wants(sim::Observable::taylor))
+    else if (series_ok && !o.wants(sim::Observable::taylor))
       r.error(r.path_of(doc::reference), "incompatible_fields",
               "linear_theory compares taylor_D: add \"taylor\" to outputs.series");
     else if (s.capsule().membrane.inflation > 0)
@@ -399,7 +402,7 @@ void read_outputs(FieldReader r, sim::Scene& s, bool time_ok, bool shape_ok) {
     p.finish();
   }
   o.tank_treading = r.boolean(doc::tank_treading).value_or(o.tank_treading);
-  read_error_estimate(r, o);
+  read_error_estimate(r, o, series_ok);
   r.finish();
 }
 

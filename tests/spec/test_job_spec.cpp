@@ -543,3 +543,20 @@ TEST_CASE("inflation: a membrane prestress in [0, 0.25], echoed when set, withou
   job["outputs"] = {{"series", {"taylor"}}, {"reference", "linear_theory"}};
   CHECK(has_error(job, "/outputs/reference", "incompatible_fields"));
 }
+
+TEST_CASE("a refusal quotes the value as given and adds no second cause of its own making", "[spec]") {
+  json job = minimal_job();
+  job["time"] = {{"dt", 0.001}, {"end", 0.2}};
+  job["outputs"] = {{"histograms", {{"times", {0.2000000001}}}}};
+  const auto errors = errors_of(job);
+  REQUIRE(errors.size() == 1);
+  CHECK_THAT(errors[0].message, Catch::Contains("(got 0.2000000001)"));
+
+  // An invalid series list is one error: not also "add taylor", which the list did name.
+  job = minimal_job();
+  job["outputs"] = {{"series", {"taylor", "bogus", 5}}, {"reference", "linear_theory"}};
+  for (const auto& e : errors_of(job)) {
+    INFO(e.path << ": " << e.message);
+    CHECK(e.path.rfind("/outputs/series", 0) == 0);
+  }
+}
