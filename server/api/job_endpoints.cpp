@@ -15,6 +15,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <optional>
+
 namespace ghostflow::server {
 
 namespace {
@@ -132,22 +134,26 @@ void note_requested(ApiContext& ctx, long long id) {
   spdlog::info("job.cancel_requested id={}", id);
 }
 
+// A running job: its worker stops within one step and records it as cancelled. A second request
+// while it stops is no new event.
+std::optional<CancelOutcome> ask_running_job(ApiContext& ctx, long long id) {
+  switch (ctx.pool.request_cancel(id)) {
+    case WorkerPool::CancelRequest::requested: note_requested(ctx, id); return CancelOutcome::requested;
+    case WorkerPool::CancelRequest::already_stopping: return CancelOutcome::already_requested;
+    case WorkerPool::CancelRequest::not_running: break;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job) {
-  // A running job: its worker stops within one step and records it as cancelled.
-  if (ctx.pool.request_cancel(job.id)) {
-    note_requested(ctx, job.id);
-    return CancelOutcome::requested;
-  }
+  if (const auto asked = ask_running_job(ctx, job.id)) return *asked;
   if (job.status == JobStatus::queued) {
     if (cancel_in_store(ctx, job)) return CancelOutcome::cancelled;
     // A worker claimed it in the meantime; the claim registered its stop flag before the
     // status changed in the store, so it is now found.
-    if (ctx.pool.request_cancel(job.id)) {
-      note_requested(ctx, job.id);
-      return CancelOutcome::requested;
-    }
+    if (const auto asked = ask_running_job(ctx, job.id)) return *asked;
   }
   return CancelOutcome::already_finished;
 }
@@ -157,7 +163,8 @@ ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(id);
   if (!job) return unknown_job(id);
   switch (cancel_unfinished_job(ctx, *job)) {
-    case CancelOutcome::requested: {
+    case CancelOutcome::requested:
+    case CancelOutcome::already_requested: {
       auto now = ctx.store.find(id);
       json body = now ? job_json(*now, unix_now()) : json{{"id", std::to_string(id)}};
       body["cancel_requested"] = true;

@@ -14,7 +14,9 @@ ApiResponse job_events(ApiContext& ctx, const ApiCall& call);   // GET  /v1/jobs
 
 // Cancels one queued or running job: a queued one now (cancelled), a running one within a step
 // (requested: its worker records it).
-enum class CancelOutcome { cancelled, requested, already_finished };
+// requested: asked to stop by this call; already_requested: asked before (or stopping for a
+// shutdown), still running.
+enum class CancelOutcome { cancelled, requested, already_requested, already_finished };
 CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job);
 
 // 503 queue_full (with Retry-After) when `adding` more jobs would pass this server's queue limit.

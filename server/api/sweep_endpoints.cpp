@@ -199,6 +199,7 @@ ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call) {
       switch (cancel_unfinished_job(ctx, j)) {
         case CancelOutcome::cancelled: ++cancelled; break;
         case CancelOutcome::requested: ++requested; break;
+        case CancelOutcome::already_requested:  // asked by an earlier call: not this one's
         case CancelOutcome::already_finished: break;
       }
     }

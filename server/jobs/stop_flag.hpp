@@ -10,9 +10,10 @@ class StopFlag {
   enum class Reason { none, cancel, shutdown };
 
   // The first reason wins: a job the user cancelled stays cancelled when the daemon then stops.
-  void request(Reason r) {
+  // True if this call set it (the first request).
+  bool request(Reason r) {
     Reason expected = Reason::none;
-    reason_.compare_exchange_strong(expected, r);
+    return reason_.compare_exchange_strong(expected, r);
   }
   bool requested() const { return reason_.load(std::memory_order_relaxed) != Reason::none; }
   Reason reason() const { return reason_.load(); }

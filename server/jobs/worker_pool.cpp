@@ -64,12 +64,11 @@ void WorkerPool::notify() {
   wake_.notify_all();
 }
 
-bool WorkerPool::request_cancel(long long id) {
+WorkerPool::CancelRequest WorkerPool::request_cancel(long long id) {
   std::lock_guard lock(mutex_);
   const auto it = running_.find(id);
-  if (it == running_.end()) return false;
-  it->second->request(StopFlag::Reason::cancel);
-  return true;
+  if (it == running_.end()) return CancelRequest::not_running;
+  return it->second->request(StopFlag::Reason::cancel) ? CancelRequest::requested : CancelRequest::already_stopping;
 }
 
 int WorkerPool::running() const {

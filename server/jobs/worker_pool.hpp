@@ -47,8 +47,9 @@ class WorkerPool {
   void start();
   // A job was queued: wake an idle worker.
   void notify();
-  // Asks a job running here to stop (within one step). False if it is not running here.
-  bool request_cancel(long long id);
+  // Asks a job running here to stop (within one step).
+  enum class CancelRequest { not_running, requested, already_stopping };
+  CancelRequest request_cancel(long long id);
   int running() const;
   // The memory estimates of the running jobs, summed.
   long long reserved_memory() const;

@@ -50,6 +50,9 @@ TEST_CASE("cancelling a running job stops it mid-run and keeps its partial outpu
   INFO(r.body);
   REQUIRE(r.status == 202);
   CHECK(r.json().at("cancel_requested") == true);
+  // Asked again while it stops (202) or once it has (409): either way no second request is noted.
+  const auto again = d.post("/v1/jobs/" + id + "/cancel");
+  CHECK((again.status == 202 || again.status == 409));
   REQUIRE(wait_for_status(d, id, "cancelled", 30s));  // a bound for a hang, not a speed
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   WARN("cancel took " << elapsed << " s from request to status cancelled");
@@ -66,7 +69,8 @@ TEST_CASE("cancelling a running job stops it mid-run and keeps its partial outpu
   const long kept = stored_samples(d, id);
   CHECK(kept >= 50);
   CHECK(long(result.at("series").at("t").size()) == kept);
-  CHECK(has(event_names(d, id), "cancel requested"));
+  const auto events = event_names(d, id);
+  CHECK(std::count(events.begin(), events.end(), "cancel requested") == 1);
 }
 
 TEST_CASE("a job running when the daemon is killed runs again after a restart, with every sample once",
