@@ -12,6 +12,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"json_too_complex", S::request, 400, "the body nests deeper than 32 levels or holds more than 100,000 values"},
       {"invalid_parameter", S::request, 400, "a query parameter is not understood"},
       {"bad_target", S::request, 400, "the request target cannot be parsed"},
+      {"malformed_request", S::request, 400, "the request is not valid HTTP/1.1 (its request line, a header, Content-Length or chunked body); the connection is closed after the answer"},
       {"not_found", S::request, 404, "no such endpoint"},
       {"method_not_allowed", S::request, 405, "the path exists but takes another method (see the Allow header)"},
       {"body_too_large", S::request, 413, "the body is larger than --max-body"},

@@ -14,7 +14,10 @@
 
 #include <array>
 #include <chrono>
+#include <cstdint>
+#include <filesystem>
 #include <optional>
+#include <utility>
 
 namespace ghostflow::server {
 
@@ -134,8 +137,31 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec == http::error::header_limit)
       return refuse_and_drain("headers_too_large", "the request line and headers exceed the limit of " +
                                                        std::to_string(settings_.header_limit) + " bytes");
+    if (const auto what = malformed(ec)) return refuse_and_drain("malformed_request", "the request " + *what);
     if (ec != beast::error::timeout && ec != net::error::operation_aborted)
       spdlog::debug("http.read_failed error={}", log_quoted(ec.message()));
+  }
+
+  // What is wrong with a request the HTTP parser refused, in our words (RFC 9112: a server
+  // answers an invalid message with 400 before it closes); nullopt for what is not the client's
+  // message (a closed or timed-out connection).
+  static std::optional<std::string> malformed(const beast::error_code& ec) {
+    if (ec.category() != http::make_error_code(http::error::bad_method).category()) return std::nullopt;
+    switch (static_cast<http::error>(ec.value())) {
+      case http::error::bad_content_length:
+      case http::error::multiple_content_length: return "has an invalid or repeated Content-Length";
+      case http::error::bad_transfer_encoding: return "has an invalid Transfer-Encoding";
+      case http::error::bad_chunk:
+      case http::error::bad_chunk_extension: return "has an invalid chunked body";
+      case http::error::bad_version: return "is not HTTP/1.0 or HTTP/1.1";
+      case http::error::bad_method:
+      case http::error::bad_target:
+      case http::error::bad_line_ending: return "line is not 'METHOD /target HTTP/1.1'";
+      case http::error::bad_field:
+      case http::error::bad_value:
+      case http::error::bad_obs_fold: return "has an invalid header";
+      default: return std::nullopt;  // partial_message (the client went away), limits, ...
+    }
   }
 
   void on_read(beast::error_code ec, std::size_t) {
@@ -144,8 +170,11 @@ class Session : public std::enable_shared_from_this<Session> {
     version_ = req.version();
     keep_alive_ = req.keep_alive();
     answering_ = true;
+    // HEAD is GET without the body (RFC 9110): the same handler, the same headers (probes ask it).
+    head_only_ = req.method() == http::verb::head;
     auto request = std::make_shared<ApiRequest>(
-        ApiRequest{std::string(req.method_string()), std::string(req.target()), std::move(req.body()),
+        ApiRequest{head_only_ ? std::string("GET") : std::string(req.method_string()), std::string(req.target()),
+                   std::move(req.body()),
                    std::string(req[http::field::authorization]), std::string(req[http::field::if_none_match])});
     if (!handlers_->is_heavy(*request)) return answer(*request, call_handler(handlers_->on_io_thread, *request));
     // Off the I/O thread; the answer comes back to this connection's strand. The work guard keeps
@@ -171,6 +200,13 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void send(ApiResponse r, unsigned version, bool keep_alive) {
     keep_alive = keep_alive && !stopping_;  // a shutdown answers this request, then closes
+    if (std::exchange(head_only_, false)) {
+      // The length the GET's body would have, and no body.
+      std::error_code size_error;
+      const auto length = r.file.empty() ? r.body.size() : std::filesystem::file_size(r.file, size_error);
+      res_ = {};
+      return write(res_, r, version, keep_alive, size_error ? 0 : std::uint64_t(length));
+    }
     if (!r.file.empty()) {
       // A file is streamed from disk in pieces as the client takes them, never read whole.
       beast::error_code ec;
@@ -188,15 +224,20 @@ class Session : public std::enable_shared_from_this<Session> {
     write(res_, r, version, keep_alive);
   }
 
+  // `head_length`: the answer to a HEAD, whose Content-Length is that of the body it does not carry.
   template <class Message>
-  void write(Message& res, const ApiResponse& r, unsigned version, bool keep_alive) {
+  void write(Message& res, const ApiResponse& r, unsigned version, bool keep_alive,
+             std::optional<std::uint64_t> head_length = std::nullopt) {
     res.version(version);
     res.result(static_cast<http::status>(r.status));
     res.set(http::field::server, "ghostflowd");
     res.set(http::field::content_type, r.content_type);
     for (const auto& [name, value] : r.headers) res.set(name, value);
     res.keep_alive(keep_alive);
-    res.prepare_payload();
+    if (head_length)
+      res.content_length(*head_length);
+    else
+      res.prepare_payload();
     stream_.expires_after(write_timeout);
     http::async_write(stream_, res, beast::bind_front_handler(&Session::on_write, shared_from_this(), keep_alive));
   }
@@ -250,6 +291,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<http::response<http::file_body>> file_res_;  // a response that streams a file
   unsigned version_ = 11;
   bool keep_alive_ = true;
+  bool head_only_ = false;  // the request being answered is a HEAD
   bool answering_ = false;  // a request was read and its answer is not yet written
   bool draining_ = false;
   bool stopping_ = false;

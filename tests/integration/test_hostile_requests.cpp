@@ -125,6 +125,40 @@ TEST_CASE("headers past 16 KiB are refused with 431 headers_too_large, and the d
   still_serving(d);
 }
 
+TEST_CASE("a message that is not valid HTTP/1.1 gets 400 malformed_request before the close", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  for (const std::string head : {"POST /v1/jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: abc\r\n\r\n",
+                                 "POST /v1/jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 2\r\n"
+                                 "Content-Length: 3\r\n\r\n{}",
+                                 "GET /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\nBad Header: x\r\n\r\n"}) {
+    RawConnection c(d.port());
+    c.send(head);
+    const auto r = c.read_response();
+    INFO(head);
+    refusal(r, 400, "malformed_request");
+    CHECK(r.header("Connection") == "close");
+  }
+  still_serving(d);
+}
+
+TEST_CASE("HEAD answers as GET would, without the body, and the connection stays in step", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  RawConnection c(d.port());
+  c.send("HEAD /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  std::string got;
+  while (got.find("\r\n\r\n") == std::string::npos) got += c.read_some(4096);
+  INFO(got);
+  CHECK(got.rfind("HTTP/1.1 200", 0) == 0);
+  const auto at = got.find("Content-Length: ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stol(got.substr(at + 16)) > 20);  // the length of the health body it did not send
+  CHECK(got.substr(got.find("\r\n\r\n") + 4).empty());
+  c.send_get("/v1/health");
+  CHECK(c.read_response().status == 200);
+}
+
 TEST_CASE("web pages cannot drive a loopback daemon: a foreign Origin or Host is refused with 403", "[integration]") {
   TempDir dir;
   Daemon d(dir.path(), {"--workers", "1"});
