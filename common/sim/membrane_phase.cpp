@@ -52,6 +52,7 @@ double MembranePhase::add(double t, const Positions& x) {
 
 MembranePhaseSummary MembranePhase::summary() const {
   MembranePhaseSummary s;
+  s.samples = phase_.size();
   if (phase_.size() < 2) return s;
   s.rotation_deg = phase_.back() - phase_.front();
   // The times the chord has turned by k half turns from its start, interpolated between samples.

@@ -21,6 +21,7 @@ struct MembranePhaseSummary {
   double rotation_deg = 0;                // net turn of the markers' chord (negative: clockwise)
   int half_turns = 0;                     // completed half turns
   std::optional<double> period;           // gamma_dot*t of one full turn, from the late half turns
+  std::size_t samples = 0;                // how many times the phase was sampled
 };
 
 class MembranePhase {

@@ -43,6 +43,9 @@ struct MotionSummary {
   std::optional<double> membrane_rotation_deg;  // net turn of the membrane, negative clockwise
   int membrane_half_turns = 0;
   std::optional<double> membrane_period;        // gamma_dot*t of one full turn of the membrane
+  // The section stayed a circle to rounding (D below OrientationTracker::min_defined_D all run, a
+  // very stiff sphere): no long axis to follow, so no inclination, and "undetermined".
+  bool round_section = false;
   // The run's error indicators beside the regime: its grid and the capsule's volume drift.
   int grid = 0;
   std::optional<double> volume_change;          // V/V0 - 1 at the last sample

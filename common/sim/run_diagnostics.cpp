@@ -42,9 +42,15 @@ RunDiagnostics::RunDiagnostics(const Scene& sc, std::size_t capsule, const Membr
 }
 
 std::optional<MotionSummary> RunDiagnostics::motion() const {
+  if (!phase_) return std::nullopt;
   auto m = orientation_.summary();
-  if (!m) return m;
   const MembranePhaseSummary p = phase_->summary();
+  if (!m && p.samples < 2) return m;  // nothing followed yet
+  if (!m) {
+    m.emplace();
+    m->regime = "undetermined";
+    m->round_section = true;
+  }
   m->membrane_rotation_deg = p.rotation_deg;
   m->membrane_half_turns = p.half_turns;
   m->membrane_period = p.period;

@@ -128,7 +128,8 @@ json motion_json(const sim::MotionSummary& m) {
                  {"flips", m.flips},
                  {"late_flips", m.late_flips},
                  {"rotation_deg", m.rotation_deg},
-                 {"late_inclination_deg", {m.late_min_deg, m.late_max_deg}}};
+                 {"late_inclination_deg", m.round_section ? json::array() : json{m.late_min_deg, m.late_max_deg}}};
+  if (m.round_section) motion["round_section"] = true;
   if (m.flip_period) motion["flip_period"] = *m.flip_period;
   if (m.membrane_rotation_deg) {
     motion["membrane_rotation_deg"] = *m.membrane_rotation_deg;

@@ -126,3 +126,23 @@ TEST_CASE("a sphere's membrane turns clockwise, no faster than rigid rotation, a
   // Too short to say: D still grows (not steady) and the membrane has not turned a half turn.
   CHECK(r.motion->regime == "undetermined");
 }
+
+TEST_CASE("a sphere too stiff to leave its round section still has a motion block: undetermined, with the "
+          "membrane's turn", "[membrane_phase]") {
+  // Neo-Hookean G = 1e-4: steady D = 25 G / 4 = 6e-4, below the tracker's 1e-3, so the section
+  // never has a long axis to follow.
+  Scene sc = ghostflow::test::sphere_scene(LawType::neo_hookean, 1e-4, 16, 0.002, 0.2);
+  sc.capsule().mesh.n = 8;
+  sc.time.dt_auto = true;
+  sc.outputs.series = {Observable::taylor, Observable::membrane_phase};
+  MemorySink sink;
+  const RunSummary r = run_simulation(sc, sink);
+  REQUIRE(r.status == RunSummary::Status::succeeded);
+  CHECK(sink.samples.back().values.at("taylor_D") < OrientationTracker::min_defined_D);
+  REQUIRE(r.motion);
+  CHECK(r.motion->round_section);
+  CHECK(r.motion->regime == "undetermined");
+  CHECK(r.motion->flips == 0);
+  REQUIRE(r.motion->membrane_rotation_deg);
+  CHECK(*r.motion->membrane_rotation_deg < 0);  // clockwise with the vorticity
+}

@@ -249,3 +249,18 @@ TEST_CASE("warnings reach the result with their codes, a clean run has none", "[
   REQUIRE(out["warnings"].size() == 1);
   CHECK(out["warnings"][0]["code"] == "under_resolved_membrane");
 }
+
+TEST_CASE("a round section's motion block has no inclination range and says why", "[wire]") {
+  sim::RunSummary r = plain_summary();
+  sim::MotionSummary round;
+  round.regime = "undetermined";
+  round.round_section = true;
+  round.membrane_rotation_deg = -40;
+  r.motion = round;
+  const json out = result_json("9", spec_with_series(), r, sim::MemorySink{}, {});
+  CHECK(out["motion"]["round_section"] == true);
+  CHECK(out["motion"]["late_inclination_deg"].empty());
+  CHECK(out["motion"]["membrane_rotation_deg"] == -40);
+  r.motion->round_section = false;
+  CHECK_FALSE(result_json("9", spec_with_series(), r, sim::MemorySink{}, {})["motion"].contains("round_section"));
+}
