@@ -71,9 +71,11 @@ class PipeSink : public RunSink {
     return checkpoint_every_s_ > 0 &&
            std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >= checkpoint_every_s_;
   }
+  // The progress of the last step taken, which the rate limit above may not have sent yet.
+  void send_last_progress() { send(jp::Kind::progress, jp::to_json(last_progress).dump()); }
   void on_checkpoint(const sim::Checkpoint& c) override {
     // The last progress first, so that the daemon stores the checkpoint with the step it is at.
-    send(jp::Kind::progress, jp::to_json(last_progress).dump());
+    send_last_progress();
     send(jp::Kind::checkpoint, jp::checkpoint_payload(c));
     last_checkpoint_ = Clock::now();
   }
@@ -165,6 +167,8 @@ int job_process_command() {
   const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink, resume ? &*resume : nullptr);
   const json result = wire::result_json(request.at("job_id").get<std::string>(), request.at("normalised"), summary,
                                         sink, sink.snapshot_files());
+  // The job's stored progress ends where the run did (a cancel names its step in the error).
+  sink.send_last_progress();
   sink.send(jp::Kind::result, result.dump(-1, ' ', false, json::error_handler_t::replace));
   if (!wisdom.empty()) save_wisdom(wisdom, "job" + request.at("job_id").get<std::string>());
   return 0;

@@ -63,6 +63,9 @@ TEST_CASE("cancelling a running job stops it mid-run and keeps its partial outpu
   CHECK(s.at("error").at("code") == "cancelled");
   CHECK_THAT(s.at("error").at("message").get<std::string>(), Catch::StartsWith("cancelled at step "));
   CHECK(s.at("progress").at("fraction").get<double>() < 1.0);
+  // The stored progress ends where the run did.
+  const std::string message = s.at("error").at("message");
+  CHECK(std::to_string(s.at("progress").at("step").get<long>()) == message.substr(std::string("cancelled at step ").size()));
   const json result = d.get("/v1/jobs/" + id + "/result").json();
   CHECK(result.at("status") == "cancelled");
   // What it recorded before the cancel stays, in the store and in the result alike.
