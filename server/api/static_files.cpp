@@ -3,6 +3,7 @@
 #include "api/api_error.hpp"
 #include "embedded_files.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -55,9 +56,25 @@ const std::map<std::string, WebFile, std::less<>>& web_files_by_path() {
   return files;
 }
 
+// If-None-Match (RFC 9110, 13.1.2): "*", or a list of entity tags compared weakly (W/"x" matches
+// "x"): a match means the client's copy is current.
+bool none_match_holds(std::string_view header, std::string_view etag) {
+  while (!header.empty()) {
+    const std::size_t comma = std::min(header.find(','), header.size());
+    std::string_view tag = header.substr(0, comma);
+    header.remove_prefix(std::min(comma + 1, header.size()));
+    while (!tag.empty() && (tag.front() == ' ' || tag.front() == '\t')) tag.remove_prefix(1);
+    while (!tag.empty() && (tag.back() == ' ' || tag.back() == '\t')) tag.remove_suffix(1);
+    if (tag == "*") return true;
+    if (tag.starts_with("W/")) tag.remove_prefix(2);
+    if (tag == etag) return true;
+  }
+  return false;
+}
+
 ApiResponse serve(const ApiRequest& request, const WebFile& file) {
   ApiResponse r{200, file.content_type, std::string(file.bytes), {}};
-  if (request.if_none_match == file.etag) {
+  if (none_match_holds(request.if_none_match, file.etag)) {
     r.status = 304;
     r.body.clear();
   }

@@ -48,6 +48,12 @@ TEST_CASE("a page file named by its ETag in If-None-Match answers 304 without a 
   CHECK(same.body.empty());
   c.send("GET /static/app.css HTTP/1.1\r\nHost: 127.0.0.1\r\nIf-None-Match: \"stale\"\r\n\r\n");
   CHECK(c.read_response().status == 200);
+  // RFC 9110: a list, weak comparison, and "*" (any current copy) match too.
+  for (const std::string& header : std::vector<std::string>{"\"stale\", W/" + etag, "*", " " + etag + " "}) {
+    c.send("GET /static/app.css HTTP/1.1\r\nHost: 127.0.0.1\r\nIf-None-Match:" + header + "\r\n\r\n");
+    INFO(header);
+    CHECK(c.read_response().status == 304);
+  }
 }
 
 TEST_CASE("the page's own POST passes the origin check: same Origin as Host", "[integration]") {
