@@ -106,6 +106,9 @@ class Session : public std::enable_shared_from_this<Session> {
     if (ec) return on_read_error(ec);
     // Web pages are refused before the body is read (request_origin.hpp says why).
     const auto& head = parser_->get();
+    // The parser reads any "HTTP/d.d"; this daemon speaks 1.0 and 1.1.
+    if (head.version() != 10 && head.version() != 11)
+      return refuse_and_drain("malformed_request", "the request is not HTTP/1.0 or HTTP/1.1");
     if (auto refusal = refuse_foreign_request(head[http::field::host], head[http::field::origin], settings_.loopback_only))
       return refuse_and_drain(refusal->code, refusal->message);
     const auto expect = parser_->get()[http::field::expect];
@@ -254,7 +257,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void refuse_and_drain(const std::string& code, const std::string& message) {
     draining_ = true;
-    send(transport_error(code, message), parser_->get().version(), false);
+    // Answered in the client's version if we speak it (an HTTP/2.0 request line gets HTTP/1.1).
+    send(transport_error(code, message), parser_->get().version() == 10 ? 10 : 11, false);
   }
 
   // Reads and discards the rest of what the client sends, then closes.
