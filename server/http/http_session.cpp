@@ -109,6 +109,10 @@ class Session : public std::enable_shared_from_this<Session> {
     // The parser reads any "HTTP/d.d"; this daemon speaks 1.0 and 1.1.
     if (head.version() != 10 && head.version() != 11)
       return refuse_and_drain("malformed_request", "the request is not HTTP/1.0 or HTTP/1.1");
+    // RFC 9112, 3.2: an HTTP/1.1 request has exactly one Host (the origin check reads it).
+    if (const auto hosts = head.count(http::field::host); hosts > 1 || (hosts == 0 && head.version() == 11))
+      return refuse_and_drain("malformed_request", hosts ? "the request has more than one Host header"
+                                                         : "the request has no Host header (HTTP/1.1 needs one)");
     if (auto refusal = refuse_foreign_request(head[http::field::host], head[http::field::origin], settings_.loopback_only))
       return refuse_and_drain(refusal->code, refusal->message);
     const auto expect = parser_->get()[http::field::expect];

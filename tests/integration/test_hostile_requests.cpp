@@ -132,7 +132,9 @@ TEST_CASE("a message that is not valid HTTP/1.1 gets 400 malformed_request befor
                                  "POST /v1/jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 2\r\n"
                                  "Content-Length: 3\r\n\r\n{}",
                                  "GET /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\nBad Header: x\r\n\r\n",
-                                 "GET /v1/health HTTP/2.0\r\nHost: 127.0.0.1\r\n\r\n"}) {
+                                 "GET /v1/health HTTP/2.0\r\nHost: 127.0.0.1\r\n\r\n",
+                                 "GET /v1/health HTTP/1.1\r\n\r\n",
+                                 "GET /v1/health HTTP/1.1\r\nHost: 127.0.0.1\r\nHost: evil.example\r\n\r\n"}) {
     RawConnection c(d.port());
     c.send(head);
     const auto r = c.read_response();
