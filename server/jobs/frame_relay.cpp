@@ -14,7 +14,7 @@ void FrameRelay::feed(const char* data, std::size_t n) {
   while (const auto f = reader_.next()) {
     if (skip_through_) {
       if (f->kind == jp::Kind::checkpoint && jp::checkpoint_of(f->payload).step == *skip_through_) skip_through_.reset();
-      last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
+      if (f->kind != jp::Kind::progress) last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
       continue;
     }
     switch (f->kind) {
@@ -37,7 +37,9 @@ void FrameRelay::feed(const char* data, std::size_t n) {
         checkpoint_last_before_result_ = last_was_checkpoint_;
         break;
     }
-    last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
+    // A progress frame says where the run is, not that it took a step: the job process sends one
+    // before its checkpoint and one before its result, so it stands between the two.
+    if (f->kind != jp::Kind::progress) last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
   }
 }
 

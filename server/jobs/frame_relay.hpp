@@ -18,7 +18,8 @@ class FrameRelay {
   // Bytes as read; throws (what the job sent cannot be read) on a broken frame.
   void feed(const char* data, std::size_t n);
   const std::optional<nlohmann::json>& result() const { return result_; }
-  // The job checkpointed and then sent its result, with no step between: a checkpoint-and-stop.
+  // The job checkpointed and then sent its result, with no step between (progress frames aside):
+  // a checkpoint-and-stop.
   bool checkpoint_just_before_result() const { return checkpoint_last_before_result_; }
 
   // Replaying a job's frames from their beginning when the store already holds them up to its
