@@ -24,7 +24,7 @@ std::vector<double> LinearTheory::taylor_D(const std::vector<double>& times) con
   // lambda = 1), x(0) = 0: exactly x(t) = integral_0^t exp(M s) ds f, the top right column of
   // exp([[M, f], [0, 0]] t). Closed form rather than time stepping: a stiff membrane's fastest
   // relaxation time (~35 G / (22 beta) for Evans-Skalak) would need millions of small steps.
-  Eigen::Matrix3d aug = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d aug;
   aug << A_, B_, 0.5, C_, D_, 0.0, 0.0, 0.0, 0.0;
   std::vector<double> out;
   out.reserve(times.size());

@@ -95,6 +95,8 @@ TimeStepChoice choose_time_step(const Scene& sc, double explicit_limit, std::str
     c.inertia_limit = inertia_limits(sc).dt_max();
     bound(stability_safety * c.inertia_limit, "inertia");
   }
+  // No step longer than the run: a run shorter than half of one would take no step at all.
+  bound(sc.time.end, "duration");
   // Samples fall on steps: every / k with k whole (the small slack keeps an exact fit exact).
   const double every = sc.outputs.every;
   if (every > 0 && std::isfinite(dt)) dt = every / std::ceil(every / dt - 1e-9);

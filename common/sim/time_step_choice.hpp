@@ -42,7 +42,7 @@ struct TimeStepChoice {
   double accuracy_limit = 0;
   double solver_limit = 0;    // linearly implicit steps only
   double inertia_limit = 0;   // reynolds > 0 only
-  std::string limited_by;     // "job", "stability", "accuracy", "solver" or "inertia"
+  std::string limited_by;     // "job", "stability", "accuracy", "solver", "inertia" or "duration"
 };
 
 // tau: the fastest physical time scale of the job's membranes, in units of 1/gamma_dot.

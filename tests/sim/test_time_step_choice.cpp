@@ -63,6 +63,17 @@ TEST_CASE("auto: an explicit step takes 0.8 of the power-iteration limit, shorte
   CHECK(p.explicit_limit == Approx(limit).epsilon(0.25));
 }
 
+TEST_CASE("auto: no step is longer than the run, so a short run takes at least one", "[time_step]") {
+  Scene sc = auto_scene(Integrator::semi_implicit, 10);
+  sc.time.end = 1e-4;  // shorter than every other bound, and than outputs.every (0.01)
+  const TimeStepChoice c = predict_time_step(sc);
+  INFO("dt " << c.dt << " limited by " << c.limited_by << ", accuracy " << c.accuracy_limit << ", solver "
+             << c.solver_limit);
+  CHECK(c.limited_by == "duration");
+  CHECK(c.dt == sc.time.end);
+  CHECK(std::lround(sc.time.end / c.dt) == 1);
+}
+
 TEST_CASE("auto: the run takes the step it chose and records why", "[time_step]") {
   Scene sc = auto_scene(Integrator::euler, 100);
   sc.time.dt = 1.0;  // what the spec layer's prediction would hold: the run must not take it

@@ -15,6 +15,17 @@ json quick() {
   std::ifstream in(std::string(GHOSTFLOW_SOURCE_DIR) + "/schema/examples/quick.json");
   return json::parse(in);
 }
+
+// The first error expand_sweep refuses `job` with; fails the test if it expands.
+SpecError first_error(const json& job) {
+  try {
+    expand_sweep(job);
+  } catch (const SpecException& e) {
+    return e.errors().front();
+  }
+  FAIL("no error");
+  return SpecError{};
+}
 }  // namespace
 
 TEST_CASE("a sweep expands into the Cartesian product of its settings, first key slowest", "[spec][sweep]") {
@@ -52,15 +63,6 @@ TEST_CASE("a sweep may set fields the base job leaves to their defaults", "[spec
 }
 
 TEST_CASE("bad sweeps are refused with the path of the sweep entry or of the child's field", "[spec][sweep]") {
-  auto first_error = [](const json& job) {
-    try {
-      expand_sweep(job);
-    } catch (const SpecException& e) {
-      return e.errors().front();
-    }
-    FAIL("no error");
-    return SpecError{};
-  };
   json job = quick();
   job["sweep"] = json::array();
   CHECK(first_error(job).path == "/sweep");
@@ -108,25 +110,16 @@ TEST_CASE("sweep paths name object fields only: no array indices, no scalars, no
   // The key stands in the error's path as a JSON pointer token: '~' and '/' escaped.
   json job = quick();
   job["sweep"] = {{"a~b/c", {1}}};
-  try {
-    expand_sweep(job);
-    FAIL("accepted");
-  } catch (const SpecException& e) {
-    CHECK(e.errors().front().path == "/sweep/a~0b~1c");
-  }
+  CHECK(first_error(job).path == "/sweep/a~0b~1c");
 }
 
 TEST_CASE("an axis that lists a value twice is refused: two identical children", "[spec][sweep]") {
   json job = quick();
   job["sweep"] = {{"domain.grid", {16, 24, 16.0}}};
-  try {
-    expand_sweep(job);
-    FAIL("accepted");
-  } catch (const SpecException& e) {
-    CHECK(e.errors().front().path == "/sweep/domain.grid");
-    CHECK(e.errors().front().code == "repeated_value");
-    CHECK_THAT(e.errors().front().message, Catch::Contains("16"));
-  }
+  const SpecError e = first_error(job);
+  CHECK(e.path == "/sweep/domain.grid");
+  CHECK(e.code == "repeated_value");
+  CHECK_THAT(e.message, Catch::Contains("16"));
   job["sweep"] = {{"domain.grid", {16, 24}}, {"time.dt", {0.001, 0.002}}};
   CHECK(expand_sweep(job).size() == 4);
 }
@@ -135,12 +128,7 @@ TEST_CASE("many small axes cannot overflow the child count past its limit", "[sp
   json job = quick();
   job["sweep"] = json::object();
   for (int i = 0; i < 64; ++i) job["sweep"]["numerics.axis" + std::to_string(i)] = {1, 2};  // 2^64 children
-  try {
-    expand_sweep(job);
-    FAIL("expanded");
-  } catch (const SpecException& e) {
-    CHECK(e.errors().front().code == "too_many_children");
-  }
+  CHECK(first_error(job).code == "too_many_children");
 }
 
 TEST_CASE("a sweep is refused at its first invalid child, later children are never built", "[spec][sweep]") {
