@@ -75,6 +75,7 @@ ProgressView job_progress(const json& job) {
   p.eta_s = number_at(pr, {"eta_s", "eta", "remaining_s"});
   p.wall_s = number_at(pr, {"wall_s", "elapsed_s", "wall"});
   if (!p.wall_s) p.wall_s = number_at(job, {"wall_s"});
+  p.companion_t = number_at(pr, {"companion_t"});
   if (!p.end && p.t && p.fraction && *p.fraction > 0) p.end = *p.t / *p.fraction;
   return p;
 }

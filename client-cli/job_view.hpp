@@ -17,6 +17,8 @@ struct ProgressView {
   std::optional<double> steps_per_s;
   std::optional<double> eta_s;
   std::optional<double> wall_s;
+  // After the job's own steps, while its companion run (outputs.error_estimate) goes: its gamma_dot t.
+  std::optional<double> companion_t;
 };
 
 std::string job_status(const nlohmann::json& job);      // "" when absent

@@ -19,7 +19,9 @@ std::string progress_text(const ProgressView& p, bool running, int bar_width) {
   }
   if (p.t) {
     sep();
-    text.append("gd*t ").append(format_number(*p.t));
+    // The companion's time once the job's own run is done: the job's stays at its end.
+    if (p.companion_t) text.append("companion ");
+    text.append("gd*t ").append(format_number(p.companion_t ? *p.companion_t : *p.t));
     if (p.end) text.append("/").append(format_number(*p.end));
   }
   if (p.steps_per_s) {

@@ -1,7 +1,8 @@
 # ghostflowd image: build stage compiles and tests against the same package list CI uses
 # (docker/debian-packages.txt); the runtime stage holds only the binaries and their shared libs.
 #   docker build -f docker/Dockerfile -t ghostflow .
-#   docker run -p 127.0.0.1:8787:8787 -v ghostflow-data:/data ghostflow
+#   docker run --init --stop-timeout 120 -p 127.0.0.1:8787:8787 -v ghostflow-data:/data ghostflow
+# (without --init the daemon is PID 1, which it handles too: its job processes know its pid)
 #   docker exec CONTAINER ghostflowd token create --data /data --user NAME   # the daemon listens on
 #   0.0.0.0 inside the container, so every API request needs a token (README: Access control)
 FROM debian:12 AS build

@@ -9,6 +9,11 @@ services:
       context: ..
       dockerfile: docker/Dockerfile
     user: "10001:10001"  # the image's ghostflow user: never root, even if the image is rebuilt without USER
+    # An init as PID 1 reaps and forwards signals; the daemon is its child.
+    init: true
+    # docker stop's SIGTERM makes the daemon finish its answers (up to 10 s) and checkpoint every
+    # running job before it exits; SIGKILL comes only after this.
+    stop_grace_period: 2m
     ports:
       - "127.0.0.1:8787:8787"
     volumes:

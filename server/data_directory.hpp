@@ -6,16 +6,22 @@
 //   listen.addr                  HOST:PORT actually bound (port 0 -> the ephemeral port)
 //   ghostflowd.lock              held while a daemon runs: two daemons on one store would each
 //                                requeue the other's running jobs
+//   cost_model.json              the step-cost constants measured at the first start
+// It holds every user's specs and results: it must be this user's alone (0700, files 0600). The
+// constructor refuses a directory owned by another user or writable by group or others, and one
+// whose files are symbolic links; permissions wider than 0700/0600 (a store made by an older
+// version under umask 022) are narrowed, with a warning.
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace ghostflow::server {
 
 class DataDirectory {
  public:
-  // Creates the directory if needed and takes the lock; throws std::runtime_error if another
-  // daemon holds it or the directory cannot be created.
-  explicit DataDirectory(std::filesystem::path root);
+  // Creates the directory (0700) if needed, checks it as above and takes the lock; throws
+  // std::runtime_error, naming the fix, if another daemon holds it or it cannot be used.
+  explicit DataDirectory(const std::filesystem::path& root);
   ~DataDirectory();
   DataDirectory(const DataDirectory&) = delete;
   DataDirectory& operator=(const DataDirectory&) = delete;
@@ -25,6 +31,9 @@ class DataDirectory {
   // The store's file in a data directory, for a tool that must not take the lock
   // (`ghostflowd token`, which works beside a running daemon).
   static std::filesystem::path database_in(const std::filesystem::path& root) { return root / "ghostflow.db"; }
+  // Why `dir` may not hold the daemon's data or a Slurm directory (another user's, writable by
+  // group or others, not a directory), with the command that fixes it; nullopt when it may.
+  static std::optional<std::string> ownership_problem(const std::filesystem::path& dir);
   std::filesystem::path wisdom() const { return root_ / "fftw.wisdom"; }
   std::filesystem::path snapshots() const { return root_ / "snapshots"; }
   std::filesystem::path listen_address() const { return root_ / "listen.addr"; }

@@ -120,13 +120,18 @@ void limit_address_space(long long bytes) {
 
 }  // namespace
 
-int job_process_command() {
+int job_process_command(long daemon_pid) {
   // A daemon killed outright (SIGKILL) takes its job processes with it: the next daemon resumes
   // the job from its checkpoint, and must not find the old run still going.
   // A Slurm job's (jobs/slurm_executor.hpp) parent is slurmstepd, and its daemon is elsewhere.
   if (std::getenv("GHOSTFLOW_DETACHED_JOB") == nullptr) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() == 1) return 2;  // the daemon died before prctl took effect
+    // The daemon died before prctl took effect: this process now belongs to a reaper. The daemon
+    // says who it is, since a daemon that is PID 1 (a container's) is a parent of pid 1 too.
+    if (daemon_pid <= 0 || ::getppid() != pid_t(daemon_pid)) {
+      spdlog::error("job-process: not a child of the daemon (pid {}; parent {}): it has gone", daemon_pid, ::getppid());
+      return 2;
+    }
   }
   // Nothing of the daemon's but the three standard streams: no listening socket, no database.
   ::close_range(3, ~0U, 0);

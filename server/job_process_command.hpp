@@ -7,8 +7,10 @@
 // first (the daemon shutting down); SIGINT is ignored (the daemon's Ctrl-C is the daemon's).
 namespace ghostflow::server {
 
+// `daemon_pid`: the daemon that started this process (`--daemon-pid`), whose death ends it; 0 for
+// a detached job (a Slurm job, GHOSTFLOW_DETACHED_JOB), whose parent is slurmstepd.
 // Exit status: 0 when a result frame was sent (whatever the run's status), 2 for an unreadable
-// request.
-int job_process_command();
+// request or a daemon already gone.
+int job_process_command(long daemon_pid);
 
 }  // namespace ghostflow::server

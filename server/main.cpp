@@ -10,6 +10,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string_view>
 #include <thread>
@@ -40,9 +41,13 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   if (argc > 1 && std::string_view(argv[1]) == "serve") return serve_main(argc - 1, argv + 1);
   // The daemon's own child (one per job); not for people, so not in the help.
-  if (argc == 2 && std::string_view(argv[1]) == "job-process") {
+  // `job-process --daemon-pid PID` from the daemon; plain `job-process` as a Slurm job.
+  if (argc >= 2 && std::string_view(argv[1]) == "job-process") {
     spdlog::set_pattern(ghostflow::server::daemon_log_pattern, spdlog::pattern_time_type::utc);
-    return ghostflow::server::job_process_command();
+    long daemon_pid = 0;
+    if (argc == 4 && std::string_view(argv[2]) == "--daemon-pid") daemon_pid = std::strtol(argv[3], nullptr, 10);
+    else if (argc != 2) return 2;
+    return ghostflow::server::job_process_command(daemon_pid);
   }
 
   CLI::App app{

@@ -24,6 +24,8 @@
 #include <boost/asio/signal_set.hpp>
 #include <spdlog/spdlog.h>
 
+#include <sys/stat.h>
+
 #include <chrono>
 #include <csignal>
 
@@ -69,15 +71,22 @@ void recover(JobStore& store, const ServeOptions& o) {
                r.to_reattach.size(), r.failed.size());
 }
 
-// A daemon reachable from other machines serves only token holders; say so at start, when there is
-// no token yet and every API request would be refused.
-void report_access(JobStore& store, bool loopback_only) {
+// Who may use the API, said at start: a daemon that serves everyone, or no one, says so.
+void report_access(JobStore& store, AuthMode mode, bool loopback_only) {
   TokenStore tokens(store.db());
-  if (tokens.any_active())
-    spdlog::info("auth.tokens every API request needs a bearer token (GET /v1/health excepted)");
-  else if (!loopback_only)
-    spdlog::warn("auth.no_tokens the daemon listens beyond loopback and has no token: every API request gets 401 "
-                 "until one is made with ghostflowd token create --data DIR --user NAME");
+  const bool any = tokens.any_active();
+  if (mode == AuthMode::off)
+    spdlog::warn("auth.off --auth off: every API request is served without a token, as an admin's{}",
+                 loopback_only ? "; every local account that reaches the port may see, cancel and delete every job"
+                               : ", to anyone who reaches the daemon's address");
+  else if (!token_required(tokens, mode))
+    spdlog::warn("auth.open no token was ever created: every API request is served without one, as an admin's, until "
+                 "the first ghostflowd token create --data DIR --user NAME (from then on tokens are required)");
+  else if (!any)
+    spdlog::warn("auth.locked no token is active: every API request gets 401 until one is made with ghostflowd token "
+                 "create --data DIR --user NAME");
+  else
+    spdlog::info("auth.tokens mode={} every API request needs a bearer token (GET /v1/health excepted)", to_string(mode));
 }
 
 // --executor slurm's options, checked before the store is touched: the crash recovery that
@@ -91,7 +100,9 @@ void check_slurm_options(const ServeOptions& o) {
 // --executor slurm: the settings of jobs/slurm_executor.hpp (its options checked at the start).
 std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const CostConstants& cost) {
   if (o.executor != "slurm") return std::nullopt;
-  std::filesystem::create_directories(o.slurm_dir);
+  std::filesystem::create_directories(o.slurm_dir);  // 0700 (umask 077)
+  // Job requests and their frames pass through it: nobody else may write there.
+  if (const auto problem = DataDirectory::ownership_problem(o.slurm_dir)) throw std::runtime_error("--slurm-dir " + *problem);
   spdlog::info("serve.executor slurm dir={} partition={} account={}", o.slurm_dir, log_quoted(o.slurm_partition),
                log_quoted(o.slurm_account));
   return SlurmSettings{std::filesystem::absolute(o.slurm_dir), o.slurm_partition, o.slurm_account, o.slurm_extra, cost};
@@ -101,6 +112,9 @@ std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const Cost
 
 int serve_command(const ServeOptions& o) {
   configure_logging(o.log_level);
+  // Everything the daemon and its job processes create (store, snapshots, checkpoints, Slurm
+  // requests) is this user's alone: it holds every user's specs and results.
+  ::umask(077);
   try {
     const auto endpoint = resolve_listen_address(o.listen);  // a typo fails before anything is touched
     check_slurm_options(o);
@@ -133,9 +147,9 @@ int serve_command(const ServeOptions& o) {
                      o.checkpoint_every, o.in_process_jobs ? std::filesystem::path() : this_executable(),
                      o.job_memory_limit, o.max_attempts, slurm_settings_of(o, cost)});
     const bool loopback_only = endpoint.address().is_loopback();
-    report_access(store, loopback_only);
-    ApiContext ctx{store,    pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(),
-                   loopback_only};
+    const AuthMode auth = o.auth.empty() ? default_auth_mode(loopback_only) : *auth_mode_named(o.auth);
+    report_access(store, auth, loopback_only);
+    ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(), auth};
     RetentionSweeper retention(data.database(), data.snapshots(), o.retain_days);
 
     boost::asio::io_context io(1);

@@ -113,6 +113,12 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
                    "and every hour; 0: keep them for ever")
       ->capture_default_str()
       ->check(CLI::Range(0, 36500));
+  serve.add_option("--auth", o.auth,
+                   "when API requests need a bearer token: required (always, tokens or not), tokens-if-any (once a "
+                   "token was ever created in this store: revoking the last one locks the API, it does not open it) "
+                   "or off (never: anyone who reaches the daemon may use all of it). Default: required beyond "
+                   "loopback, tokens-if-any on it")
+      ->check(CLI::IsMember({"required", "tokens-if-any", "off"}));
   serve.add_option("--log-level", o.log_level, "trace, debug, info, warn or error (logs go to stderr)")
       ->capture_default_str()
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
@@ -123,8 +129,9 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       "restart, and a job that was running when the daemon died resumes from its last checkpoint\n"
       "(--checkpoint-every; from the start if it had none). SIGTERM or Ctrl-C stops it cleanly: answers\n"
       "being sent are finished, running jobs are queued again for the next start. DELETE /v1/jobs/ID removes a job that is not running, with its outputs and files.\n"
-      "Once a token exists ('ghostflowd token create'), or when listening beyond loopback, every API\n"
-      "request but GET /v1/health needs 'Authorization: Bearer TOKEN' (401 without).\n"
+      "Once a token was created ('ghostflowd token create'), or when listening beyond loopback, every API\n"
+      "request but GET /v1/health needs 'Authorization: Bearer TOKEN' (401 without), also after every\n"
+      "token is revoked (--auth says otherwise).\n"
       "\n"
       "Examples:\n"
       "  ghostflowd serve                                  # 127.0.0.1:8787, ./ghostflow-data\n"

@@ -28,6 +28,7 @@ struct ServeOptions {
   std::string slurm_partition;
   std::string slurm_account;
   std::vector<std::string> slurm_extra;  // more sbatch arguments
+  std::string auth;  // required, tokens-if-any or off; "": required beyond loopback, tokens-if-any on it
   std::string log_level = "info";
   bool print_config = false;  // print the effective options as a config file and exit
 };

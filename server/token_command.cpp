@@ -6,6 +6,7 @@
 #include "store/unix_time.hpp"
 
 #include <spdlog/fmt/fmt.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <iostream>
@@ -28,7 +29,9 @@ std::unique_ptr<Database> open_store(const TokenOptions& o, bool create) {
     return nullptr;
   }
   try {
+    ::umask(077);  // the store holds every user's jobs: this user's alone (data_directory.hpp)
     fs::create_directories(o.data_dir);
+    if (const auto problem = DataDirectory::ownership_problem(o.data_dir)) throw std::runtime_error("the data directory " + *problem);
     auto db = std::make_unique<Database>(file);
     migrate(*db);
     return db;
@@ -50,7 +53,7 @@ int token_create(const TokenOptions& o) {
   auto db = open_store(o, true);
   if (!db) return 1;
   TokenStore tokens(*db);
-  const bool first = !tokens.any_active();
+  const bool first = !tokens.auth_locked();
   const GeneratedToken t = tokens.create(o.user, o.admin);
   std::cout << t.token << std::endl;
   std::cerr << "created token " << t.id << " for user " << o.user << (o.admin ? " (admin)" : "")
@@ -58,7 +61,8 @@ int token_create(const TokenOptions& o) {
                "GHOSTFLOW_TOKEN).\n";
   if (first)
     std::cerr << "This is the first token of " << o.data_dir
-              << ": from now on every API request to the daemon needs a token (GET /v1/health excepted).\n";
+              << ": from now on every API request to the daemon needs a token (GET /v1/health excepted), also "
+                 "once every token is revoked.\n";
   return 0;
 }
 
@@ -91,7 +95,8 @@ int token_revoke(const TokenOptions& o) {
   std::cerr << "revoked " << n << (n == 1 ? " token" : " tokens") << " (" << what
             << "); the daemon refuses it from its next request on\n";
   if (!tokens.any_active())
-    std::cerr << "No token is left: a daemon listening on loopback now serves every request again without one.\n";
+    std::cerr << "No token is left: the daemon answers every API request with 401 until a new one is made "
+                 "(ghostflowd token create); only --auth off serves it without tokens.\n";
   return 0;
 }
 

@@ -82,6 +82,7 @@ add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
                ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
+               ${PROJECT_SOURCE_DIR}/server/files/no_follow.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp ${PROJECT_SOURCE_DIR}/server/jobs/slurm_array.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)

@@ -136,18 +136,21 @@ namespace {
 // cancellation go to the job's sink, its steps counted after the job's own.
 class CompanionSink : public MemorySink {
  public:
-  CompanionSink(ResultSink& job, long job_steps) : job_(job), job_steps_(job_steps) {}
+  // `job_end`: the job's gamma_dot t at its end, `job_wall_s` the wall time its own steps took.
+  CompanionSink(ResultSink& job, long job_steps, double job_end, double job_wall_s)
+      : job_(job), job_steps_(job_steps), job_end_(job_end), job_wall_s_(job_wall_s) {}
   void on_sample(const Sample& s) override { samples.assign(1, s); }
   void on_profile(const Profile&) override {}
   void on_snapshot(double, const std::string&) override {}
   void on_progress(const Progress& p) override {
-    job_.on_progress(Progress{job_steps_ + p.step, job_steps_ + p.steps_total, p.t, p.wall_s});
+    job_.on_progress(Progress{job_steps_ + p.step, job_steps_ + p.steps_total, job_end_, job_wall_s_ + p.wall_s, p.t});
   }
   bool cancel_requested() override { return job_.cancel_requested(); }
 
  private:
   ResultSink& job_;
   long job_steps_;
+  double job_end_, job_wall_s_;
 };
 
 // The job's own sink, with the companion's steps added to every progress report's total, so that
@@ -177,11 +180,11 @@ class SharedProgressSink : public ResultSink {
 }  // namespace
 
 std::shared_ptr<const CompanionRun> run_companion(const CompanionSibling& sibling, double job_dt, long job_steps,
-                                                  ResultSink& job_sink) {
+                                                  ResultSink& job_sink, double job_end, double job_wall_s) {
   auto run = std::make_shared<CompanionRun>();
   run->sibling = sibling;
   run->sibling.scene.time.dt = job_dt * sibling.dt_factor;
-  CompanionSink sink(job_sink, job_steps);
+  CompanionSink sink(job_sink, job_steps, job_end, job_wall_s);
   run->summary = run_simulation_reporting_errors(run->sibling.scene, sink);
   run->sink.samples = std::move(sink.samples);
   run->sink.histograms = std::move(sink.histograms);
@@ -195,7 +198,7 @@ RunSummary run_with_companion(const Scene& scene, ResultSink& sink, const Checkp
   SharedProgressSink shared(sink, 1.0 / sibling->dt_factor);
   RunSummary r = run_simulation(scene, shared, resume);
   if (r.status != RunSummary::Status::succeeded) return r;
-  r.companion = run_companion(*sibling, r.time_step.dt, r.steps, sink);
+  r.companion = run_companion(*sibling, r.time_step.dt, r.steps, sink, r.final_t, r.wall_s);
   if (r.companion->summary.status == RunSummary::Status::cancelled) {
     // Asked to stop while the companion ran: the job as asked did not finish (a daemon shutting
     // down requeues it); what the job itself recorded is kept.

@@ -52,9 +52,10 @@ struct CompanionRun {
 };
 
 // Runs the sibling after the job: `job_dt` is the dt the job took. Progress is reported to
-// `job_sink` after the job's own steps, and its cancellation stops the companion too.
+// `job_sink` after the job's own steps (its t held at `job_end`, the companion's in companion_t,
+// its wall time after `job_wall_s`), and its cancellation stops the companion too.
 std::shared_ptr<const CompanionRun> run_companion(const CompanionSibling& sibling, double job_dt, long job_steps,
-                                                  ResultSink& job_sink);
+                                                  ResultSink& job_sink, double job_end = 0, double job_wall_s = 0);
 
 // The job's run (from `resume`, if given) followed by its companion, if it asks for one: what
 // run_simulation_reporting_errors does. A job that asks for none runs exactly as run_simulation

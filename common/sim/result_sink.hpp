@@ -5,6 +5,7 @@
 #include "types.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct Progress {
   long steps_total = 0;
   double t = 0;
   double wall_s = 0;
+  // While the job's companion runs (after the job's own steps): the companion's gamma_dot t. The
+  // job's `t` then stays at its end, so that progress never goes back.
+  std::optional<double> companion_t = std::nullopt;
 };
 
 // A run's state at the end of a step, from which run_simulation goes on as if it had never

@@ -25,7 +25,7 @@ ApiResponse unauthorized(Refusal why) {
 
 std::variant<Caller, ApiResponse> identify_caller(ApiContext& ctx, const ApiRequest& request) {
   TokenStore tokens(ctx.store.db());
-  auto who = identify(tokens, ctx.loopback_only, request.authorization);
+  auto who = identify(tokens, ctx.auth, request.authorization);
   if (const auto* refusal = std::get_if<Refusal>(&who)) return unauthorized(*refusal);
   return std::get<Caller>(who);
 }

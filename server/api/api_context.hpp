@@ -4,6 +4,7 @@
 #include "api/cost_calibration.hpp"
 #include "api/request_target.hpp"
 #include "api/server_limits.hpp"
+#include "auth/access_policy.hpp"
 #include "auth/caller.hpp"
 #include "jobs/worker_pool.hpp"
 #include "store/job_store.hpp"
@@ -23,7 +24,7 @@ struct ApiContext {
   double started_at = 0;  // Unix seconds
   CostConstants cost;     // this machine's step-cost constants (dry-run estimates)
   std::filesystem::path snapshots_root;  // <data>/snapshots: a deleted job's files go with it
-  bool loopback_only = true;  // listening on loopback: without tokens, the API needs none (auth/access_policy.hpp)
+  AuthMode auth = AuthMode::tokens_if_any;  // when a request needs a token (auth/access_policy.hpp)
 };
 
 // One routed request: its target, the job id when the path names one, the body, and who sent it

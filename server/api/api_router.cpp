@@ -143,6 +143,9 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
       allowed += (allowed.empty() ? "" : ", ") + std::string(route.method);
       continue;
     }
+    // Parameters first: an unknown one is refused the same for every id, so that the answer never
+    // tells another user's job (404 below) from one that does not exist (404 in its handler).
+    if (auto refusal = refuse_unknown_params(route, *target)) return std::move(*refusal);
     ApiCall call{*target, 0, request.body, caller};
     if (const auto segment = id_segment(route, segments)) {
       const auto id = parse_id(*segment);
@@ -155,7 +158,6 @@ ApiResponse handle_api(ApiContext& ctx, const ApiRequest& request) {
       call.id = *id;
       if (auto refusal = refuse_unless_visible(ctx, caller, route.pattern[0], call.id)) return std::move(*refusal);
     }
-    if (auto refusal = refuse_unknown_params(route, *target)) return std::move(*refusal);
     return route.handler(ctx, call);
   }
   if (!allowed.empty()) {

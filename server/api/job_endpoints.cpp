@@ -129,6 +129,19 @@ bool cancel_in_store(ApiContext& ctx, const JobRecord& job) {
   return true;
 }
 
+// A job the store says is running but no worker runs: its worker gave up on a failing store
+// (jobs/worker_pool.cpp) and left it so. It is cancelled in the store, as a queued one is.
+bool cancel_abandoned_in_store(ApiContext& ctx, const JobRecord& job) {
+  const json error = {{"code", "cancelled"},
+                      {"message", "cancelled; it had been left running by a failure of the job store, and nothing "
+                                  "ran it any more"}};
+  const json result = {{"id", std::to_string(job.id)}, {"status", "cancelled"},
+                       {"spec", json::parse(job.normalised_spec)}, {"error", error}};
+  if (!ctx.store.cancel_abandoned(job.id, error.dump(), result.dump())) return false;
+  spdlog::warn("job.cancelled id={} (was left running by a store failure)", job.id);
+  return true;
+}
+
 void note_requested(ApiContext& ctx, long long id) {
   ctx.store.add_event(id, "cancel requested");
   spdlog::info("job.cancel_requested id={}", id);
@@ -155,6 +168,9 @@ CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job) {
     // status changed in the store, so it is now found.
     if (const auto asked = ask_running_job(ctx, job.id)) return *asked;
   }
+  // Running in the store, and no worker has it (a claim registers in the pool before the store
+  // says running, and a worker leaves the pool only after recording the end).
+  if (job.status == JobStatus::running && cancel_abandoned_in_store(ctx, job)) return CancelOutcome::cancelled;
   return CancelOutcome::already_finished;
 }
 

@@ -25,9 +25,13 @@ json limits_json(const ServerLimits& l) {
 
 ApiResponse health(ApiContext& ctx, const ApiCall&) {
   TokenStore tokens(ctx.store.db());
+  const bool required = token_required(tokens, ctx.auth);
   return json_response(200, {{"status", "ok"},
-                             // Health answers without a token; this says whether the rest does.
-                             {"token_required", token_required(tokens, ctx.loopback_only)},
+                             // Health answers without a token; this says whether the rest does
+                             // ("off": anyone who reaches the daemon may use all of it).
+                             {"auth", required ? "on" : "off"},
+                             {"auth_mode", to_string(ctx.auth)},
+                             {"token_required", required},
                              {"version", GHOSTFLOW_VERSION},
                              {"schema_version", latest_schema_version()},
                              {"workers", ctx.workers},

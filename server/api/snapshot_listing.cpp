@@ -31,18 +31,14 @@ std::optional<double> time_of(const std::string& name) {
 
 }  // namespace
 
-std::vector<SnapshotFile> list_snapshots(const std::filesystem::path& job_dir) {
+FileDescriptor open_snapshot_folder(const std::filesystem::path& snapshots_root, long long id) {
+  return open_directory_in(open_directory(snapshots_root), std::to_string(id));
+}
+
+std::vector<SnapshotFile> list_snapshots(const FileDescriptor& job_dir) {
   std::vector<SnapshotFile> files;
-  std::error_code ec;
-  for (std::filesystem::directory_iterator it(job_dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (!it->is_regular_file(ec)) continue;
-    const std::string name = it->path().filename().string();
-    const auto t = time_of(name);
-    if (!t) continue;
-    const auto bytes = it->file_size(ec);
-    if (ec) continue;  // gone meanwhile (the job was deleted or rerun)
-    files.push_back({name, *t, bytes, it->path()});
-  }
+  for (const auto& entry : regular_files_in(job_dir))
+    if (const auto t = time_of(entry.name)) files.push_back({entry.name, *t, entry.bytes});
   std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
   return files;
 }

@@ -2,7 +2,10 @@
 // A job's VTK snapshots as they lie on disk (<data>/snapshots/<id>/<stem>_t<time>.vtk, written by
 // the job's run): the files, their times (read from the names, which the run writes with %.6g),
 // and the names under which the API serves them. A name is served only if it is in this listing,
-// so that no request can name any other file (no "..", no other job's folder).
+// so that no request can name any other file (no "..", no other job's folder); the folder and its
+// files are opened without following links (files/no_follow.hpp).
+#include "files/no_follow.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -15,11 +18,12 @@ struct SnapshotFile {
   std::string name;  // "quick_t0.5.vtk"
   double t = 0;      // gamma_dot*t
   std::uintmax_t bytes = 0;
-  std::filesystem::path path;
 };
 
-// Sorted by time; empty when the folder does not exist (a job that wrote none, or not yet).
-std::vector<SnapshotFile> list_snapshots(const std::filesystem::path& job_dir);
+// <snapshots_root>/<id>, opened without following a link (empty when it is one, or is not there).
+FileDescriptor open_snapshot_folder(const std::filesystem::path& snapshots_root, long long id);
+// Sorted by time; empty when the folder is not open (a job that wrote none, or not yet).
+std::vector<SnapshotFile> list_snapshots(const FileDescriptor& job_dir);
 
 // "quick_t0.5.vtk" -> "quick_t0.5.vtp": the same snapshot in VTK's XML format, which ParaView's
 // .pvd collections can hold (the legacy .vtk they cannot).

@@ -65,8 +65,9 @@ json table_of(ApiContext& ctx, const SweepRecord& sweep, const std::vector<JobRe
                               j.sweep_settings ? json::parse(*j.sweep_settings, nullptr, false) : json::object(),
                               nullptr, {}};
     if (j.started_at) c.wall_s = j.finished_at.value_or(now) - *j.started_at;
+    // The child's summary, not its result: a table of 256 children never parses their series.
     if (is_finished(j.status))
-      if (const auto r = ctx.store.result(j.id); r && !r->empty()) c.result = json::parse(*r, nullptr, false);
+      if (const auto r = ctx.store.summary(j.id); r && !r->empty()) c.result = json::parse(*r, nullptr, false);
     children.push_back(std::move(c));
   }
   json axes = json::parse(sweep.axes, nullptr, false);

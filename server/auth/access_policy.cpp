@@ -10,6 +10,23 @@ bool is_space(char c) { return c == ' ' || c == '\t'; }
 
 }  // namespace
 
+const char* to_string(AuthMode mode) {
+  switch (mode) {
+    case AuthMode::required: return "required";
+    case AuthMode::tokens_if_any: return "tokens-if-any";
+    case AuthMode::off: return "off";
+  }
+  return "required";
+}
+
+std::optional<AuthMode> auth_mode_named(std::string_view name) {
+  for (const AuthMode m : {AuthMode::required, AuthMode::tokens_if_any, AuthMode::off})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
+AuthMode default_auth_mode(bool loopback_only) { return loopback_only ? AuthMode::tokens_if_any : AuthMode::required; }
+
 std::optional<std::string_view> bearer_token(std::string_view v) {
   constexpr std::string_view scheme = "Bearer";
   if (v.size() <= scheme.size() || !boost::algorithm::iequals(v.substr(0, scheme.size()), scheme) || !is_space(v[scheme.size()]))
@@ -21,12 +38,19 @@ std::optional<std::string_view> bearer_token(std::string_view v) {
   return v;
 }
 
-bool token_required(TokenStore& tokens, bool loopback_only) { return !loopback_only || tokens.any_active(); }
+bool token_required(TokenStore& tokens, AuthMode mode) {
+  switch (mode) {
+    case AuthMode::required: return true;
+    case AuthMode::tokens_if_any: return tokens.auth_locked();
+    case AuthMode::off: return false;
+  }
+  return true;
+}
 
-std::variant<Caller, Refusal> identify(TokenStore& tokens, bool loopback_only, std::string_view authorization) {
+std::variant<Caller, Refusal> identify(TokenStore& tokens, AuthMode mode, std::string_view authorization) {
   // A token sent to a daemon that needs none is ignored: no token exists that it could match,
   // and a client with a stale GHOSTFLOW_TOKEN keeps working.
-  if (!token_required(tokens, loopback_only)) return Caller::anonymous();
+  if (!token_required(tokens, mode)) return Caller::anonymous();
   const auto token = bearer_token(authorization);
   if (!token) return Refusal::missing;
   if (auto caller = tokens.authenticate(*token)) return *caller;

@@ -1,8 +1,11 @@
 #pragma once
-// When a request needs a token, and who it is from. A daemon needs one for every API request once
-// any token exists (created with `ghostflowd token create`, not revoked), and always when it
-// listens beyond loopback: there, without tokens, it answers no API request at all. A loopback
-// daemon without tokens serves everyone as the anonymous user, as before tokens existed.
+// When a request needs a token, and who it is from. The daemon's --auth mode decides:
+//   required       every API request needs a valid token (GET /v1/health excepted), tokens or not;
+//   tokens-if-any  once a token was ever created in the store, as `required`; before that the API
+//                  is open (a fresh loopback daemon, the Quick start). Revoking the last token
+//                  therefore locks the API: it never opens it again (token_store.hpp);
+//   off            no token is asked for; every caller is the anonymous user, who sees everything.
+// Without --auth: required beyond loopback, tokens-if-any on it.
 #include "auth/caller.hpp"
 #include "auth/token_store.hpp"
 
@@ -11,6 +14,11 @@
 #include <variant>
 
 namespace ghostflow::server {
+
+enum class AuthMode { required, tokens_if_any, off };
+const char* to_string(AuthMode mode);  // "required", "tokens-if-any", "off"
+std::optional<AuthMode> auth_mode_named(std::string_view name);
+AuthMode default_auth_mode(bool loopback_only);
 
 enum class Refusal {
   missing,  // no Authorization header, or not a Bearer one
@@ -21,11 +29,10 @@ enum class Refusal {
 // anything else.
 std::optional<std::string_view> bearer_token(std::string_view authorization);
 
-// Whether API requests need a token now (a token created or revoked meanwhile counts at once).
-bool token_required(TokenStore& tokens, bool loopback_only);
+// Whether API requests need a token now (a token created meanwhile counts at once).
+bool token_required(TokenStore& tokens, AuthMode mode);
 
-// `authorization`: the header's value, "" when absent; `loopback_only`: the daemon listens on a
-// loopback address.
-std::variant<Caller, Refusal> identify(TokenStore& tokens, bool loopback_only, std::string_view authorization);
+// `authorization`: the header's value, "" when absent.
+std::variant<Caller, Refusal> identify(TokenStore& tokens, AuthMode mode, std::string_view authorization);
 
 }  // namespace ghostflow::server

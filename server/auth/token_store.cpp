@@ -31,9 +31,15 @@ std::optional<std::string> user_name_problem(std::string_view name) {
 GeneratedToken TokenStore::create(const std::string& user, bool admin) {
   if (const auto problem = user_name_problem(user)) throw std::invalid_argument(*problem);
   const GeneratedToken t = generate_token();
+  const double now = unix_now();
+  Transaction tx(db_);
   db_.prepare("INSERT INTO tokens (id, user, admin, secret_hash, created_at) VALUES (?1, ?2, ?3, ?4, ?5)")
-      .bind_all(t.id, user, admin ? 1 : 0, token_hash(t.token), unix_now())
+      .bind_all(t.id, user, admin ? 1 : 0, token_hash(t.token), now)
       .run();
+  db_.prepare("INSERT OR IGNORE INTO store_settings (key, value) VALUES ('auth_locked_at', ?1)")
+      .bind_all(std::to_string(now))
+      .run();
+  tx.commit();
   return t;
 }
 
@@ -53,6 +59,10 @@ int TokenStore::revoke(const std::string& id) {
 int TokenStore::revoke_user(const std::string& user) {
   db_.prepare("UPDATE tokens SET revoked_at = ?2 WHERE user = ?1 AND revoked_at IS NULL").bind_all(user, unix_now()).run();
   return db_.changes();
+}
+
+bool TokenStore::auth_locked() {
+  return db_.scalar("SELECT EXISTS (SELECT 1 FROM store_settings WHERE key = 'auth_locked_at')") != 0;
 }
 
 bool TokenStore::any_active() { return db_.scalar("SELECT EXISTS (SELECT 1 FROM tokens WHERE revoked_at IS NULL)") != 0; }

@@ -35,8 +35,11 @@ class TokenStore {
   // Rows revoked now (0: no such token, or revoked already).
   int revoke(const std::string& id);
   int revoke_user(const std::string& user);
-  // Whether any token is not revoked: then every API request needs one.
+  // Whether any token is not revoked.
   bool any_active();
+  // Whether a token was ever created in this store (the store_settings row create() writes): from
+  // then on the default auth mode asks for tokens, whether any is left or not.
+  bool auth_locked();
   // The caller a token stands for: nullopt for a malformed, unknown or revoked token, or a wrong
   // secret. Records the use (at most once a minute, so that requests are not each a write).
   std::optional<Caller> authenticate(std::string_view token);

@@ -2,8 +2,10 @@
 // The request and response the API handler sees: plain data, no sockets and no Beast, so that the
 // handler can be read (and called) without the transport, as in Beast's examples where
 // handle_request takes a request and returns a response.
-#include <filesystem>
+#include "files/no_follow.hpp"
+
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,8 +25,9 @@ struct ApiResponse {
   std::string content_type = "application/json";
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;  // extra: Location, Allow, Retry-After
-  // When set, the body is this file, streamed from disk (a snapshot may be large); `body` is unused.
-  std::filesystem::path file{};
+  // When set, the body is this open file, streamed from disk (a snapshot may be large); `body` is
+  // unused. Opened by the handler (files/no_follow.hpp): the transport never resolves a path.
+  std::shared_ptr<const FileDescriptor> file{};
 };
 
 using ApiHandler = std::function<ApiResponse(const ApiRequest&)>;

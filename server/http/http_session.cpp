@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <fcntl.h>
+
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -209,16 +211,20 @@ class Session : public std::enable_shared_from_this<Session> {
     keep_alive = keep_alive && !stopping_;  // a shutdown answers this request, then closes
     if (std::exchange(head_only_, false)) {
       // The length the GET's body would have, and no body.
-      std::error_code size_error;
-      const auto length = r.file.empty() ? r.body.size() : std::filesystem::file_size(r.file, size_error);
+      const auto length = r.file ? size_of(*r.file).value_or(0) : r.body.size();
       res_ = {};
-      return write(res_, r, version, keep_alive, size_error ? 0 : std::uint64_t(length));
+      return write(res_, r, version, keep_alive, std::uint64_t(length));
     }
-    if (!r.file.empty()) {
-      // A file is streamed from disk in pieces as the client takes them, never read whole.
+    if (r.file) {
+      // A file is streamed from disk in pieces as the client takes them, never read whole; the
+      // body reads a descriptor of its own, from the start.
       beast::error_code ec;
+      beast::file handle;
+      handle.native_handle(::fcntl(r.file->get(), F_DUPFD_CLOEXEC, 0));
+      if (handle.native_handle() >= 0) handle.seek(0, ec);
       http::file_body::value_type file;
-      file.open(r.file.c_str(), beast::file_mode::scan, ec);
+      if (handle.native_handle() < 0 || ec) ec = beast::errc::make_error_code(beast::errc::bad_file_descriptor);
+      else file.reset(std::move(handle), ec);
       if (!ec) {
         file_res_.emplace();
         file_res_->body() = std::move(file);

@@ -21,6 +21,13 @@ class FrameRelay {
   // The job checkpointed and then sent its result, with no step between (progress frames aside):
   // a checkpoint-and-stop.
   bool checkpoint_just_before_result() const { return checkpoint_last_before_result_; }
+  // Tries again a store write that was refused, when its back-off has passed; true while the
+  // store still refuses and the backlog is full: read no more of the job's frames until then
+  // (a job process blocks on its pipe: it is paused).
+  bool store_backlogged() {
+    sink_.retry_pending();
+    return sink_.backlogged();
+  }
 
   // Replaying a job's frames from their beginning when the store already holds them up to its
   // checkpoint at `step` (a daemon reattaching to a Slurm job it lost sight of): every frame up

@@ -52,7 +52,10 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
   // The child closes every descriptor but its standard streams first thing (job_process_command),
   // so that it holds none of the daemon's sockets or database files. (Boost's limit_handles
   // would do it before exec, but in Boost 1.81 it also closes the redirected stdout.)
-  bp::child child(bp::exe = request.executable.string(), bp::args = {"job-process"}, bp::std_in < to_child,
+  // The child checks that its parent is still this daemon (a daemon that is PID 1 in a container
+  // cannot be told from a reaper by its pid alone).
+  bp::child child(bp::exe = request.executable.string(),
+                  bp::args = {"job-process", "--daemon-pid", std::to_string(::getpid())}, bp::std_in < to_child,
                   bp::std_out > from_child);
   out.pid = child.id();
   if (request.started) request.started(out.pid);
@@ -75,6 +78,10 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
     if (stop.requested() && !signalled) {
       ::kill(child.id(), stop.reason() == StopFlag::Reason::shutdown ? SIGUSR1 : SIGTERM);
       signalled = true;
+    }
+    if (relay.store_backlogged()) {  // the store refuses writes: the child waits on its pipe
+      ::poll(nullptr, 0, poll_ms);
+      continue;
     }
     pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, poll_ms);

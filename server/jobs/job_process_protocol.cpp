@@ -76,7 +76,9 @@ std::vector<std::vector<Eigen::Vector2d>> loops_of(const json& j) {
 json to_json(const sim::Profile& p) { return {{"t", p.t}, {"capsule", p.capsule}, {"loops", loops_json(p.loops)}}; }
 
 json to_json(const sim::Progress& p) {
-  return {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"wall_s", p.wall_s}};
+  json j = {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"wall_s", p.wall_s}};
+  if (p.companion_t) j["companion_t"] = *p.companion_t;
+  return j;
 }
 
 sim::Sample sample_of(const json& j) {
@@ -104,8 +106,10 @@ sim::Profile profile_of(const json& j) {
 }
 
 sim::Progress progress_of(const json& j) {
-  return {j.at("step").get<long>(), j.at("steps_total").get<long>(), j.at("t").get<double>(),
-          j.at("wall_s").get<double>()};
+  sim::Progress p{j.at("step").get<long>(), j.at("steps_total").get<long>(), j.at("t").get<double>(),
+                  j.at("wall_s").get<double>()};
+  if (j.contains("companion_t")) p.companion_t = j["companion_t"].get<double>();
+  return p;
 }
 
 std::string checkpoint_payload(const sim::Checkpoint& c) {

@@ -6,6 +6,7 @@
 #include "jobs/job_process.hpp"
 #include "jobs/job_process_protocol.hpp"
 #include "jobs/slurm_executor.hpp"
+#include "jobs/store_retry.hpp"
 #include "jobs/store_sink.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/run_checkpoint.hpp"
@@ -83,13 +84,19 @@ const char* to_string(RunOutcome o) {
 
 namespace {
 
-// The job's result, stored with its last outputs and the terminal status the result names.
-RunOutcome finish_with(const JobRecord& job, JobStore& store, StoreSink& sink, const json& result) {
+// The job's result, stored with its last outputs and the terminal status the result names. A
+// store that refuses it (disk full) is waited out: the run is done, and its result must not be
+// lost to a pause (unless the daemon stops meanwhile: the next start requeues the job).
+RunOutcome finish_with(const JobRecord& job, JobStore& store, StoreSink& sink, const json& result,
+                       const StopFlag& stop) {
   const JobStatus status = job_status_from(result.value("status", "failed")).value_or(JobStatus::failed);
   std::optional<std::string> error;
   if (result.contains("error")) error = result["error"].dump();
   const OutputBatch last = sink.take_pending();
-  store.finish(job.id, status, last, sink.progress_json(), error, result.dump());
+  const std::string text = result.dump();
+  write_until_stored(
+      job.id, "result", [&] { store.finish(job.id, status, last, sink.progress_json(), error, text); },
+      [&] { return stop.reason() == StopFlag::Reason::shutdown; });
   return outcome_of(status);
 }
 
@@ -103,7 +110,8 @@ RunOutcome run_in_this_process(const JobRecord& job, JobStore& store, const Stop
   const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink, resume ? &*resume : nullptr);
   if (summary.status == sim::RunSummary::Status::cancelled && stop.reason() == StopFlag::Reason::shutdown)
     return requeue_after_shutdown(job, store);
-  return finish_with(job, store, sink, wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files()));
+  return finish_with(job, store, sink, wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files()),
+                     stop);
 }
 
 // What a resumed job had produced before its checkpoint, for the job process's result.
@@ -166,13 +174,14 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     store.requeue(job.id, requeued_before_time_limit);
     return RunOutcome::requeued;
   }
-  if (out.result) return finish_with(job, store, sink, *out.result);
+  if (out.result) return finish_with(job, store, sink, *out.result, stop);
   if (stop.reason() == StopFlag::Reason::cancel || out.cancelled_outside) {
     // A cancel that reached the child before it had set up its signals ends it at once, with no
     // result: still a cancel, not a crash. So does a scancel of a Slurm job that had not started.
     const json error = {{"code", "cancelled"}, {"message", "cancelled; " + (out.what.empty() ? std::string("its job process stopped before it sent a result") : out.what)}};
     return finish_with(job, store, sink,
-                       {{"id", std::to_string(job.id)}, {"status", "cancelled"}, {"spec", normalised}, {"error", error}});
+                       {{"id", std::to_string(job.id)}, {"status", "cancelled"}, {"spec", normalised}, {"error", error}},
+                       stop);
   }
   spdlog::error("job.process_crashed id={} pid={} what={}", job.id, out.pid, log_quoted(out.what));
   return handle_lost_job(store, job, settings.max_attempts, requeued_after_crash, out.what) ? RunOutcome::requeued
@@ -210,6 +219,12 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
   // (they are that job's).
   const bool follow_again = settings.slurm && requeued_to_follow_again(store, job.id);
   if (!checkpoint && !follow_again) std::filesystem::remove_all(snapshot_dir, ec);
+  // A link in the folder's place (planted by hand) goes: the run never writes through one, and the
+  // API serves nothing behind one (files/no_follow.hpp).
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(snapshot_dir, ec))) {
+    spdlog::warn("job.snapshot_link_removed id={} path={}", job.id, snapshot_dir.string());
+    std::filesystem::remove(snapshot_dir, ec);
+  }
   if (!scene.outputs.snapshot_times.empty()) {
     std::filesystem::create_directories(snapshot_dir, ec);
     if (ec)

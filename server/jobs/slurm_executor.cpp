@@ -211,7 +211,8 @@ JobProcessOutcome follow_to_end(const std::string& slurm_id, const SlurmJobFiles
         else run_external("scancel", {sig, "--full", slurm_id});
         signalled = true;
       }
-      if (tail.read_into(relay) > 0) {
+      // The store refuses writes: the frames wait in their file (a Slurm job cannot be paused).
+      if (!relay.store_backlogged() && tail.read_into(relay) > 0) {
         if (relay.result()) break;
         continue;
       }

@@ -26,7 +26,8 @@ StoreSink::StoreSink(JobStore& store, long long job_id, double t_end, long steps
       job_id_(job_id),
       t_end_(t_end),
       stop_(stop),
-      policy_(policy) {
+      policy_(policy),
+      retry_(job_id, "outputs") {
   last_progress.steps_total = steps_total;
 }
 
@@ -74,6 +75,7 @@ void StoreSink::update_rate(Clock::time_point now) {
 
 void StoreSink::maybe_flush() {
   const auto now = Clock::now();
+  if (!retry_.due(now)) return;  // the store refused the last write: wait out its back-off
   const bool by_count = pending_.samples.size() >= policy_.batch_samples;
   const bool by_time = seconds(now - last_flush_) >= policy_.batch_interval_s && (dirty_ || !pending_.empty());
   if (by_count || by_time) flush();
@@ -82,10 +84,25 @@ void StoreSink::maybe_flush() {
 void StoreSink::flush() {
   const auto now = Clock::now();
   if (stepping_) update_rate(now);
-  store_.write_outputs(job_id_, pending_, progress_json());
+  const bool written = retry_.attempt([&] {
+    if (pending_checkpoint_)
+      store_.write_checkpoint(job_id_, pending_, progress_json(), *pending_checkpoint_);
+    else
+      store_.write_outputs(job_id_, pending_, progress_json());
+  });
+  if (!written) return;  // kept, and tried again after the back-off
   pending_.clear();
+  pending_checkpoint_.reset();
   dirty_ = false;
   last_flush_ = now;
+}
+
+void StoreSink::retry_pending() {
+  if (retry_.failing() && retry_.due(Clock::now())) flush();
+}
+
+bool StoreSink::backlogged() const {
+  return retry_.failing() && (pending_checkpoint_ || pending_.samples.size() >= kept_samples_while_failing);
 }
 
 bool StoreSink::checkpoint_due(bool stopping) {
@@ -94,20 +111,18 @@ bool StoreSink::checkpoint_due(bool stopping) {
 }
 
 void StoreSink::on_checkpoint(const sim::Checkpoint& c) {
-  const auto now = Clock::now();
-  if (stepping_) update_rate(now);
-  CheckpointRecord record{.step = c.step,
-                          .t = c.t,
-                          .sample_seq = sample_seq_,
-                          .histogram_seq = histogram_seq_,
-                          .profile_seq = profile_seq_,
-                          .snapshots = json(snapshot_files()).dump(),
-                          .state = c.state,
-                          .written_at = unix_now()};
-  store_.write_checkpoint(job_id_, pending_, progress_json(), record);
-  pending_.clear();
-  dirty_ = false;
-  last_flush_ = last_checkpoint_ = now;
+  // Written with the outputs so far in one transaction; one the store refuses waits, replaced by
+  // a later one if it comes first (outputs past a checkpoint are dropped when a job resumes).
+  pending_checkpoint_ = CheckpointRecord{.step = c.step,
+                                         .t = c.t,
+                                         .sample_seq = sample_seq_,
+                                         .histogram_seq = histogram_seq_,
+                                         .profile_seq = profile_seq_,
+                                         .snapshots = json(snapshot_files()).dump(),
+                                         .state = c.state,
+                                         .written_at = unix_now()};
+  last_checkpoint_ = Clock::now();
+  flush();
 }
 
 void StoreSink::resume_from(const CheckpointRecord& c) {
@@ -133,6 +148,9 @@ void StoreSink::resume_from(const CheckpointRecord& c) {
     p.loops = job_process::loops_of(json::parse(row.loops));
     MemorySink::on_profile(p);
   }
+  // Its progress is the checkpoint's until the job process reports a step: never back to 0.
+  last_progress.step = c.step;
+  last_progress.t = c.t;
   sample_seq_ = c.sample_seq;
   histogram_seq_ = c.histogram_seq;
   profile_seq_ = c.profile_seq;
@@ -150,6 +168,7 @@ OutputBatch StoreSink::take_pending() {
   if (stepping_) update_rate(Clock::now());
   OutputBatch out = std::move(pending_);
   pending_.clear();
+  pending_checkpoint_.reset();
   return out;
 }
 
@@ -158,6 +177,11 @@ std::string StoreSink::progress_json() const {
   const double fraction = p.steps_total > 0 ? double(p.step) / double(p.steps_total) : 0.0;
   json j = {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"t_end", t_end_},
             {"fraction", fraction}, {"wall_s", p.wall_s}};
+  // After the job's own steps, its companion (outputs.error_estimate): t stays at the job's end.
+  if (p.companion_t) {
+    j["phase"] = "companion";
+    j["companion_t"] = *p.companion_t;
+  }
   if (steps_per_s_ > 0 && std::isfinite(steps_per_s_)) {
     j["steps_per_s"] = steps_per_s_;
     j["eta_s"] = double(p.steps_total - p.step) / steps_per_s_;

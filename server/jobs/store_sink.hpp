@@ -3,14 +3,18 @@
 // `ghostflowd run` does, snapshots to files included) and writes samples, histograms, profiles
 // and progress to the store in batched transactions from the worker thread, every
 // `batch_samples` samples or `batch_interval_s` seconds, whichever comes first, so that storage
-// never dominates a step. Progress JSON:
+// never dominates a step. A write the store refuses (disk full, locked) is not the job's fault:
+// its outputs stay pending and the write is tried again (jobs/store_retry.hpp) while the run goes
+// on; past a backlog bound the relay stops reading the job process, which pauses it. Progress JSON:
 //   {"step", "steps_total", "t" (gamma_dot t), "t_end", "fraction", "steps_per_s", "eta_s", "wall_s"}
 #include "jobs/stop_flag.hpp"
+#include "jobs/store_retry.hpp"
 #include "run_sink.hpp"
 #include "store/job_store.hpp"
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace ghostflow::server {
@@ -50,9 +54,18 @@ class StoreSink : public RunSink {
   void note_snapshot_file(double t, std::string path) { add_snapshot_file(t, std::move(path)); }
 
   // What has not been written yet, and the progress as of now: for JobStore::finish, which
-  // writes them in the same transaction as the terminal status.
+  // writes them in the same transaction as the terminal status (a checkpoint not yet written goes:
+  // a finished job has none).
   OutputBatch take_pending();
   std::string progress_json() const;
+
+  // A write the store refused is tried again when its back-off has passed (the relay calls this
+  // between reads, so that a job that sends nothing still gets its outputs stored).
+  void retry_pending();
+  // The store is failing and this much is waiting (kept_samples_while_failing samples, or a
+  // checkpoint): the job process should be paused until it is written.
+  bool backlogged() const;
+  static constexpr std::size_t kept_samples_while_failing = 20000;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -66,6 +79,8 @@ class StoreSink : public RunSink {
   const StopFlag& stop_;
   FlushPolicy policy_;
   OutputBatch pending_;
+  std::optional<CheckpointRecord> pending_checkpoint_;  // the latest, while the store refuses it
+  StoreRetry retry_;
   long long sample_seq_ = 0, histogram_seq_ = 0, profile_seq_ = 0;
   bool stepping_ = false;
   bool dirty_ = false;  // progress has moved since the last flush

@@ -71,6 +71,11 @@ WorkerPool::CancelRequest WorkerPool::request_cancel(long long id) {
   return it->second->request(StopFlag::Reason::cancel) ? CancelRequest::requested : CancelRequest::already_stopping;
 }
 
+bool WorkerPool::runs(long long id) const {
+  std::lock_guard lock(mutex_);
+  return running_.count(id) > 0;
+}
+
 int WorkerPool::running() const {
   std::lock_guard lock(mutex_);
   return int(running_.size());

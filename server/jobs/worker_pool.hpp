@@ -51,6 +51,8 @@ class WorkerPool {
   enum class CancelRequest { not_running, requested, already_stopping };
   CancelRequest request_cancel(long long id);
   int running() const;
+  // Whether a worker (or a Slurm follower) of this pool runs the job now.
+  bool runs(long long id) const;
   // The memory estimates of the running jobs, summed.
   long long reserved_memory() const;
   // Stops claiming, asks every running job to stop (they are requeued, see job_runner.hpp) and

@@ -128,31 +128,39 @@ std::vector<StoredObservation> observations_of(const json& result) {
 }
 
 int refresh_error_observations(Database& db) {
-  std::vector<std::pair<long long, std::string>> fresh;
-  {
-    auto q = db.prepare(
-        "SELECT id, result FROM jobs WHERE status = 'succeeded' AND result IS NOT NULL "
-        "AND id NOT IN (SELECT job_id FROM error_model_scanned) ORDER BY id");
-    while (q.step()) fresh.emplace_back(q.integer(0), q.text(1));
-  }
-  if (fresh.empty()) return 0;
+  // In batches, each read and parsed outside any transaction and then written in a short one: the
+  // write lock is never held while results are read, so the workers' writes never wait on a plan.
+  // The summaries (the results without their series) are what is read: small, whatever the run.
+  constexpr int batch_size = 64;
   int added = 0;
-  Transaction tx(db);
-  auto scanned = db.prepare("INSERT OR IGNORE INTO error_model_scanned (job_id) VALUES (?1)");
-  for (const auto& [id, text] : fresh) {
-    std::vector<StoredObservation> rows;
-    try {
-      rows = observations_of(json::parse(text));
-    } catch (const std::exception&) {
-      rows.clear();  // a result this version cannot read teaches nothing
+  for (;;) {
+    std::vector<std::pair<long long, std::vector<StoredObservation>>> batch;
+    {
+      auto q = db.prepare(
+          "SELECT id, summary FROM jobs WHERE status = 'succeeded' AND result IS NOT NULL "
+          "AND id NOT IN (SELECT job_id FROM error_model_scanned) ORDER BY id LIMIT ?1");
+      q.bind_all(batch_size);
+      while (q.step()) {
+        std::vector<StoredObservation> rows;
+        try {
+          if (!q.is_null(1)) rows = observations_of(json::parse(q.text(1)));
+        } catch (const std::exception&) {
+          rows.clear();  // a result this version cannot read teaches nothing
+        }
+        batch.emplace_back(q.integer(0), std::move(rows));
+      }
     }
-    added += insert_observations(db, id, "companion", rows);
-    scanned.bind_all(id);
-    scanned.run();
-    scanned.reset();
+    if (batch.empty()) return added;
+    Transaction tx(db);
+    auto scanned = db.prepare("INSERT OR IGNORE INTO error_model_scanned (job_id) VALUES (?1)");
+    for (const auto& [id, rows] : batch) {
+      added += insert_observations(db, id, "companion", rows);
+      scanned.bind_all(id);
+      scanned.run();
+      scanned.reset();
+    }
+    tx.commit();
   }
-  tx.commit();
-  return added;
 }
 
 int refresh_sweep_observations(Database& db,
@@ -169,7 +177,7 @@ int refresh_sweep_observations(Database& db,
     std::map<long long, std::vector<StoredObservation>> by_child;
     try {
       for (auto& o : sweep_observations(*table, [&](const std::string& id) {
-             auto q = db.prepare("SELECT result FROM jobs WHERE id = ?1 AND result IS NOT NULL");
+             auto q = db.prepare("SELECT summary FROM jobs WHERE id = ?1 AND summary IS NOT NULL");
              q.bind_all(std::stoll(id));
              return q.step() ? json::parse(q.text(0), nullptr, false) : json();
            }))

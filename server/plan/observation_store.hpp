@@ -30,12 +30,13 @@ std::vector<StoredObservation> observations_of(const nlohmann::json& result);
 
 // The observations a finished sweep's table (wire/sweep_table.hpp) carries when it refines one
 // axis: each child's relative error against the Richardson extrapolation, per quantity, at that
-// child's resolution. `result_of` gives a child's stored result by id. Sweeps along several
+// child's resolution. `result_of` gives a child's stored result (its summary will do) by id. Sweeps along several
 // axes, or none, give nothing (their errors cannot be told apart by axis).
 std::vector<StoredObservation> sweep_observations(const nlohmann::json& table,
                                                   const std::function<nlohmann::json(const std::string&)>& result_of);
 
-// Reads every succeeded job not yet scanned; returns how many rows it added.
+// Reads every succeeded job not yet scanned (its summary, in batches, each written in a short
+// transaction); returns how many rows it added.
 int refresh_error_observations(Database& db);
 
 // Reads every sweep not yet scanned whose table `finished_table` gives (nullopt: a child is still

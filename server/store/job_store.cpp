@@ -12,6 +12,21 @@ constexpr const char* job_columns =
     "progress, attempts, sweep_id, sweep_settings, owner";
 constexpr const char* sweep_columns = "id, name, spec, axes, created_at, owner";
 
+// job_columns, each prefixed with a table's alias ("j.id, j.name, ...").
+std::string job_columns_of(const std::string& alias) {
+  std::string out, column;
+  for (const char* c = job_columns;; ++c) {
+    if (*c == ',' || *c == '\0') {
+      out += (out.empty() ? "" : ", ") + alias + "." + column;
+      column.clear();
+      if (*c == '\0') break;
+    } else if (*c != ' ') {
+      column += *c;
+    }
+  }
+  return out;
+}
+
 JobRecord read_job(const Statement& st) {
   JobRecord j;
   j.id = st.integer(0);
@@ -48,6 +63,21 @@ std::optional<Owner> owner_in(Database& db, const char* sql, long long id) {
   return Owner(st.optional_text(0));
 }
 
+// The result without its time series, histograms and profiles (schema/sql/010_result_summaries.sql,
+// which fills the column for older rows with the same expression).
+constexpr const char* summary_of_result = R"sql(
+  CASE WHEN json_valid(result) THEN
+    CASE WHEN json_type(result, '$.capsules') = 'array' THEN
+      json_set(json_remove(result, '$.series', '$.histograms', '$.profiles'), '$.capsules',
+               json((SELECT json_group_array(json(json_remove(value, '$.series', '$.histograms', '$.profiles')))
+                     FROM json_each(result, '$.capsules'))))
+    ELSE json_remove(result, '$.series', '$.histograms', '$.profiles') END
+  END)sql";
+
+void write_summary(Database& db, long long id) {
+  db.prepare(std::string("UPDATE jobs SET summary = ") + summary_of_result + " WHERE id = ?1").bind_all(id).run();
+}
+
 // A job deleted meanwhile (DELETE racing a cancel or a worker's last event) gets no event, instead
 // of a foreign-key error: its history went with it.
 void insert_event(Database& db, long long id, double at, const std::string& event, const std::string& detail) {
@@ -72,17 +102,23 @@ void bind_statuses(Statement& st, const std::vector<JobStatus>& statuses, int fi
 
 void requeue_in(Database& db, long long id, double now, const std::string& event) {
   std::string detail = "partial outputs discarded; the job runs again from t = 0";
-  if (const auto c = read_checkpoint(db, id, false)) {
+  const auto c = read_checkpoint(db, id, false);
+  if (c) {
     delete_outputs_after(db, id, *c);
     detail = "it resumes from its checkpoint at step " + std::to_string(c->step) + " (gamma_dot t = " +
              std::to_string(c->t) + "); outputs after it discarded";
   } else {
     delete_outputs(db, id);
   }
+  // A job that resumes shows its checkpoint's progress while it waits, not 0: the step and time it
+  // will go on from, out of the same steps (the rate, ETA and companion phase of the lost run go).
   db.prepare(
-        "UPDATE jobs SET status = 'queued', started_at = NULL, finished_at = NULL, progress = NULL, "
-        "error = NULL, result = NULL WHERE id = ?1")
-      .bind_all(id)
+        "UPDATE jobs SET status = 'queued', started_at = NULL, finished_at = NULL, error = NULL, result = NULL, "
+        "summary = NULL, progress = CASE WHEN ?2 IS NOT NULL AND json_valid(progress) AND "
+        "json_extract(progress, '$.steps_total') > 0 THEN json_set(json_remove(progress, '$.steps_per_s', '$.eta_s', "
+        "'$.phase', '$.companion_t'), '$.step', ?2, '$.t', ?3, '$.fraction', CAST(?2 AS REAL) / "
+        "json_extract(progress, '$.steps_total')) END WHERE id = ?1")
+      .bind_all(id, c ? std::optional<long long>(c->step) : std::nullopt, c ? std::optional<double>(c->t) : std::nullopt)
       .run();
   insert_event(db, id, now, event, detail);
 }
@@ -188,6 +224,13 @@ std::optional<std::string> JobStore::result(long long id) {
   return st.optional_text(0);
 }
 
+std::optional<std::string> JobStore::summary(long long id) {
+  auto st = db_.prepare("SELECT summary FROM jobs WHERE id = ?1");
+  st.bind_all(id);
+  if (!st.step()) return std::nullopt;
+  return st.optional_text(0);
+}
+
 JobPage JobStore::list(const std::vector<JobStatus>& statuses, long long limit, long long offset,
                        const OwnerFilter& owner) {
   JobPage page;
@@ -247,11 +290,24 @@ void JobStore::add_event(long long id, const std::string& event, const std::stri
 }
 
 std::optional<JobRecord> JobStore::claim_next_if(const std::string& detail,
-                                                 const std::function<bool(const JobRecord&)>& admit) {
+                                                 const std::function<bool(const JobRecord&)>& admit,
+                                                 const ClaimRules& rules) {
   const double now = unix_now();
   Transaction tx(db_);
-  auto next = db_.prepare(std::string("SELECT ") + job_columns +
-                          " FROM jobs WHERE status = 'queued' ORDER BY priority DESC, id LIMIT 1");
+  // Per owner (NULL, the anonymous user, is one owner: IS compares it): jobs running now, and when
+  // its last job started. ?1: the most one owner may run while others wait (0: no limit).
+  auto next = db_.prepare(std::string("WITH running AS (SELECT owner, count(*) AS n FROM jobs WHERE status = 'running' "
+                                      "GROUP BY owner), "
+                                      "served AS (SELECT owner, max(started_at) AS at FROM jobs WHERE started_at IS NOT "
+                                      "NULL GROUP BY owner) "
+                                      "SELECT ") +
+                          job_columns_of("j") +
+                          " FROM jobs j LEFT JOIN running r ON r.owner IS j.owner LEFT JOIN served s ON s.owner IS "
+                          "j.owner WHERE j.status = 'queued' AND (?2 IS NULL OR j.sweep_id = ?2) AND (?1 <= 0 OR "
+                          "coalesce(r.n, 0) < ?1 OR NOT EXISTS (SELECT 1 FROM jobs o LEFT JOIN running ro ON ro.owner "
+                          "IS o.owner WHERE o.status = 'queued' AND o.owner IS NOT j.owner AND coalesce(ro.n, 0) < ?1)) "
+                          "ORDER BY j.priority DESC, coalesce(r.n, 0), coalesce(s.at, 0), j.id LIMIT 1");
+  next.bind_all(rules.max_running_per_owner, rules.sweep);
   if (!next.step()) return std::nullopt;
   JobRecord job = read_job(next);
   if (!admit(job)) return std::nullopt;  // rolls back: nothing changed
@@ -267,8 +323,8 @@ std::optional<JobRecord> JobStore::claim_next_if(const std::string& detail,
   return job;
 }
 
-std::optional<JobRecord> JobStore::claim_next(const std::string& detail) {
-  return claim_next_if(detail, [](const JobRecord&) { return true; });
+std::optional<JobRecord> JobStore::claim_next(const std::string& detail, const ClaimRules& rules) {
+  return claim_next_if(detail, [](const JobRecord&) { return true; }, rules);
 }
 
 void JobStore::write_outputs(long long id, const OutputBatch& batch, const std::string& progress) {
@@ -287,6 +343,7 @@ void JobStore::finish(long long id, JobStatus status, const OutputBatch& last, c
          "UPDATE jobs SET status = ?2, finished_at = ?3, progress = ?4, error = ?5, result = ?6 WHERE id = ?1")
       .bind_all(id, to_string(status), now, progress, error, result)
       .run();
+  write_summary(db_, id);
   insert_event(db_, id, now, to_string(status), error.value_or(""));
   delete_checkpoint(db_, id);
   tx.commit();
@@ -330,7 +387,24 @@ bool JobStore::cancel_queued(long long id, const std::string& error, const std::
       .bind_all(id, now, error, result)
       .run();
   if (db_.changes() == 0) return false;
+  write_summary(db_, id);
   insert_event(db_, id, now, "cancelled", "before it started");
+  tx.commit();
+  return true;
+}
+
+bool JobStore::cancel_abandoned(long long id, const std::string& error, const std::string& result) {
+  const double now = unix_now();
+  Transaction tx(db_);
+  db_.prepare(
+         "UPDATE jobs SET status = 'cancelled', finished_at = ?2, error = ?3, result = ?4 "
+         "WHERE id = ?1 AND status = 'running'")
+      .bind_all(id, now, error, result)
+      .run();
+  if (db_.changes() == 0) return false;
+  write_summary(db_, id);
+  delete_checkpoint(db_, id);
+  insert_event(db_, id, now, "cancelled", "it was left running by a store failure; nothing ran it");
   tx.commit();
   return true;
 }

@@ -47,6 +47,14 @@ struct SubmittedSweep {
   std::vector<long long> job_ids;  // in the order of the children
 };
 
+// Who may be given a worker next. --max-running-per-user: an owner with `max_running_per_owner`
+// jobs running gets no more while a job of another owner below that waits (0: no such limit).
+// `sweep`: only that sweep's children (a Slurm job array, claimed together).
+struct ClaimRules {
+  int max_running_per_owner = 0;
+  std::optional<long long> sweep;
+};
+
 struct SweepPage {
   std::vector<SweepRecord> sweeps;
   long long total = 0;
@@ -75,6 +83,9 @@ class JobStore {
   std::vector<std::pair<JobStatus, long long>> sweep_counts(long long sweep_id);
   SweepPage list_sweeps(long long limit, long long offset, const OwnerFilter& owner = std::nullopt);  // newest first
   std::optional<std::string> result(long long id);  // result JSON of a finished job
+  // The same without its series, histograms and profiles (those of capsules[] too): small
+  // whatever the job's length, for sweep tables and the planner.
+  std::optional<std::string> summary(long long id);
   // Newest first; an empty `statuses` matches every job.
   JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset,
                const OwnerFilter& owner = std::nullopt);
@@ -88,13 +99,15 @@ class JobStore {
   std::vector<JobEvent> events(long long id);
   void add_event(long long id, const std::string& event, const std::string& detail = "");
 
-  // The next queued job (highest priority, then oldest) becomes running. `detail` goes into the
-  // "started" event (which worker, which attempt).
-  std::optional<JobRecord> claim_next(const std::string& detail);
-  // The same, only if `admit` accepts the next queued job (priority, then FIFO); otherwise it
-  // stays queued and nothing is claimed: the queue's head waits (for memory, say) rather than
-  // being overtaken.
-  std::optional<JobRecord> claim_next_if(const std::string& detail, const std::function<bool(const JobRecord&)>& admit);
+  // The next queued job becomes running; `detail` goes into the "started" event (which worker,
+  // which attempt). The queue's order is fair between owners (the anonymous one counts as one):
+  // highest priority first; among equals, the owner with the fewest jobs running, then the one
+  // whose last job started longest ago (round-robin), then the oldest job.
+  std::optional<JobRecord> claim_next(const std::string& detail, const ClaimRules& rules = {});
+  // The same, only if `admit` accepts the next queued job; otherwise it stays queued and nothing
+  // is claimed: the queue's head waits (for memory, say) rather than being overtaken.
+  std::optional<JobRecord> claim_next_if(const std::string& detail, const std::function<bool(const JobRecord&)>& admit,
+                                         const ClaimRules& rules = {});
   // Appends outputs and the latest progress of a running job.
   void write_outputs(long long id, const OutputBatch& batch, const std::string& progress);
   // The last outputs, the terminal status, error and result, in one transaction.
@@ -113,6 +126,9 @@ class JobStore {
   void requeue(long long id, const std::string& event);
   // queued -> cancelled; false if the job was not queued.
   bool cancel_queued(long long id, const std::string& error, const std::string& result);
+  // running -> cancelled for a job that nothing runs (its worker gave up on a failing store and
+  // left it running; the pool says so, not the store): false if it was not running.
+  bool cancel_abandoned(long long id, const std::string& error, const std::string& result);
 
   // Deletes a job that is not running, with its samples, histograms, profiles and events (and its
   // sweep, once that has no child left), in one transaction. A queued job is taken off the queue

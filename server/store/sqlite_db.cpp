@@ -11,10 +11,13 @@ namespace {
 constexpr int busy_timeout_ms = 10000;
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw SqliteError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  throw SqliteError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"),
+                    db ? sqlite3_errcode(db) & 0xff : SQLITE_NOMEM);
 }
 
 }  // namespace
+
+bool SqliteError::disk_full() const { return code_ == SQLITE_FULL; }
 
 Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
   if (sqlite3_prepare_v2(db, sql.data(), int(sql.size()), &stmt_, nullptr) != SQLITE_OK)
@@ -96,11 +99,17 @@ std::optional<std::string> Statement::optional_text(int col) const {
 }
 
 Database::Database(const std::filesystem::path& file, Durability durability) {
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
-  if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+  // NOFOLLOW: a store file that is a link is refused (SQLite refuses any link in the path, so the
+  // folder's own links, an operator's /srv -> /data/srv, are resolved first).
+  std::error_code ec;
+  std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(file).parent_path(), ec);
+  const std::filesystem::path path = ec ? file : folder / file.filename();
+  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_NOFOLLOW;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const int code = db_ ? sqlite3_errcode(db_) & 0xff : SQLITE_NOMEM;
     sqlite3_close(db_);
-    throw SqliteError("cannot open " + file.string() + ": " + msg);
+    throw SqliteError("cannot open " + file.string() + ": " + msg, code);
   }
   sqlite3_busy_timeout(db_, busy_timeout_ms);
   // WAL: readers (the HTTP thread) never block the writer (a worker) or each other.
@@ -113,10 +122,10 @@ Database::~Database() { sqlite3_close(db_); }
 void Database::exec(std::string_view sql) {
   char* err = nullptr;
   const std::string s(sql);
-  if (sqlite3_exec(db_, s.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_, s.c_str(), nullptr, nullptr, &err); rc != SQLITE_OK) {
     const std::string msg = err ? err : sqlite3_errmsg(db_);
     sqlite3_free(err);
-    throw SqliteError(msg);
+    throw SqliteError(msg, rc & 0xff);
   }
 }
 

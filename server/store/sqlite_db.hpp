@@ -16,7 +16,14 @@ namespace ghostflow::server {
 
 class SqliteError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // `code`: SQLite's primary result code (SQLITE_FULL, SQLITE_BUSY, ...); 0 when not known.
+  explicit SqliteError(const std::string& what, int code = 0) : std::runtime_error(what), code_(code) {}
+  int code() const { return code_; }
+  // The disk (or its quota) is full: a pause until space is freed, not a fault of the job.
+  bool disk_full() const;
+
+ private:
+  int code_;
 };
 
 // Bytes bound as a BLOB rather than TEXT (binary, NULs included).

@@ -68,6 +68,18 @@ TEST_CASE_METHOD(TokenDb, "a revoked token no longer authenticates, and its row 
   for (const auto& row : listed) CHECK(row.revoked_at);
 }
 
+TEST_CASE_METHOD(TokenDb, "the store stays locked once a token was created, every token revoked or not", "[auth]") {
+  CHECK_FALSE(tokens.auth_locked());
+  const auto a = tokens.create("alice", false);
+  CHECK(tokens.auth_locked());
+  tokens.revoke(a.id);
+  CHECK_FALSE(tokens.any_active());
+  CHECK(tokens.auth_locked());
+  // A second connection (the token command beside the daemon) sees it too.
+  Database other(path);
+  CHECK(TokenStore(other).auth_locked());
+}
+
 TEST_CASE_METHOD(TokenDb, "using a token records when it was last used", "[auth]") {
   const auto made = tokens.create("alice", false);
   CHECK_FALSE(tokens.list().front().last_used_at);

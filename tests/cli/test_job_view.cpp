@@ -59,6 +59,16 @@ TEST_CASE("the progress line shows bar, percent, gd*t, rate and ETA", "[cli][vie
   CHECK(progress_line("queued", ProgressView{}) == "queued");
 }
 
+TEST_CASE("while the companion runs the line names it, and the job's gd*t does not go back", "[cli][view]") {
+  // The daemon's progress after the job's own 600 steps, 100 into its companion's 400.
+  const auto p = job_progress(json::parse(
+      R"({"status": "running", "progress": {"step": 700, "steps_total": 1000, "t": 1.0, "t_end": 1.0,
+          "fraction": 0.7, "phase": "companion", "companion_t": 0.25}})"));
+  REQUIRE(p.companion_t);
+  const std::string line = progress_line("running", p, 10);
+  CHECK(line == "running  [#######---]  70.0 %  companion gd*t 0.25/1");
+}
+
 TEST_CASE("list prints an aligned table and says when more jobs exist", "[cli][view]") {
   const json answer = json::parse(R"({"total": 3, "jobs": [
       {"id": "3", "name": "quick", "status": "running", "created_at": "2024-05-01T12:00:03Z",

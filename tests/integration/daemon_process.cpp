@@ -52,7 +52,8 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args) : data_(std::move(data_dir)) {
+Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args, std::vector<std::string> launcher)
+    : data_(std::move(data_dir)) {
   std::filesystem::create_directories(data_);
   const auto addr_file = data_ / "listen.addr";
   std::filesystem::remove(addr_file);
@@ -64,6 +65,7 @@ Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_ar
   if (std::find(extra_args.begin(), extra_args.end(), "--threads-per-job") == extra_args.end())
     args.insert(args.end(), {"--threads-per-job", "1"});
   args.insert(args.end(), extra_args.begin(), extra_args.end());
+  args.insert(args.begin(), launcher.begin(), launcher.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -83,7 +85,7 @@ Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_ar
     ::dup2(in, 0);
     ::dup2(log, 1);
     ::dup2(log, 2);
-    ::execv(GHOSTFLOWD_PATH, argv.data());
+    ::execvp(argv[0], argv.data());
     ::_exit(127);
   }
 

@@ -32,7 +32,9 @@ class Daemon {
   // `ghostflowd serve --listen 127.0.0.1:0 --data DIR --log-level debug [--threads-per-job 1]
   // <extra_args>`, stderr appended to DIR/daemon.log; waits (bounded) for DIR/listen.addr and
   // reads the port from it.
-  explicit Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args = {});
+  // `launcher`: a command that runs the daemon (e.g. unshare --pid --fork: PID 1 of a namespace).
+  explicit Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args = {},
+                  std::vector<std::string> launcher = {});
   ~Daemon();
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;

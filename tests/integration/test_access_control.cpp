@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 using namespace ghostflow::test;
@@ -28,6 +29,13 @@ std::string create_token(const std::filesystem::path& data, const std::string& u
   if (status != 0) throw std::runtime_error("token create failed: " + command);
   while (!text.empty() && text.back() == '\n') text.pop_back();
   return text;
+}
+
+// `ghostflowd token revoke --user NAME`; its exit status.
+int revoke_user(const std::filesystem::path& data, const std::string& user) {
+  const std::string command = std::string(GHOSTFLOWD_PATH) + " token revoke --data '" + data.string() + "' --user " +
+                              user + " >/dev/null 2>&1";
+  return std::system(command.c_str());
 }
 
 // One user's view of the daemon: every request with their token.
@@ -125,6 +133,18 @@ TEST_CASE("with tokens, requests need one, and users see only their own jobs and
     CHECK(admin.post("/v1/jobs/" + id + "/cancel").status / 100 == 2);
   }
 
+  SECTION("another user's job and a missing one answer alike, whatever the query string") {
+    const std::string id = alice.submit(tiny_job(0.02, "alices"));
+    for (const std::string query : {"", "?x=1", "?limit=abc", "?after_seq=-5", "?format=xml"})
+      for (const std::string sub : {"", "/series", "/events", "/result", "/snapshots"}) {
+        const auto theirs = bob.get("/v1/jobs/" + id + sub + query);
+        const auto missing = bob.get("/v1/jobs/999999" + sub + query);
+        INFO(sub + query << ": " << theirs.body << " | " << missing.body);
+        CHECK(theirs.status == missing.status);
+        CHECK(theirs.json().at("error").at("code") == missing.json().at("error").at("code"));
+      }
+  }
+
   SECTION("lists hold the caller's own; an admin's everyone's, or one user's with ?owner") {
     alice.submit(tiny_job(0.02, "a1"));
     alice.submit(tiny_job(0.02, "a2"));
@@ -206,4 +226,57 @@ TEST_CASE("per-user quotas: 429 with Retry-After past the job count, 422 past th
   CHECK(wait_until([&] { return alice.get("/v1/jobs/" + started[1]).json().at("status") == "cancelled"; }, 30s));
   started.push_back(alice.submit(longish));
   for (const auto& id : started) admin.post("/v1/jobs/" + id + "/cancel");
+}
+
+TEST_CASE("revoking every token locks the API (401 to everyone), also after a restart", "[integration][auth]") {
+  TempDir dir;
+  std::string id;
+  {
+    Daemon d(dir.path());
+    id = submit(d, tiny_job(0.02, "before"));  // anonymous, before any token
+    const Client alice{d, create_token(dir.path(), "alice")};
+    const Client bob{d, create_token(dir.path(), "bob")};
+    CHECK(alice.get("/v1/jobs").status == 200);
+    REQUIRE(revoke_user(dir.path(), "alice") == 0);
+    REQUIRE(revoke_user(dir.path(), "bob") == 0);
+    // No token is left, and nothing opened: the anonymous DELETE the issue saw answer 200 is 401.
+    for (const auto& r : {d.del("/v1/jobs/" + id), d.get("/v1/jobs"), d.post("/v1/jobs", tiny_job(0.02).dump()),
+                          alice.get("/v1/jobs")}) {
+      INFO(r.body);
+      CHECK(r.status == 401);
+    }
+    const auto health = d.get("/v1/health").json();
+    CHECK(health.at("auth") == "on");
+    CHECK(health.at("auth_mode") == "tokens-if-any");
+    CHECK(health.at("token_required") == true);
+  }
+  Daemon again(dir.path());
+  CHECK(again.get("/v1/jobs/" + id).status == 401);
+  CHECK(again.log().find("auth.locked") != std::string::npos);
+}
+
+TEST_CASE("with --auth required a loopback daemon asks for tokens before any exists, and with --auth off runs open and says so",
+          "[integration][auth]") {
+  TempDir dir;
+  {
+    Daemon d(dir.path(), {"--auth", "required"});
+    CHECK(d.get("/v1/jobs").status == 401);
+    CHECK(d.get("/v1/health").json().at("auth") == "on");
+  }
+  create_token(dir.path(), "alice");
+  Daemon open(dir.path(), {"--auth", "off"});
+  const auto health = open.get("/v1/health").json();
+  CHECK(health.at("auth") == "off");
+  CHECK(health.at("auth_mode") == "off");
+  CHECK(open.get("/v1/jobs").status == 200);
+  const std::string log = open.log();
+  CHECK(log.find("warn") != std::string::npos);
+  CHECK(log.find("auth.off") != std::string::npos);
+}
+
+TEST_CASE("a fresh loopback daemon runs open, and its log and health say so", "[integration][auth]") {
+  TempDir dir;
+  Daemon d(dir.path());
+  CHECK(d.get("/v1/health").json().at("auth") == "off");
+  CHECK(d.log().find("auth.open") != std::string::npos);
 }

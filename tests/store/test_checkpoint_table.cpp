@@ -6,6 +6,7 @@
 #include "store/output_tables.hpp"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 using namespace ghostflow::server;
 using ghostflow::test::MigratedStore;
@@ -83,4 +84,33 @@ TEST_CASE("deleting a job deletes its checkpoint", "[store]") {
   store.requeue(id, "interrupted by shutdown");
   REQUIRE(store.remove(id) == JobStore::RemoveOutcome::removed);
   CHECK_FALSE(read_checkpoint(store.db(), id, false));
+}
+
+TEST_CASE("a job requeued to resume shows its checkpoint's progress while it waits, never 0", "[store]") {
+  MigratedStore db;
+  JobStore store(db.path);
+  const long long id = store.submit({"job", 0, "{}", "{}"});
+  const long long plain = store.submit({"plain", 0, "{}", "{}"});
+  REQUIRE(store.claim_next("test"));
+  REQUIRE(store.claim_next("test"));
+  const std::string running =
+      R"({"step": 70, "steps_total": 100, "t": 0.14, "t_end": 0.2, "fraction": 0.7, "wall_s": 3, "steps_per_s": 20,
+          "eta_s": 1.5})";
+  store.write_checkpoint(id, samples(0, 10), running, checkpoint_at(58, 10));
+  store.write_outputs(id, samples(10, 5), running);
+  store.write_outputs(plain, samples(0, 5), running);
+  store.requeue(id, "requeued after restart");
+  store.requeue(plain, "requeued after restart");
+
+  const auto job = store.find(id);
+  REQUIRE(job->progress);
+  const auto p = nlohmann::json::parse(*job->progress);
+  CHECK(p.at("step") == 58);
+  CHECK(p.at("t") == Approx(0.116));
+  CHECK(p.at("fraction") == Approx(0.58));
+  CHECK(p.at("steps_total") == 100);
+  CHECK_FALSE(p.contains("steps_per_s"));  // the lost run's rate says nothing of the next one
+  CHECK_FALSE(p.contains("eta_s"));
+  // Without a checkpoint it starts over: no progress.
+  CHECK_FALSE(store.find(plain)->progress);
 }

@@ -55,6 +55,30 @@ TEST_CASE("a version-1 database keeps its jobs through the upgrade", "[store]") 
   CHECK(store.list_sweeps(10, 0).total == 0);
 }
 
+TEST_CASE("a store that had tokens before version 9 stays locked after the upgrade, every token revoked", "[store]") {
+  ghostflow::test::TempDb f;
+  {
+    Database db(f.path);
+    for (int v = 1; v <= 8; ++v)
+      for (const auto& entry : fs::directory_iterator(fs::path(GHOSTFLOW_SOURCE_DIR) / "schema/sql"))
+        if (entry.path().filename().string().rfind((v < 10 ? "00" : "0") + std::to_string(v) + "_", 0) == 0)
+          db.exec(read(entry.path()));
+    db.exec("PRAGMA user_version = 8");
+    db.exec("INSERT INTO tokens (id, user, admin, secret_hash, created_at, revoked_at) "
+            "VALUES ('abc', 'alice', 0, 'x', 5.0, 6.0)");
+  }
+  Database db(f.path);
+  CHECK(migrate(db) == latest_schema_version());
+  CHECK(db.scalar("SELECT count(*) FROM store_settings WHERE key = 'auth_locked_at'") == 1);
+}
+
+TEST_CASE("a store without tokens is not locked by the upgrade", "[store]") {
+  ghostflow::test::TempDb f;
+  Database db(f.path);
+  migrate(db);
+  CHECK(db.scalar("SELECT count(*) FROM store_settings") == 0);
+}
+
 TEST_CASE("a database from a newer ghostflowd is refused, not downgraded", "[store]") {
   ghostflow::test::TempDb f;
   Database db(f.path);
