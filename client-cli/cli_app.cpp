@@ -33,7 +33,7 @@ void add_page_options(CLI::App* sub, ListQuery& q, const char* what) {
 void define(CLI::App& app, CliOptions& o) {
   app.require_subcommand(1);
   app.fallthrough();  // --server and --timeout may follow the subcommand too
-  app.add_option("--server", o.server, "daemon URL, http://HOST:PORT[/PREFIX]")
+  app.add_option("--server", o.server, "daemon URL, http://HOST:PORT[/PREFIX], or unix:/PATH for its Unix socket on this machine (no token needed)")
       ->envname("GHOSTFLOW_URL")
       ->capture_default_str();
   app.add_option("--timeout", o.timeout_s, "seconds to wait for the daemon at each step of a request")

@@ -3,6 +3,7 @@
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/local/stream_protocol.hpp>
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -24,17 +25,10 @@ constexpr std::uint64_t body_limit = 1ull << 30;
 
 // Beast's blocking calls cannot time out; its async calls on a tcp_stream can. So the exchange is
 // written as a coroutine and the caller blocks on io_context::run: sequential code, bounded waits.
-asio::awaitable<void> exchange(const ServerUrl& server, std::chrono::milliseconds timeout,
-                               http::request<http::string_body>& request,
-                               http::response<http::string_body>& response) {
-  const auto executor = co_await asio::this_coro::executor;
-  tcp::resolver resolver(executor);
-  beast::tcp_stream stream(executor);
-
-  stream.expires_after(timeout);
-  const auto endpoints = co_await resolver.async_resolve(server.host, server.port, asio::use_awaitable);
-  co_await stream.async_connect(endpoints, asio::use_awaitable);
-
+template <class Stream>
+asio::awaitable<void> exchange_on(Stream& stream, std::chrono::milliseconds timeout,
+                                  http::request<http::string_body>& request,
+                                  http::response<http::string_body>& response) {
   stream.expires_after(timeout);
   co_await http::async_write(stream, request, asio::use_awaitable);
 
@@ -47,7 +41,26 @@ asio::awaitable<void> exchange(const ServerUrl& server, std::chrono::millisecond
 
   // The daemon may have closed first; a failed shutdown changes nothing for us.
   beast::error_code ignored;
-  stream.socket().shutdown(tcp::socket::shutdown_both, ignored);
+  stream.socket().shutdown(asio::socket_base::shutdown_both, ignored);
+}
+
+asio::awaitable<void> exchange(const ServerUrl& server, std::chrono::milliseconds timeout,
+                               http::request<http::string_body>& request,
+                               http::response<http::string_body>& response) {
+  const auto executor = co_await asio::this_coro::executor;
+  if (!server.socket.empty()) {
+    beast::basic_stream<asio::local::stream_protocol> stream(executor);
+    stream.expires_after(timeout);
+    co_await stream.async_connect(asio::local::stream_protocol::endpoint(server.socket), asio::use_awaitable);
+    co_await exchange_on(stream, timeout, request, response);
+    co_return;
+  }
+  tcp::resolver resolver(executor);
+  beast::tcp_stream stream(executor);
+  stream.expires_after(timeout);
+  const auto endpoints = co_await resolver.async_resolve(server.host, server.port, asio::use_awaitable);
+  co_await stream.async_connect(endpoints, asio::use_awaitable);
+  co_await exchange_on(stream, timeout, request, response);
 }
 
 std::string describe(const boost::system::system_error& e, std::chrono::milliseconds timeout) {
@@ -89,7 +102,9 @@ HttpResponse HttpClient::request(Method method, const std::string& target, const
       std::rethrow_exception(failure);
     } catch (const boost::system::system_error& e) {
       ConnectionError error(server_.text, describe(e, timeout_));
-      error.refused = e.code() == asio::error::connection_refused;
+      // Nothing listens there (or, for a socket, no socket file): most often the daemon is not started.
+      error.refused = e.code() == asio::error::connection_refused ||
+                      (!server_.socket.empty() && e.code() == boost::system::errc::no_such_file_or_directory);
       throw error;
     }
   }

@@ -16,6 +16,11 @@ UrlError bad_url(const std::string& text, const char* why) {
 }  // namespace
 
 ServerUrl parse_server_url(const std::string& text) {
+  if (text.rfind("unix:", 0) == 0) {
+    ServerUrl s{"localhost", "80", "", text, text.substr(5)};
+    if (s.socket.empty() || s.socket.front() != '/') throw bad_url(text, "a socket's path must be absolute (unix:/PATH)");
+    return s;
+  }
   // "127.0.0.1:8787" parses as a URI with scheme "127.0.0.1"; people type it, so accept it.
   const std::string with_scheme = text.find("://") == std::string::npos ? "http://" + text : text;
   const auto parsed = urls::parse_uri(with_scheme);

@@ -92,7 +92,7 @@ DataDirectory::~DataDirectory() {
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
-void DataDirectory::write_listen_address(const std::string& host_port) const {
+void DataDirectory::write_listen_address(const std::string& lines) const {
   const auto file = listen_address();
   auto tmp = file;
   tmp += ".tmp";
@@ -100,7 +100,7 @@ void DataDirectory::write_listen_address(const std::string& host_port) const {
   ::unlink(tmp.c_str());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
   if (fd < 0) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-  const std::string line = host_port + "\n";
+  const std::string line = lines + "\n";
   const bool written = ::write(fd, line.data(), line.size()) == ssize_t(line.size());
   ::close(fd);
   if (!written) throw std::runtime_error("cannot write " + tmp.string());

@@ -3,7 +3,8 @@
 //   ghostflow.db (+ -wal, -shm)  the SQLite store
 //   fftw.wisdom                  FFTW plans measured by earlier jobs
 //   snapshots/<job id>/          VTK snapshots of jobs that ask for them
-//   listen.addr                  HOST:PORT actually bound (port 0 -> the ephemeral port)
+//   listen.addr                  the addresses actually bound, one a line (HOST:PORT with port 0
+//                                replaced by the ephemeral port; unix:PATH)
 //   ghostflowd.lock              held while a daemon runs: two daemons on one store would each
 //                                requeue the other's running jobs
 //   cost_model.json              the step-cost constants measured at the first start
@@ -39,7 +40,7 @@ class DataDirectory {
   std::filesystem::path listen_address() const { return root_ / "listen.addr"; }
 
   // Written to a temporary and renamed, so a reader never sees half a line.
-  void write_listen_address(const std::string& host_port) const;
+  void write_listen_address(const std::string& lines) const;
   void remove_listen_address() const;
 
  private:

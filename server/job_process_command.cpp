@@ -118,6 +118,15 @@ void limit_address_space(long long bytes) {
   if (::setrlimit(RLIMIT_AS, &limit) != 0) spdlog::warn("job-process: setrlimit(RLIMIT_AS) failed");
 }
 
+// No file this process writes may pass `bytes`: a write past it fails with EFBIG (SIGXFSZ is
+// ignored), and the snapshot it was for is left out (run_sink.cpp), instead of filling the disk.
+void limit_file_size(long long bytes) {
+  if (bytes <= 0) return;
+  std::signal(SIGXFSZ, SIG_IGN);
+  const rlimit limit{rlim_t(bytes), rlim_t(bytes)};
+  if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) spdlog::warn("job-process: setrlimit(RLIMIT_FSIZE) failed");
+}
+
 }  // namespace
 
 int job_process_command(long daemon_pid) {
@@ -156,6 +165,7 @@ int job_process_command(long daemon_pid) {
     return 2;
   }
   limit_address_space(request.value("address_space_limit", 0LL));
+  limit_file_size(request.value("file_size_limit", 0LL));
 
   PipeSink sink(request.at("snapshot_dir").get<std::string>(), request.at("file_stem").get<std::string>(),
                 request.value("checkpoint_every_s", 0.0));

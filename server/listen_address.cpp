@@ -3,6 +3,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include <charconv>
+#include <string_view>
 #include <stdexcept>
 
 namespace ghostflow::server {
@@ -10,11 +11,18 @@ namespace ghostflow::server {
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
-tcp::endpoint resolve_listen_address(const std::string& host_port) {
-  const auto bad = [&](const std::string& why) {
-    return std::invalid_argument("--listen '" + host_port + "': " + why +
-                                 " (expected HOST:PORT, e.g. 127.0.0.1:8787, [::1]:8787 or 0.0.0.0:0)");
-  };
+namespace {
+
+constexpr std::string_view socket_scheme = "unix:";
+
+std::invalid_argument bad_listen(const std::string& text, const std::string& why) {
+  return std::invalid_argument("--listen '" + text + "': " + why +
+                               " (expected HOST:PORT, e.g. 127.0.0.1:8787, [::1]:8787 or 0.0.0.0:0, or unix:PATH, "
+                               "e.g. unix:/run/ghostflow/ghostflow.sock)");
+}
+
+tcp::endpoint resolve_tcp(const std::string& host_port) {
+  const auto bad = [&](const std::string& why) { return bad_listen(host_port, why); };
   const auto colon = host_port.rfind(':');
   if (colon == std::string::npos || colon == 0) throw bad("no port");
   std::string host = host_port.substr(0, colon);
@@ -31,6 +39,21 @@ tcp::endpoint resolve_listen_address(const std::string& host_port) {
   const auto results = resolver.resolve(host, port, tcp::resolver::numeric_service, rc);
   if (rc || results.empty()) throw bad("cannot resolve host '" + host + "': " + rc.message());
   return results.begin()->endpoint();
+}
+
+}  // namespace
+
+ListenAddress parse_listen_address(const std::string& text) {
+  if (text.rfind(socket_scheme, 0) != 0) return {resolve_tcp(text), {}};
+  const std::filesystem::path path = text.substr(socket_scheme.size());
+  if (path.empty() || !path.is_absolute()) throw bad_listen(text, "a socket's path must be absolute");
+  // sockaddr_un holds 108 bytes, the terminating NUL included.
+  if (path.string().size() > 107) throw bad_listen(text, "a socket's path has at most 107 characters");
+  return {std::nullopt, path};
+}
+
+std::string to_text(const ListenAddress& a) {
+  return a.tcp ? to_text(*a.tcp) : std::string(socket_scheme) + a.socket.string();
 }
 
 std::string to_text(const tcp::endpoint& e) {

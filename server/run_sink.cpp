@@ -57,8 +57,10 @@ void RunSink::on_snapshot(double t, const std::string& vtk) {
   out << vtk;
   out.close();
   if (!out) {
-    // A lost snapshot is no reason to throw away the run: say so and leave it out of the result.
-    spdlog::error("could not write snapshot {}", path.string());
+    // A lost snapshot is no reason to throw away the run: say so and leave it out of the result
+    // (and off the disk: a full disk or the job's file-size limit, RLIMIT_FSIZE, cut it short).
+    spdlog::error("could not write snapshot {} (the disk full, or larger than the job's file-size limit)", path.string());
+    std::filesystem::remove(path, ec);
     return;
   }
   spdlog::info("snapshot at gd*t = {} -> {}", time_label(t), path.string());

@@ -13,6 +13,8 @@
 #include "jobs/crash_recovery.hpp"
 #include "jobs/retention.hpp"
 #include "jobs/slurm_executor.hpp"
+#include "jobs/snapshot_usage.hpp"
+#include "files/disk_space.hpp"
 #include "jobs/wisdom_file.hpp"
 #include "jobs/worker_pool.hpp"
 #include "listen_address.hpp"
@@ -24,7 +26,10 @@
 #include <boost/asio/signal_set.hpp>
 #include <spdlog/spdlog.h>
 
+#include <grp.h>
 #include <sys/stat.h>
+
+#include <algorithm>
 
 #include <chrono>
 #include <csignal>
@@ -71,6 +76,18 @@ void recover(JobStore& store, const ServeOptions& o) {
                r.to_reattach.size(), r.failed.size());
 }
 
+// --socket-group NAME as a gid; nullopt for "" (the daemon's own group). Throws for a name the
+// system does not know.
+std::optional<unsigned> group_named(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  std::vector<char> buffer(16384);
+  group entry{};
+  group* found = nullptr;
+  if (::getgrnam_r(name.c_str(), &entry, buffer.data(), buffer.size(), &found) != 0 || !found)
+    throw std::runtime_error("--socket-group '" + name + "': no such group on this machine");
+  return unsigned(found->gr_gid);
+}
+
 // Who may use the API, said at start: a daemon that serves everyone, or no one, says so.
 void report_access(JobStore& store, AuthMode mode, bool loopback_only) {
   TokenStore tokens(store.db());
@@ -87,6 +104,21 @@ void report_access(JobStore& store, AuthMode mode, bool loopback_only) {
                  "create --data DIR --user NAME");
   else
     spdlog::info("auth.tokens mode={} every API request needs a bearer token (GET /v1/health excepted)", to_string(mode));
+}
+
+// The disk limits as they hold for this data directory: the per-user quota's default is a quarter
+// of its disk. Snapshot files are counted from disk at every start (store/storage_usage.hpp).
+ServerLimits storage_limits_of(ServerLimits limits, const DataDirectory& data, JobStore& store) {
+  const auto space = disk_space(data.root());
+  if (limits.max_stored_per_user <= 0 && space) limits.max_stored_per_user = space->size_bytes / 4;
+  const long long snapshots = recount_snapshot_usage(store, data.snapshots());
+  spdlog::info("data.disk free={} size={} snapshots={} max_stored_per_user={} min_free_disk={}",
+               describe_bytes(space ? space->available_bytes : 0), describe_bytes(space ? space->size_bytes : 0),
+               describe_bytes(snapshots), describe_bytes(limits.max_stored_per_user), describe_bytes(limits.min_free_disk));
+  if (space && space->available_bytes < limits.min_free_disk)
+    spdlog::error("data.disk_low free={} floor={} (--min-free-disk): no job starts or is accepted until space is freed",
+                  describe_bytes(space->available_bytes), describe_bytes(limits.min_free_disk));
+  return limits;
 }
 
 // --executor slurm's options, checked before the store is touched: the crash recovery that
@@ -116,7 +148,10 @@ int serve_command(const ServeOptions& o) {
   // requests) is this user's alone: it holds every user's specs and results.
   ::umask(077);
   try {
-    const auto endpoint = resolve_listen_address(o.listen);  // a typo fails before anything is touched
+    // Typos fail before anything is touched.
+    std::vector<ListenAddress> addresses;
+    for (const auto& text : o.listen) addresses.push_back(parse_listen_address(text));
+    const std::optional<unsigned> socket_group = group_named(o.socket_group);
     check_slurm_options(o);
     DataDirectory data(o.data_dir);
     data.remove_listen_address();  // a stale one would send clients to a dead port
@@ -126,6 +161,7 @@ int serve_command(const ServeOptions& o) {
     }
     JobStore store(data.database());  // the HTTP thread's connection (this thread)
     recover(store, o);
+    const ServerLimits limits = storage_limits_of(o.limits, data, store);
     purge_expired_jobs(store, data.snapshots(), o.retain_days, unix_now());
     const bool local_wisdom = load_wisdom(data.wisdom());
     if (o.executor == "slurm") {
@@ -143,28 +179,33 @@ int serve_command(const ServeOptions& o) {
     // A job process that dies closes its pipes: the worker writing its request must get EPIPE, not
     // a signal that ends the daemon (job_process.cpp).
     std::signal(SIGPIPE, SIG_IGN);
-    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, o.limits.memory_budget,
+    WorkerPool pool({data.database(), data.snapshots(), data.wisdom(), o.workers, limits.memory_budget,
                      o.checkpoint_every, o.in_process_jobs ? std::filesystem::path() : this_executable(),
-                     o.job_memory_limit, o.max_attempts, slurm_settings_of(o, cost)});
-    const bool loopback_only = endpoint.address().is_loopback();
+                     o.job_memory_limit, o.max_attempts, slurm_settings_of(o, cost), limits.max_running_per_user,
+                     limits.max_job_wall_s, data.root(), limits.min_free_disk});
+    // Reached from this machine only: every TCP address is a loopback one (a socket is local).
+    const bool loopback_only = std::all_of(addresses.begin(), addresses.end(), [](const ListenAddress& a) {
+      return a.is_socket() || a.tcp->address().is_loopback();
+    });
     const AuthMode auth = o.auth.empty() ? default_auth_mode(loopback_only) : *auth_mode_named(o.auth);
     report_access(store, auth, loopback_only);
-    ApiContext ctx{store, pool, o.limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(), auth};
+    ApiContext ctx{store, pool, limits, o.workers, o.threads_per_job, unix_now(), cost, data.snapshots(), auth};
     RetentionSweeper retention(data.database(), data.snapshots(), o.retain_days);
 
     boost::asio::io_context io(1);
     HttpServerSettings http_settings;
-    http_settings.session.body_limit = o.limits.max_body_bytes;
+    http_settings.session.body_limit = limits.max_body_bytes;
     http_settings.session.loopback_only = loopback_only;
     http_settings.max_connections = std::size_t(o.max_connections);
     http_settings.max_connections_per_client = std::size_t(o.max_connections_per_client);
     http_settings.handler_threads = api_handler_threads;
+    http_settings.socket_group = socket_group;
     ApiHandlers handlers{is_heavy_request, [&ctx](const ApiRequest& r) { return handle_api(ctx, r); },
                          [&ctx, db = data.database()](const ApiRequest& r) {
                            auto own = on_this_thread(ctx, db);
                            return handle_api(own, r);
                          }};
-    HttpServer http(io, endpoint, http_settings, std::move(handlers));
+    HttpServer http(io, addresses, http_settings, std::move(handlers));
     // Before anyone can know the address (listen.addr), so that a signal is never missed.
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](const boost::system::error_code& ec, int sig) {
@@ -180,12 +221,16 @@ int serve_command(const ServeOptions& o) {
     pool.start();
     retention.start();
     http.start();
-    const std::string address = to_text(http.local_endpoint());
+    std::string address;
+    for (const auto& a : http.addresses()) address += (address.empty() ? "" : "\n") + a;
     data.write_listen_address(address);
+    std::replace(address.begin(), address.end(), '\n', ',');
     spdlog::info("serve.listening address={} data={} workers={} threads_per_job={} max_connections={} "
-                 "max_connections_per_client={} retain_days={} checkpoint_every={}",
+                 "max_connections_per_client={} retain_days={} checkpoint_every={} max_running_per_user={} "
+                 "max_job_wall={}",
                  address, data.root().string(), o.workers, o.threads_per_job, o.max_connections,
-                 o.max_connections_per_client, o.retain_days, o.checkpoint_every);
+                 o.max_connections_per_client, o.retain_days, o.checkpoint_every, limits.max_running_per_user,
+                 limits.max_job_wall_s);
     io.run();
     // http.stop() posted the closing of the listener and of the idle connections; this runs those
     // and the answers in flight to their end (or to the grace's).

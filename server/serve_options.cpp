@@ -14,14 +14,22 @@ int default_threads(unsigned cores, int workers) { return std::max(1, int(cores)
 void resolve_thread_defaults(ServeOptions& o, unsigned cores) {
   if (o.workers <= 0) o.workers = default_workers(cores);
   if (o.threads_per_job <= 0) o.threads_per_job = default_threads(cores, o.workers);
+  if (o.limits.max_running_per_user <= 0) o.limits.max_running_per_user = std::max(1, o.workers / 2);
 }
 
 void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
   const std::string c = std::to_string(cores);
   serve.set_config("--config", "", "read options from this file (TOML or INI, keys are the long option names: "
                                    "workers = 2); flags given on the command line win; --print-config writes one");
-  serve.add_option("--listen", o.listen, "HOST:PORT to listen on; port 0 takes a free port and writes it to <data>/listen.addr")
-      ->capture_default_str();
+  serve.add_option("--listen", o.listen,
+                   "HOST:PORT to listen on (port 0 takes a free port), or unix:PATH, a Unix socket for this "
+                   "machine's users: each is known by their uid (their own jobs, quotas and connection cap), no "
+                   "token needed. May be given more than once; what was bound is written to <data>/listen.addr")
+      ->capture_default_str()
+      ->take_all();
+  serve.add_option("--socket-group", o.socket_group,
+                   "the group of a unix: socket's file (made 0660): the local users who may connect. Default: the "
+                   "daemon's own group");
   serve.add_option("--data", o.data_dir, "data directory: SQLite store ghostflow.db, FFTW wisdom, snapshots")
       ->capture_default_str();
   serve.add_option("--workers", o.workers,
@@ -65,10 +73,34 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
                    "counted; more: 429 quota_exceeded")
       ->capture_default_str()
       ->check(CLI::Range(1LL, 10000000LL));
+  serve.add_option("--max-stored-per-user", o.limits.max_stored_per_user,
+                   "most disk one token user (not an admin) may keep: store rows, snapshots and checkpoints of all "
+                   "their jobs, finished ones included (20G, 500M, ...); a submission whose estimate would pass it: "
+                   "507 storage_quota_exceeded. Default: a quarter of the data directory's disk")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(0LL, 1LL << 60));
+  serve.add_option("--min-free-disk", o.limits.min_free_disk,
+                   "free space the data directory's disk keeps: below it no job starts and submissions get 503 "
+                   "insufficient_storage (running jobs go on; a store write the full disk refuses waits, it fails "
+                   "nothing); 0: no floor")
+      ->transform(CLI::AsSizeValue(false))
+      ->default_str("1G")
+      ->check(CLI::Range(0LL, 1LL << 60));
   serve.add_option("--max-priority-per-user", o.limits.max_priority_per_user,
                    "highest priority a token user (not an admin) may ask for; higher: 422 limit_exceeded")
       ->capture_default_str()
       ->check(CLI::Range(-1000, 1000));
+  serve.add_option("--max-running-per-user", o.limits.max_running_per_user,
+                   "most workers one user may hold while another user's job waits (the queue takes users in turn "
+                   "at equal priority anyway); 0: half of --workers, at least 1")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
+  serve.add_option("--max-job-wall", o.limits.max_job_wall_s,
+                   "seconds one run of a job may take: past it the job stops after a checkpoint and fails with "
+                   "wall_time_exceeded (its outputs so far kept); 0: no limit. Under --executor slurm the cluster's "
+                   "time limit applies too")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e8));
   serve.add_option("--max-connections", o.max_connections,
                    "most connections open at once, all clients together; more: 503 too_many_connections")
       ->capture_default_str()

@@ -11,7 +11,8 @@
 namespace ghostflow::server {
 
 struct ServeOptions {
-  std::string listen = "127.0.0.1:8787";
+  std::vector<std::string> listen = {"127.0.0.1:8787"};  // HOST:PORT and unix:PATH, one or more
+  std::string socket_group;  // the group of a unix: socket's file; "": the daemon's own
   std::string data_dir = "ghostflow-data";
   int workers = 0;          // 0: max(1, cores / 2)
   int threads_per_job = 0;  // 0: max(1, cores / workers)

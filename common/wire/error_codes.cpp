@@ -19,7 +19,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"headers_too_large", S::request, 431, "the request line and headers together exceed 16 KiB"},
       {"forbidden_origin", S::request, 403, "the request carries an Origin other than the daemon's own: web pages cannot drive it"},
       {"foreign_host", S::request, 403, "a daemon on loopback got a Host that is not a loopback name (DNS rebinding)"},
-      {"unauthorized", S::request, 401, "the daemon needs a token (it has tokens, or listens beyond loopback) and the request carries none, or one that is unknown or revoked (WWW-Authenticate: Bearer)"},
+      {"unauthorized", S::request, 401, "the daemon needs a token (--auth: a token was ever created in its store, or it listens beyond loopback) and the request carries none, or one that is unknown or revoked (WWW-Authenticate: Bearer)"},
 
       {"unknown_job", S::server, 404, "no such job"},
       {"unknown_sweep", S::server, 404, "no such sweep"},
@@ -27,7 +27,9 @@ const std::vector<ErrorCode>& error_codes() {
       {"wrong_state", S::server, 409, "a result asked for before the job finished; a finished job cancelled; a running job deleted"},
       {"limit_exceeded", S::server, 422, "the job exceeds one of this daemon's limits (--max-grid, --max-mesh-n, --max-steps, --max-priority-per-user)"},
       {"quota_exceeded", S::server, 429, "the token's user already has --max-jobs-per-user jobs queued or running (Retry-After says when to try again)"},
+      {"storage_quota_exceeded", S::server, 507, "the token's user keeps --max-stored-per-user bytes (results, series, snapshots, checkpoints), or this submission's estimate would pass it: delete finished jobs (GET /v1/users/me shows the usage)"},
       {"queue_full", S::server, 503, "--max-queue jobs are already queued (Retry-After says when to try again)"},
+      {"insufficient_storage", S::server, 503, "the daemon's disk has less free space than --min-free-disk: nothing is accepted or started until it is freed (Retry-After)"},
       {"too_many_connections", S::server, 503, "--max-connections are open, or --max-connections-per-client from this address (Retry-After says when to try again)"},
       {"tolerance_unreachable", S::server, 422, "POST /v1/plan: no resolution within this daemon's limits is predicted to meet the tolerance (the answer gives the best achievable error and its cost)"},
       {"internal_error", S::server, 500, "the daemon failed to answer (its log has the details), or a job failed on a bug"},
@@ -63,6 +65,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"invalid_spec", S::job, 0, "a stored job no longer parses (a daemon upgrade tightened validation)"},
       {"unwritable_snapshot_dir", S::job, 0, "the snapshot directory could not be created"},
       {"store_error", S::job, 0, "the job store failed while the job ran"},
+      {"wall_time_exceeded", S::job, 0, "one run of the job took longer than --max-job-wall; it was stopped after a checkpoint, its outputs so far kept"},
 
       {"under_resolved_membrane", S::warning, 0, "element edges grew longer than the grid spacing: the kernel leaks between nodes"},
       {"membrane_wrinkling", S::warning, 0, "neighbouring elements meet at more than 30 degrees: the membrane wrinkles or folds at the mesh scale"},

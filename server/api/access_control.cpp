@@ -5,6 +5,8 @@
 #include "api/sweep_endpoints.hpp"
 #include "auth/access_policy.hpp"
 
+#include <unistd.h>
+
 namespace ghostflow::server {
 
 namespace {
@@ -24,6 +26,9 @@ ApiResponse unauthorized(Refusal why) {
 }  // namespace
 
 std::variant<Caller, ApiResponse> identify_caller(ApiContext& ctx, const ApiRequest& request) {
+  // Over the Unix socket the kernel names the user: the account of that name, no token needed;
+  // the daemon's own account (and root) is an admin.
+  if (const auto& peer = request.local_peer) return Caller{peer->user, peer->uid == ::geteuid() || peer->uid == 0};
   TokenStore tokens(ctx.store.db());
   auto who = identify(tokens, ctx.auth, request.authorization);
   if (const auto* refusal = std::get_if<Refusal>(&who)) return unauthorized(*refusal);

@@ -12,7 +12,9 @@
 
 namespace ghostflow::server {
 
-// The caller of a /v1 request, or its 401 (with WWW-Authenticate: Bearer).
+// The caller of a /v1 request, or its 401 (with WWW-Authenticate: Bearer). A request over the
+// Unix socket is its peer's user (the same owner as a token user of that name), whatever --auth.
+
 std::variant<Caller, ApiResponse> identify_caller(ApiContext& ctx, const ApiRequest& request);
 
 // Whether `caller` may see a job or sweep owned by `owner`.

@@ -45,6 +45,7 @@ const std::vector<Route>& routes() {
   static const std::vector<Route> table = {
       {"GET", {"health"}, health},
       {"GET", {"schema"}, job_schema},
+      {"GET", {"users", "me"}, user_me},
       {"GET", {"examples"}, example_jobs},
       {"POST", {"jobs"}, submit_job, false, {"dry_run", "priority"}},
       {"GET", {"jobs"}, list_jobs, false, {"status", "limit", "offset", "owner"}},

@@ -54,6 +54,29 @@ long long output_bytes(const sim::Scene& sc, long long nodes) {
   return (long long)bytes;
 }
 
+// On disk: a sample value ~30 bytes as a row's JSON and ~20 in the result's series; a histogram
+// bin or profile point ~20 bytes of text, twice (rows and result); a legacy VTK snapshot ~120
+// bytes a node (positions, triangles, the point fields); a checkpoint the membrane's state and,
+// for Navier-Stokes, the fluid's velocity (two fields of 3 doubles a cell).
+constexpr double stored_bytes_per_sample_value = 50, stored_bytes_per_point = 40;
+constexpr long long stored_bytes_per_node = 120, checkpoint_bytes_per_node = 96;
+
+long long stored_bytes(const sim::Scene& sc, long long nodes, long long& snapshot_file) {
+  const double samples = std::floor(sc.time.end / sc.outputs.every) + 2;
+  std::size_t columns = 0;
+  for (std::size_t c = 0; c < sc.capsules.size(); ++c) columns += sim::series_columns(sc, c).size();
+  double bytes = samples * double(columns + 1) * stored_bytes_per_sample_value;
+  const double capsules = double(sc.capsules.size());
+  bytes += capsules * double(sc.outputs.histogram_times.size()) *
+           std::min(1e6, max_strain_range / sc.outputs.histogram_bin_width) * stored_bytes_per_point;
+  bytes += capsules * double(sc.outputs.profile_times.size()) * 4.0 * std::sqrt(double(nodes)) * stored_bytes_per_point;
+  snapshot_file = nodes * stored_bytes_per_node;
+  bytes += double(sc.outputs.snapshot_times.size()) * double(snapshot_file);
+  bytes += double(nodes) * checkpoint_bytes_per_node;
+  if (sc.flow.reynolds > 0) bytes += 2.0 * 3.0 * std::pow(double(sc.domain.grid), 3) * double(double_bytes);
+  return (long long)bytes;
+}
+
 // Operator products (each about one velocity evaluation) a solve of an implicit step takes, the
 // first guess's own included. They grow with how far the solve's coefficient c (dt, or gamma dt
 // for ros2's matrix) is past the explicit limit; measured with the extrapolated first guess
@@ -110,6 +133,7 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k, const K
     c.mesh_bytes += (std::min(sc.numerics.implicit_max_iterations, 100) + 2) * 3 * double_bytes * c.nodes;
   c.output_bytes = output_bytes(sc, c.nodes);
   c.memory_bytes = c.fluid_bytes + c.mesh_bytes + c.output_bytes;
+  c.stored_bytes = stored_bytes(sc, c.nodes, c.snapshot_file_bytes);
 
   const double speedup = std::pow(double(std::max(1, sc.numerics.threads)), thread_exponent);
   const double fluid_s =
@@ -147,6 +171,7 @@ nlohmann::json to_json(const CostEstimate& c) {
           {"fluid_bytes", c.fluid_bytes},
           {"mesh_bytes", c.mesh_bytes},
           {"output_bytes", c.output_bytes},
+          {"stored_bytes", c.stored_bytes},
           {"step_s", c.step_s},
           {"setup_s", c.setup_s},
           {"fft_plans_known", c.fft_plans_known},

@@ -27,6 +27,10 @@ struct CostEstimate {
   long long output_bytes = 0; // what the run holds of its outputs until the end (samples, histograms,
                               // profiles, the result JSON)
   long long memory_bytes = 0; // fluid + mesh + outputs: what --max-job-memory and --memory-budget count
+  // On disk, once it has run: its rows in the store (the series twice: as rows and in the result),
+  // its snapshot files and its checkpoint; what --max-stored-per-user counts it as beforehand.
+  long long stored_bytes = 0;
+  long long snapshot_file_bytes = 0;  // one VTK snapshot: the largest file the job writes
   double step_s = 0;
   double setup_s = 0;  // FFTW planning, mesh generation and, for dt auto, the power iteration
   bool fft_plans_known = false;  // the planning priced as reading wisdom (KnownFftPlans)

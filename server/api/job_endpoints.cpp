@@ -72,8 +72,11 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
   if (auto refusal = refuse_if_priority_too_high(ctx, call.caller, job.priority)) return *refusal;
   if (std::get<0>(is_dry_run).value_or(false)) return dry_run(job, ctx.cost, fft_plans_recorded_in(ctx.store.db()));
 
+  if (auto refusal = refuse_if_disk_low(ctx)) return *refusal;
   if (auto refusal = refuse_if_queue_full(ctx, 1)) return *refusal;
   if (auto refusal = refuse_if_over_quota(ctx, call.caller, 1)) return *refusal;
+  if (auto refusal = refuse_if_over_storage_quota(ctx, call.caller, estimate_cost(job.scene).stored_bytes))
+    return *refusal;
 
   // Committed before the 201 goes out: an accepted job survives any crash after this line.
   const long long id =

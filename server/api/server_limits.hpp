@@ -27,6 +27,16 @@ struct ServerLimits {
   // counted (more: 429 quota_exceeded); and the highest priority they may ask for (more: 422).
   long long max_jobs_per_user = 256;     // one sweep of the largest size
   int max_priority_per_user = 0;         // they may order their own jobs down, not jump the queue
+  // Disk. What one such user may keep (store rows, snapshots, checkpoints; more: 507
+  // storage_quota_exceeded; 0 at start-up: a quarter of the data directory's disk), and the free
+  // space below which no job starts and submissions get 503 insufficient_storage.
+  long long max_stored_per_user = 0;
+  long long min_free_disk = 1LL << 30;
+  // Fair share (the worker pool's, said here for /v1/users/me and health): workers one user may
+  // hold while another waits (0 until start-up: half the workers) and the longest run of a job
+  // (seconds; 0: no limit).
+  int max_running_per_user = 0;
+  double max_job_wall_s = 0;
 };
 
 // Fills in the memory limits left at 0 from the machine's physical memory.

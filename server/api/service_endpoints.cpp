@@ -6,6 +6,7 @@
 #include "embedded_resources.hpp"
 #include "spec/field_reader.hpp"
 #include "store/migrations.hpp"
+#include "store/storage_usage.hpp"
 #include "store/unix_time.hpp"
 
 namespace ghostflow::server {
@@ -18,14 +19,24 @@ json limits_json(const ServerLimits& l) {
   return {{"max_body_bytes", l.max_body_bytes}, {"max_grid", l.max_grid}, {"max_mesh_n", l.max_mesh_n},
           {"max_steps", l.max_steps}, {"max_queue", l.max_queue},
           {"max_job_memory_bytes", l.max_job_memory}, {"memory_budget_bytes", l.memory_budget},
-          {"max_jobs_per_user", l.max_jobs_per_user}, {"max_priority_per_user", l.max_priority_per_user}};
+          {"max_jobs_per_user", l.max_jobs_per_user}, {"max_priority_per_user", l.max_priority_per_user},
+          {"max_stored_per_user_bytes", l.max_stored_per_user}, {"min_free_disk_bytes", l.min_free_disk},
+          {"max_running_per_user", l.max_running_per_user}, {"max_job_wall_s", l.max_job_wall_s}};
+}
+
+}  // namespace
+
+namespace {
+
+bool token_required_now(ApiContext& ctx) {
+  TokenStore tokens(ctx.store.db());
+  return token_required(tokens, ctx.auth);
 }
 
 }  // namespace
 
 ApiResponse health(ApiContext& ctx, const ApiCall&) {
-  TokenStore tokens(ctx.store.db());
-  const bool required = token_required(tokens, ctx.auth);
+  const bool required = token_required_now(ctx);
   return json_response(200, {{"status", "ok"},
                              // Health answers without a token; this says whether the rest does
                              // ("off": anyone who reaches the daemon may use all of it).
@@ -41,6 +52,30 @@ ApiResponse health(ApiContext& ctx, const ApiCall&) {
                              {"queued", ctx.store.count(JobStatus::queued)},
                              {"uptime_s", unix_now() - ctx.started_at},
                              {"limits", limits_json(ctx.limits)}});
+}
+
+ApiResponse user_me(ApiContext& ctx, const ApiCall& call) {
+  const Caller& who = call.caller;
+  const StorageUsage usage = storage_usage_of(ctx.store.db(), who.user);
+  json body = {{"user", who.user ? json(*who.user) : json(nullptr)},
+               {"admin", who.admin},
+               {"auth", token_required_now(ctx) ? "on" : "off"},
+               {"usage", {{"queued", ctx.store.count_of(who.user, JobStatus::queued)},
+                          {"running", ctx.store.count_of(who.user, JobStatus::running)},
+                          {"jobs", usage.jobs},
+                          {"stored_bytes", usage.stored_bytes},
+                          {"snapshot_bytes", usage.snapshot_bytes},
+                          {"total_bytes", usage.total()}}}};
+  // The per-user quotas bind token users that are not admins; the rest have only the daemon's
+  // own limits (health's "limits"). Fair share holds for everyone.
+  if (who.has_quota())
+    body["quotas"] = {{"max_jobs", ctx.limits.max_jobs_per_user},
+                      {"max_stored_bytes", ctx.limits.max_stored_per_user},
+                      {"max_priority", ctx.limits.max_priority_per_user}};
+  else
+    body["quotas"] = nullptr;
+  body["fair_share"] = {{"max_running", ctx.limits.max_running_per_user}, {"max_job_wall_s", ctx.limits.max_job_wall_s}};
+  return json_response(200, body);
 }
 
 ApiResponse job_schema(ApiContext& ctx, const ApiCall&) {

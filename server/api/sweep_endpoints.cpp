@@ -140,8 +140,12 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
                                {"estimate", {{"wall_s", total}, {"children", admitted.size()}}}});
   }
 
+  if (auto refusal = refuse_if_disk_low(ctx)) return *refusal;
   if (auto refusal = refuse_if_queue_full(ctx, (long long)admitted.size())) return *refusal;
   if (auto refusal = refuse_if_over_quota(ctx, caller, (long long)admitted.size())) return *refusal;
+  long long stored = 0;
+  for (const auto& a : admitted) stored += estimate_cost(a.job.scene).stored_bytes;
+  if (auto refusal = refuse_if_over_storage_quota(ctx, caller, stored)) return *refusal;
   std::vector<NewChild> rows;
   for (const auto& a : admitted)
     rows.push_back({{a.job.scene.name, a.job.priority, a.job.spec.dump(), a.job.normalised.dump()}, a.settings.dump()});

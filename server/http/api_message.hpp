@@ -6,11 +6,19 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace ghostflow::server {
+
+// The user on this machine at the other end of a Unix-socket connection (SO_PEERCRED): the
+// kernel says who it is, so no token is needed.
+struct LocalPeer {
+  unsigned uid = 0;
+  std::string user;  // the account's name ("uid1234" when it has none)
+};
 
 struct ApiRequest {
   std::string method;  // "GET", "POST", ...
@@ -18,6 +26,7 @@ struct ApiRequest {
   std::string body;
   std::string authorization = {};  // the Authorization header, "" when absent; never logged
   std::string if_none_match{};  // the page's files answer 304 when it names their ETag
+  std::optional<LocalPeer> local_peer{};  // a Unix-socket connection's user; nullopt over TCP
 };
 
 struct ApiResponse {

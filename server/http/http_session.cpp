@@ -28,10 +28,10 @@ namespace {
 namespace beast = boost::beast;
 namespace http = beast::http;
 namespace net = boost::asio;
-// A connection's socket, as the listener accepted it.
-using Socket = net::ip::tcp::socket;
-
-// A client has this long to send each request (headers and body), and to take each response.
+// A client has this long to send a request's line and headers (a connection kept alive for the
+// next request waits this long for it, then closes: idle connections do not hold slots), then this
+// long for its body, and to take each response.
+constexpr auto header_timeout = std::chrono::seconds(5);
 constexpr auto read_timeout = std::chrono::seconds(30);
 constexpr auto write_timeout = std::chrono::seconds(30);
 // After a refusal (413, 431, 503) we read and discard what the client is still sending, at most
@@ -61,29 +61,35 @@ ApiResponse transport_error(const std::string& code, const std::string& message)
           {}};
 }
 
-class Session : public std::enable_shared_from_this<Session> {
+// Over TCP (net::ip::tcp) or a Unix socket (net::local::stream_protocol).
+template <class Protocol>
+class StreamSession : public Session, public std::enable_shared_from_this<StreamSession<Protocol>> {
+  using Socket = typename Protocol::socket;
+  using std::enable_shared_from_this<StreamSession<Protocol>>::shared_from_this;
+
  public:
-  Session(Socket&& socket, const SessionSettings& settings, std::shared_ptr<const ApiHandlers> handlers,
-          net::any_io_executor pool, ConnectionSlot slot)
+  StreamSession(Socket&& socket, const SessionSettings& settings, std::shared_ptr<const ApiHandlers> handlers,
+                net::any_io_executor pool, ConnectionSlot slot, std::optional<LocalPeer> peer)
       : stream_(std::move(socket)),
         settings_(settings),
         handlers_(std::move(handlers)),
         pool_(std::move(pool)),
-        slot_(std::move(slot)) {}
+        slot_(std::move(slot)),
+        peer_(std::move(peer)) {}
 
-  void start() {
+  void start() override {
     // On the session's strand: every handler of this connection runs in order.
-    net::dispatch(stream_.get_executor(), beast::bind_front_handler(&Session::do_read, shared_from_this()));
+    net::dispatch(stream_.get_executor(), beast::bind_front_handler(&StreamSession::do_read, shared_from_this()));
   }
 
-  void start_refusing(ApiResponse refusal) {
+  void start_refusing(ApiResponse refusal) override {
     net::dispatch(stream_.get_executor(), [self = shared_from_this(), r = std::move(refusal)]() mutable {
       self->draining_ = true;
       self->send(std::move(r), 11, false);
     });
   }
 
-  void stop() {
+  void stop() override {
     net::dispatch(stream_.get_executor(), [self = shared_from_this()] {
       self->stopping_ = true;
       // Waiting for a request (or part of one): nothing is in flight, close now. A request being
@@ -98,10 +104,11 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_.emplace();
     parser_->body_limit(settings_.body_limit);
     parser_->header_limit(std::uint32_t(settings_.header_limit));
-    stream_.expires_after(read_timeout);
+    stream_.expires_after(header_timeout);
     // The header first: a client that sent "Expect: 100-continue" (curl does for bodies over
     // 1 KiB) waits for our go-ahead, and an oversized Content-Length is refused before the body.
-    http::async_read_header(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_header, shared_from_this()));
+    http::async_read_header(stream_, buffer_, *parser_,
+                            beast::bind_front_handler(&StreamSession::on_header, shared_from_this()));
   }
 
   void on_header(beast::error_code ec, std::size_t) {
@@ -121,7 +128,7 @@ class Session : public std::enable_shared_from_this<Session> {
     if (beast::iequals(expect, "100-continue")) {
       continue_.emplace(http::status::continue_, parser_->get().version());
       stream_.expires_after(write_timeout);
-      return http::async_write(stream_, *continue_, beast::bind_front_handler(&Session::on_continue, shared_from_this()));
+      return http::async_write(stream_, *continue_, beast::bind_front_handler(&StreamSession::on_continue, shared_from_this()));
     }
     read_body();
   }
@@ -133,7 +140,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void read_body() {
     stream_.expires_after(read_timeout);
-    http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&Session::on_read, shared_from_this()));
+    http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&StreamSession::on_read, shared_from_this()));
   }
 
   void on_read_error(beast::error_code ec) {
@@ -183,8 +190,8 @@ class Session : public std::enable_shared_from_this<Session> {
     head_only_ = req.method() == http::verb::head;
     auto request = std::make_shared<ApiRequest>(
         ApiRequest{head_only_ ? std::string("GET") : std::string(req.method_string()), std::string(req.target()),
-                   std::move(req.body()),
-                   std::string(req[http::field::authorization]), std::string(req[http::field::if_none_match])});
+                   std::move(req.body()), std::string(req[http::field::authorization]),
+                   std::string(req[http::field::if_none_match]), peer_});
     if (!handlers_->is_heavy(*request)) return answer(*request, call_handler(handlers_->on_io_thread, *request));
     // Off the I/O thread; the answer comes back to this connection's strand. The work guard keeps
     // the io_context running meanwhile: at shutdown it runs only until the answers in flight are
@@ -252,7 +259,7 @@ class Session : public std::enable_shared_from_this<Session> {
     else
       res.prepare_payload();
     stream_.expires_after(write_timeout);
-    http::async_write(stream_, res, beast::bind_front_handler(&Session::on_write, shared_from_this(), keep_alive));
+    http::async_write(stream_, res, beast::bind_front_handler(&StreamSession::on_write, shared_from_this(), keep_alive));
   }
 
   void on_write(bool keep_alive, beast::error_code ec, std::size_t) {
@@ -293,12 +300,13 @@ class Session : public std::enable_shared_from_this<Session> {
     stream_.socket().shutdown(Socket::shutdown_send, ec);
   }
 
-  beast::tcp_stream stream_;
+  beast::basic_stream<Protocol> stream_;
   beast::flat_buffer buffer_;
   SessionSettings settings_;
   std::shared_ptr<const ApiHandlers> handlers_;
   net::any_io_executor pool_;
   ConnectionSlot slot_;  // released with the session: the connection no longer counts
+  std::optional<LocalPeer> peer_;  // a Unix socket's user
   std::optional<http::request_parser<http::string_body>> parser_;
   std::optional<http::response<http::empty_body>> continue_;
   http::response<http::string_body> res_;
@@ -313,11 +321,18 @@ class Session : public std::enable_shared_from_this<Session> {
   std::array<char, 64 * 1024> scratch_;
 };
 
-std::shared_ptr<Session> make_session(Socket&& socket, const SessionSettings& settings,
+std::shared_ptr<Session> make_session(net::ip::tcp::socket&& socket, const SessionSettings& settings,
                                       std::shared_ptr<const ApiHandlers> handlers, net::any_io_executor handler_pool,
                                       ConnectionSlot slot) {
-  return std::make_shared<Session>(std::move(socket), settings, std::move(handlers), std::move(handler_pool),
-                                   std::move(slot));
+  return std::make_shared<StreamSession<net::ip::tcp>>(std::move(socket), settings, std::move(handlers),
+                                                       std::move(handler_pool), std::move(slot), std::nullopt);
+}
+
+std::shared_ptr<Session> make_session(net::local::stream_protocol::socket&& socket, const SessionSettings& settings,
+                                      std::shared_ptr<const ApiHandlers> handlers, net::any_io_executor handler_pool,
+                                      ConnectionSlot slot, LocalPeer peer) {
+  return std::make_shared<StreamSession<net::local::stream_protocol>>(
+      std::move(socket), settings, std::move(handlers), std::move(handler_pool), std::move(slot), std::move(peer));
 }
 
 void run(const std::shared_ptr<Session>& session) { session->start(); }

@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -40,6 +41,8 @@ std::string ending_of(int status) {
 }
 
 }  // namespace
+
+long long file_size_limit(long long snapshot_bytes) { return std::max(256LL << 20, 4 * snapshot_bytes); }
 
 long long address_space_limit(long long estimate, int threads) {
   constexpr long long GiB = 1LL << 30, MiB = 1LL << 20;
@@ -76,7 +79,7 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
   const int fd = from_child.native_source();
   for (;;) {
     if (stop.requested() && !signalled) {
-      ::kill(child.id(), stop.reason() == StopFlag::Reason::shutdown ? SIGUSR1 : SIGTERM);
+      ::kill(child.id(), stop.checkpoint_first() ? SIGUSR1 : SIGTERM);
       signalled = true;
     }
     if (relay.store_backlogged()) {  // the store refuses writes: the child waits on its pipe

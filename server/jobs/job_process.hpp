@@ -41,4 +41,8 @@ JobProcessOutcome run_job_process(const JobProcessRequest& request, StoreSink& s
 // reservations, which count as address space before they are used.
 long long address_space_limit(long long estimate, int threads);
 
+// RLIMIT_FSIZE for a job whose largest file (a VTK snapshot) is estimated at `snapshot_bytes`:
+// four times that, and never under 256 MiB (the FFTW wisdom file, a mesh finer than estimated).
+long long file_size_limit(long long snapshot_bytes);
+
 }  // namespace ghostflow::server

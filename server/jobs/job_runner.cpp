@@ -6,11 +6,13 @@
 #include "jobs/job_process.hpp"
 #include "jobs/job_process_protocol.hpp"
 #include "jobs/slurm_executor.hpp"
+#include "jobs/snapshot_usage.hpp"
 #include "jobs/store_retry.hpp"
 #include "jobs/store_sink.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/run_checkpoint.hpp"
 #include "sim/simulation.hpp"
+#include "spec/field_reader.hpp"
 #include "spec/job_spec.hpp"
 #include "store/fft_plan_table.hpp"
 #include "wire/result_json.hpp"
@@ -105,13 +107,38 @@ RunOutcome requeue_after_shutdown(const JobRecord& job, JobStore& store) {
   return RunOutcome::requeued;
 }
 
+// A job stopped at --max-job-wall, after a checkpoint: it fails with wall_time_exceeded, its
+// outputs up to that step kept in its result (`result`: what its run sent, if anything).
+RunOutcome fail_past_wall_limit(const JobRecord& job, JobStore& store, StoreSink& sink, std::optional<json> result,
+                                const json& normalised, const StopFlag& stop, double limit_s) {
+  const auto& p = sink.last_progress;
+  const json error = {
+      {"code", "wall_time_exceeded"},
+      {"message", "the job ran past this daemon's wall-time limit of " + spec::format_number(limit_s) +
+                      " s (--max-job-wall) and was stopped at step " + std::to_string(p.step) + " of " +
+                      std::to_string(p.steps_total) + " (gamma_dot t = " + spec::format_number(p.t) +
+                      "), its outputs up to there kept; make it shorter (time.end, a coarser grid) or ask the "
+                      "operator for a longer limit"},
+      {"step", p.step},
+      {"t", p.t},
+      {"limit_s", limit_s}};
+  if (!result || !result->is_object()) result = json{{"id", std::to_string(job.id)}, {"spec", normalised}};
+  (*result)["status"] = "failed";
+  (*result)["error"] = error;
+  spdlog::warn("job.wall_time_exceeded id={} limit_s={} step={}", job.id, limit_s, p.step);
+  return finish_with(job, store, sink, *result, stop);
+}
+
 RunOutcome run_in_this_process(const JobRecord& job, JobStore& store, const StopFlag& stop, const sim::Scene& scene,
-                               const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume) {
+                               const json& normalised, StoreSink& sink, const std::optional<sim::Checkpoint>& resume,
+                               double max_job_wall_s) {
   const sim::RunSummary summary = sim::run_simulation_reporting_errors(scene, sink, resume ? &*resume : nullptr);
-  if (summary.status == sim::RunSummary::Status::cancelled && stop.reason() == StopFlag::Reason::shutdown)
-    return requeue_after_shutdown(job, store);
-  return finish_with(job, store, sink, wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files()),
-                     stop);
+  const bool stopped = summary.status == sim::RunSummary::Status::cancelled;
+  if (stopped && stop.reason() == StopFlag::Reason::shutdown) return requeue_after_shutdown(job, store);
+  json result = wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files());
+  if (stopped && stop.reason() == StopFlag::Reason::wall_limit)
+    return fail_past_wall_limit(job, store, sink, std::move(result), normalised, stop, max_job_wall_s);
+  return finish_with(job, store, sink, result, stop);
 }
 
 // What a resumed job had produced before its checkpoint, for the job process's result.
@@ -148,6 +175,8 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
   const long long limit = settings.job_memory_limit > 0
                               ? settings.job_memory_limit
                               : address_space_limit(estimate_memory(scene), scene.numerics.threads);
+  // No file the job writes (its snapshots) may grow past a few times the estimate of one.
+  const long long file_limit = file_size_limit(estimate_cost(scene).snapshot_file_bytes);
   JobProcessRequest request{settings.job_executable,
                             {{"job_id", std::to_string(job.id)},
                              {"spec", json::parse(job.spec)},
@@ -157,6 +186,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
                              {"file_stem", file_stem_of(scene.name)},
                              {"checkpoint_every_s", settings.checkpoint_every_s},
                              {"address_space_limit", limit},
+                             {"file_size_limit", file_limit},
                              {"wisdom_file", (settings.slurm ? settings.slurm->dir / "fftw_wisdom" : settings.wisdom_file).string()}},
                             {},
                             [&](int pid) { store.add_event(job.id, process_started_event, "pid " + std::to_string(pid)); }};
@@ -174,6 +204,8 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     store.requeue(job.id, requeued_before_time_limit);
     return RunOutcome::requeued;
   }
+  if (stop.reason() == StopFlag::Reason::wall_limit && (!out.result || out.result->value("status", "") == "cancelled"))
+    return fail_past_wall_limit(job, store, sink, out.result, normalised, stop, settings.max_job_wall_s);
   if (out.result) return finish_with(job, store, sink, *out.result, stop);
   if (stop.reason() == StopFlag::Reason::cancel || out.cancelled_outside) {
     // A cancel that reached the child before it had set up its signals ends it at once, with no
@@ -241,10 +273,18 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
     spdlog::info("job.resumed id={} step={} t={}", job.id, checkpoint->step, checkpoint->t);
   }
   const RunOutcome outcome = settings.job_executable.empty()
-                                 ? run_in_this_process(job, store, stop, scene, normalised, sink, resume)
+                                 ? run_in_this_process(job, store, stop, scene, normalised, sink, resume,
+                                                       settings.max_job_wall_s)
                                  : run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir,
                                                       settings, follow_again);
   if (outcome == RunOutcome::succeeded) record_planned_grids(store, scene);
+  // What its snapshots take on disk now, for its owner's storage quota (only a count: a store
+  // that cannot take it loses nothing, the next start counts again).
+  try {
+    store.set_snapshot_bytes(job.id, snapshot_folder_bytes(settings.snapshots_root, job.id));
+  } catch (const std::exception& e) {
+    spdlog::warn("job.snapshot_bytes_not_counted id={} error={}", job.id, log_quoted(e.what()));
+  }
   return outcome;
 }
 

@@ -36,6 +36,10 @@ struct JobRunSettings {
   // With slurm: the job array this job is a task of (a sweep's children claimed together,
   // jobs/slurm_array.hpp); empty: its own sbatch.
   std::shared_ptr<SlurmArray> slurm_array;
+  // --max-job-wall (seconds; 0: none): the pool stops a job running longer than this in one
+  // attempt (StopFlag::Reason::wall_limit), after a checkpoint, and it fails with
+  // wall_time_exceeded. Said here for the failure's message.
+  double max_job_wall_s = 0;
 };
 
 RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, const JobRunSettings& settings);

@@ -205,7 +205,7 @@ JobProcessOutcome follow_to_end(const std::string& slurm_id, const SlurmJobFiles
     for (;;) {
       if (stop.requested() && !signalled) {
         const bool pending = ask_slurm(slurm_id).state == "PENDING";
-        const char* sig = stop.reason() == StopFlag::Reason::shutdown ? "--signal=USR1" : "--signal=TERM";
+        const char* sig = stop.checkpoint_first() ? "--signal=USR1" : "--signal=TERM";
         // A job that has not started has nothing to stop cleanly: it is taken off the queue.
         if (pending) run_external("scancel", {slurm_id});
         else run_external("scancel", {sig, "--full", slurm_id});

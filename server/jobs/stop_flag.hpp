@@ -7,7 +7,9 @@ namespace ghostflow::server {
 
 class StopFlag {
  public:
-  enum class Reason { none, cancel, shutdown };
+  // cancel: the user's; shutdown: the daemon stops (the job is queued again); wall_limit: the job
+  // ran past --max-job-wall (it fails with wall_time_exceeded).
+  enum class Reason { none, cancel, shutdown, wall_limit };
 
   // The first reason wins: a job the user cancelled stays cancelled when the daemon then stops.
   // True if this call set it (the first request).
@@ -17,6 +19,11 @@ class StopFlag {
   }
   bool requested() const { return reason_.load(std::memory_order_relaxed) != Reason::none; }
   Reason reason() const { return reason_.load(); }
+  // The job stops after a checkpoint (its outputs so far all stored), not at once.
+  bool checkpoint_first() const {
+    const Reason r = reason();
+    return r == Reason::shutdown || r == Reason::wall_limit;
+  }
 
  private:
   std::atomic<Reason> reason_{Reason::none};

@@ -106,7 +106,7 @@ bool StoreSink::backlogged() const {
 }
 
 bool StoreSink::checkpoint_due(bool stopping) {
-  if (stopping) return stop_.reason() == StopFlag::Reason::shutdown;
+  if (stopping) return stop_.checkpoint_first();
   return policy_.checkpoint_every_s > 0 && seconds(Clock::now() - last_checkpoint_) >= policy_.checkpoint_every_s;
 }
 

@@ -1,6 +1,7 @@
 #include "jobs/worker_pool.hpp"
 
 #include "api/cost_model.hpp"
+#include "files/disk_space.hpp"
 #include "jobs/job_runner.hpp"
 #include "jobs/slurm_array.hpp"
 #include "jobs/wisdom_file.hpp"
@@ -55,6 +56,20 @@ WorkerPool::~WorkerPool() { shutdown(); }
 
 void WorkerPool::start() {
   for (int i = 0; i < settings_.workers; ++i) threads_.emplace_back([this, i] { work(i + 1); });
+  if (settings_.max_job_wall_s > 0) threads_.emplace_back([this] { watch_wall_time(); });
+}
+
+void WorkerPool::watch_wall_time() {
+  const auto limit = std::chrono::duration<double>(settings_.max_job_wall_s);
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    const auto now = std::chrono::steady_clock::now();
+    for (const auto& [id, flag] : running_)
+      if (now - started_[id] > limit && flag->request(StopFlag::Reason::wall_limit))
+        spdlog::warn("job.stopping id={} reason=wall_time_exceeded limit_s={} (--max-job-wall; after a checkpoint)",
+                     id, settings_.max_job_wall_s);
+    wake_.wait_for(lock, std::chrono::milliseconds(250));
+  }
 }
 
 void WorkerPool::notify() {
@@ -111,18 +126,39 @@ bool WorkerPool::fits_locked(const JobRecord& next, long long& needed) const {
 
 void WorkerPool::register_locked(long long id, StopFlag& flag, long long needed) {
   running_[id] = &flag;
+  started_[id] = std::chrono::steady_clock::now();
   reserved_[id] = needed;
   reserved_total_ += needed;
+}
+
+bool WorkerPool::disk_has_room() {
+  if (settings_.min_free_disk <= 0) return true;
+  const auto space = disk_space(settings_.data_dir);
+  const bool low = space && space->available_bytes < settings_.min_free_disk;
+  if (low != disk_was_low_) {
+    if (low)
+      spdlog::error("worker.disk_low free={} floor={} (--min-free-disk): no job starts until space is freed",
+                    describe_bytes(space->available_bytes), describe_bytes(settings_.min_free_disk));
+    else
+      spdlog::info("worker.disk_ok free={}: jobs start again", describe_bytes(space ? space->available_bytes : 0));
+    disk_was_low_ = low;
+  }
+  return !low;
 }
 
 std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, StopFlag& flag) {
   std::unique_lock lock(mutex_);
   while (!stopping_) {
+    if (!disk_has_room()) {
+      wake_.wait_for(lock, idle_poll);
+      continue;
+    }
     try {
       long long needed = 0;
       // The queue's head runs when its estimate fits beside the running jobs, or alone.
       if (auto job = store.claim_next_if("worker " + std::to_string(index),
-                                         [&](const JobRecord& next) { return fits_locked(next, needed); })) {
+                                         [&](const JobRecord& next) { return fits_locked(next, needed); },
+                                         ClaimRules{.max_running_per_owner = settings_.max_running_per_user})) {
         register_locked(job->id, flag, needed);
         return job;
       }
@@ -143,8 +179,10 @@ std::vector<std::unique_ptr<WorkerPool::Claimed>> WorkerPool::claim_siblings(Job
   try {
     for (;;) {
       long long needed = 0;
+      // The sweep's own children, whoever else waits: the cluster runs the array, not --workers.
       auto next = store.claim_next_if("worker " + std::to_string(index) + ", with its sweep's job array",
-                                      [&](const JobRecord& n) { return n.sweep_id == job.sweep_id && fits_locked(n, needed); });
+                                      [&](const JobRecord& n) { return fits_locked(n, needed); },
+                                      ClaimRules{.sweep = job.sweep_id});
       if (!next) break;
       siblings.push_back(std::make_unique<Claimed>(std::move(*next)));
       register_locked(siblings.back()->job.id, siblings.back()->flag, needed);
@@ -162,7 +200,7 @@ void WorkerPool::run_claimed(JobStore& store, int index, const JobRecord& job, c
     const RunOutcome outcome = run_job(job, store, flag,
                                        {settings_.snapshots_root, settings_.checkpoint_every_s, settings_.job_executable,
                                         settings_.job_memory_limit, settings_.wisdom_file, settings_.max_attempts,
-                                        settings_.slurm, array});
+                                        settings_.slurm, array, settings_.max_job_wall_s});
     spdlog::info("job.{} id={} worker={}", to_string(outcome), job.id, index);
   } catch (const std::exception& e) {
     record_store_failure(store, job, index, e.what());
@@ -174,6 +212,7 @@ void WorkerPool::run_claimed(JobStore& store, int index, const JobRecord& job, c
 void WorkerPool::unregister(long long id) {
   std::lock_guard lock(mutex_);
   running_.erase(id);
+  started_.erase(id);
   reserved_total_ -= reserved_[id];
   reserved_.erase(id);
   wake_.notify_all();  // memory is free again: a waiting queue head may fit now

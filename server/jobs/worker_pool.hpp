@@ -13,6 +13,7 @@
 
 #include "jobs/slurm_job.hpp"
 
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <map>
@@ -37,6 +38,16 @@ struct WorkerPoolSettings {
   long long job_memory_limit = 0;
   int max_attempts = 2;
   std::optional<SlurmSettings> slurm;  // see JobRunSettings (empty: jobs run on this machine)
+  // Fair share. The most workers one owner may hold while another owner's job waits
+  // (--max-running-per-user; 0: no limit; the queue is fair between owners anyway, see
+  // JobStore::claim_next), and the longest one attempt of a job may run (--max-job-wall, seconds;
+  // 0: no limit) before it is stopped after a checkpoint and fails with wall_time_exceeded.
+  int max_running_per_user = 0;
+  double max_job_wall_s = 0;
+  // No job starts while the disk of `data_dir` has less free than this (--min-free-disk; 0: no
+  // floor): a job that could not store its outputs would only wait on a full disk.
+  std::filesystem::path data_dir;
+  long long min_free_disk = 0;
 };
 
 class WorkerPool {
@@ -71,6 +82,9 @@ class WorkerPool {
   };
   void work(int index);
   std::optional<JobRecord> wait_for_job(JobStore& store, int index, StopFlag& flag);
+  // Whether the data directory's disk has room for another job (logged when it turns, once).
+  bool disk_has_room();
+  bool disk_was_low_ = false;  // under mutex_
   // Under mutex_: whether `next` fits the memory budget beside the running jobs (its need in `needed`).
   bool fits_locked(const JobRecord& next, long long& needed) const;
   void register_locked(long long id, StopFlag& flag, long long needed);
@@ -87,6 +101,9 @@ class WorkerPool {
   std::condition_variable wake_;
   bool stopping_ = false;
   std::map<long long, StopFlag*> running_;  // flags live on their worker's stack while it runs
+  std::map<long long, std::chrono::steady_clock::time_point> started_;  // when each began here
+  // Stops the jobs that run past settings_.max_job_wall_s (a thread of its own, when there is one).
+  void watch_wall_time();
   std::map<long long, long long> reserved_;  // memory estimate of each running job
   long long reserved_total_ = 0;
   std::vector<std::thread> threads_;

@@ -1,6 +1,7 @@
 #include "store/job_store.hpp"
 
 #include "store/output_tables.hpp"
+#include "store/storage_usage.hpp"
 #include "store/unix_time.hpp"
 
 namespace ghostflow::server {
@@ -120,6 +121,7 @@ void requeue_in(Database& db, long long id, double now, const std::string& event
         "json_extract(progress, '$.steps_total')) END WHERE id = ?1")
       .bind_all(id, c ? std::optional<long long>(c->step) : std::nullopt, c ? std::optional<double>(c->t) : std::nullopt)
       .run();
+  recount_stored_bytes(db, id);
   insert_event(db, id, now, event, detail);
 }
 
@@ -265,6 +267,12 @@ long long JobStore::count(JobStatus s) {
   return st.step() ? st.integer(0) : 0;
 }
 
+long long JobStore::count_of(const Owner& owner, JobStatus s) {
+  auto st = db_.prepare("SELECT count(*) FROM jobs WHERE owner IS ?1 AND status = ?2");
+  st.bind_all(owner, to_string(s));
+  return st.step() ? st.integer(0) : 0;
+}
+
 long long JobStore::count_unfinished(const std::string& owner) {
   auto st = db_.prepare("SELECT count(*) FROM jobs WHERE owner = ?1 AND status IN ('queued', 'running')");
   st.bind_all(owner);
@@ -330,6 +338,7 @@ std::optional<JobRecord> JobStore::claim_next(const std::string& detail, const C
 void JobStore::write_outputs(long long id, const OutputBatch& batch, const std::string& progress) {
   Transaction tx(db_);
   insert_outputs(db_, id, batch);
+  add_stored_bytes(db_, id, stored_bytes_of(batch));
   db_.prepare("UPDATE jobs SET progress = ?2 WHERE id = ?1").bind_all(id, progress).run();
   tx.commit();
 }
@@ -346,6 +355,7 @@ void JobStore::finish(long long id, JobStatus status, const OutputBatch& last, c
   write_summary(db_, id);
   insert_event(db_, id, now, to_string(status), error.value_or(""));
   delete_checkpoint(db_, id);
+  recount_stored_bytes(db_, id);
   tx.commit();
 }
 
@@ -354,7 +364,12 @@ void JobStore::write_checkpoint(long long id, const OutputBatch& batch, const st
   Transaction tx(db_);
   insert_outputs(db_, id, batch);
   db_.prepare("UPDATE jobs SET progress = ?2 WHERE id = ?1").bind_all(id, progress).run();
+  // The checkpoint replaces the last one: its size counts instead of that one's.
+  auto before = db_.prepare("SELECT coalesce(length(state) + length(snapshots), 0) FROM checkpoints WHERE job_id = ?1");
+  before.bind_all(id);
+  const long long replaced = before.step() ? before.integer(0) : 0;
   upsert_checkpoint(db_, id, c);
+  add_stored_bytes(db_, id, stored_bytes_of(batch) + (long long)(c.state.size() + c.snapshots.size()) - replaced);
   tx.commit();
 }
 
@@ -367,9 +382,12 @@ void JobStore::discard_checkpoint(long long id, const std::string& why) {
   Transaction tx(db_);
   delete_checkpoint(db_, id);
   delete_outputs(db_, id);
+  recount_stored_bytes(db_, id);
   insert_event(db_, id, now, "checkpoint discarded", why + "; the job runs from t = 0");
   tx.commit();
 }
+
+void JobStore::set_snapshot_bytes(long long id, long long bytes) { server::set_snapshot_bytes(db_, id, bytes); }
 
 void JobStore::requeue(long long id, const std::string& event) {
   const double now = unix_now();
@@ -388,6 +406,7 @@ bool JobStore::cancel_queued(long long id, const std::string& error, const std::
       .run();
   if (db_.changes() == 0) return false;
   write_summary(db_, id);
+  recount_stored_bytes(db_, id);
   insert_event(db_, id, now, "cancelled", "before it started");
   tx.commit();
   return true;
@@ -404,6 +423,7 @@ bool JobStore::cancel_abandoned(long long id, const std::string& error, const st
   if (db_.changes() == 0) return false;
   write_summary(db_, id);
   delete_checkpoint(db_, id);
+  recount_stored_bytes(db_, id);
   insert_event(db_, id, now, "cancelled", "it was left running by a store failure; nothing ran it");
   tx.commit();
   return true;

@@ -92,6 +92,8 @@ class JobStore {
   long long count(JobStatus s);
   // A user's queued and running jobs together (what the per-user quota counts).
   long long count_unfinished(const std::string& owner);
+  // One owner's jobs in one status (nullopt: the anonymous user's).
+  long long count_of(const Owner& owner, JobStatus s);
   // The owner of a job or a sweep, without reading the row's documents; nullopt when there is no
   // such job or sweep.
   std::optional<Owner> job_owner(long long id);
@@ -137,6 +139,9 @@ class JobStore {
   RemoveOutcome remove(long long id);
   // Finished jobs (succeeded, failed, cancelled) that ended before `cutoff` (Unix seconds), oldest first.
   std::vector<long long> finished_before(double cutoff);
+
+  // Snapshot files the daemon counted for a job (store/storage_usage.hpp).
+  void set_snapshot_bytes(long long id, long long bytes);
 
   Database& db() { return db_; }
 

@@ -254,3 +254,24 @@ TEST_CASE("report --regimes prints a row per child of a sweep over the membrane 
   CHECK_THAT(svg, Catch::Contains("class=\"regime "));
   CHECK_THAT(svg, Catch::Contains("class=\"legend\""));
 }
+
+TEST_CASE("the CLI reaches the daemon over its Unix socket with --server unix:PATH, no token needed",
+          "[cli][integration]") {
+  ghostflow::test::TempDir run;
+  const std::string socket = (run.path() / "gf.sock").string();
+  Daemon d(30s, {"--listen", "unix:" + socket});
+  const CliRun submitted = ghostflow::test::run_cli("unix:" + socket, {"submit", "--wait", quick_job}, 120s, run.path());
+  show(submitted);
+  REQUIRE(submitted.exit_code == 0);
+  const CliRun listed = ghostflow::test::run_cli("unix:" + socket, {"list"}, 60s, run.path());
+  show(listed);
+  REQUIRE(listed.exit_code == 0);
+  CHECK(listed.out.find("quick") != std::string::npos);
+  // Once a token exists, TCP needs one; the socket still does not: the kernel names its users.
+  d.create_token("alice");
+  const CliRun over_tcp = d.cli({"list"});
+  CHECK(over_tcp.exit_code != 0);
+  const CliRun over_socket = ghostflow::test::run_cli("unix:" + socket, {"list"}, 60s, run.path());
+  show(over_socket);
+  CHECK(over_socket.exit_code == 0);
+}

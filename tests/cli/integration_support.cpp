@@ -50,17 +50,20 @@ struct Daemon::Process {
   bp::child child;
 };
 
-Daemon::Daemon(std::chrono::seconds startup) {
+Daemon::Daemon(std::chrono::seconds startup, const std::vector<std::string>& extra) {
   const fs::path addr_file = dir_.path() / "listen.addr";
+  std::vector<std::string> args = {"serve", "--listen", "127.0.0.1:0", "--data", dir_.path().string(), "--workers", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
   process_ = std::make_unique<Process>(Process{bp::child(
-      GHOSTFLOWD_PATH, bp::args({"serve", "--listen", "127.0.0.1:0", "--data", dir_.path().string(), "--workers", "1"}),
+      GHOSTFLOWD_PATH, bp::args(args),
       bp::std_out > (dir_.path() / "daemon.out").string(), bp::std_err > (dir_.path() / "daemon.log").string(),
       bp::std_in < bp::null)});
   const auto until = std::chrono::steady_clock::now() + startup;
   while (std::chrono::steady_clock::now() < until) {
     if (!process_->child.running()) throw std::runtime_error("ghostflowd serve exited at start:\n" + log());
     // The daemon writes the file once it listens; a partial write has no newline or port yet.
-    const std::string addr = slurp(addr_file);
+    std::string addr = slurp(addr_file);
+    addr = addr.substr(0, addr.find('\n'));
     if (addr.find(':') != std::string::npos && addr.back() != ':') {
       std::string trimmed = addr;
       while (!trimmed.empty() && std::isspace(static_cast<unsigned char>(trimmed.back()))) trimmed.pop_back();

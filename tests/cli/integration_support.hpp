@@ -27,8 +27,9 @@ class TempDir {
 
 class Daemon {
  public:
-  // Starts `ghostflowd serve --listen 127.0.0.1:0 --data DIR` and waits (bounded) for DIR/listen.addr.
-  explicit Daemon(std::chrono::seconds startup = std::chrono::seconds(30));
+  // Starts `ghostflowd serve --listen 127.0.0.1:0 --data DIR [extra]` and waits (bounded) for
+  // DIR/listen.addr (url() is its first line, the TCP address).
+  explicit Daemon(std::chrono::seconds startup = std::chrono::seconds(30), const std::vector<std::string>& extra = {});
   // SIGTERM, then SIGKILL if it has not stopped within a few seconds.
   ~Daemon();
 

@@ -45,3 +45,14 @@ TEST_CASE("query parameters are percent-encoded into the target", "[cli][url]") 
   CHECK_THAT(t, Catch::StartsWith("/v1/jobs/7/series?fields=taylor_D"));
   CHECK_THAT(t, Catch::EndsWith("format=a%20b%26c"));
 }
+
+TEST_CASE("unix:/PATH is the daemon's Unix socket, and a relative path is refused", "[cli][url]") {
+  const auto s = parse_server_url("unix:/run/ghostflow/ghostflow.sock");
+  CHECK(s.socket == "/run/ghostflow/ghostflow.sock");
+  CHECK(s.host == "localhost");
+  CHECK(s.prefix.empty());
+  CHECK(s.target("/v1/jobs") == "/v1/jobs");
+  CHECK(parse_server_url("http://127.0.0.1:8787").socket.empty());
+  CHECK_THROWS_AS(parse_server_url("unix:run/ghostflow.sock"), UrlError);
+  CHECK_THROWS_AS(parse_server_url("unix:"), UrlError);
+}

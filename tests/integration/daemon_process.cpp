@@ -52,8 +52,9 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args, std::vector<std::string> launcher)
-    : data_(std::move(data_dir)) {
+Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args, std::vector<std::string> launcher,
+               std::filesystem::path log_file)
+    : data_(std::move(data_dir)), log_file_(log_file.empty() ? data_ / "daemon.log" : std::move(log_file)) {
   std::filesystem::create_directories(data_);
   const auto addr_file = data_ / "listen.addr";
   std::filesystem::remove(addr_file);
@@ -70,7 +71,7 @@ Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_ar
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  const std::string log_file = (data_ / "daemon.log").string();
+  const std::string log_path = log_file_.string();
   const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
@@ -80,7 +81,7 @@ Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_ar
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
     const int in = ::open("/dev/null", O_RDONLY);
-    const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (in < 0 || log < 0) ::_exit(127);
     ::dup2(in, 0);
     ::dup2(log, 1);
@@ -100,7 +101,9 @@ Daemon::Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_ar
     if (pid_ > 0) kill_hard();
     throw std::runtime_error("ghostflowd did not start; its log:\n" + log());
   }
-  const std::string addr = read_file(addr_file);
+  // The first line is the TCP address the harness gave (a test may add a unix: one after it).
+  std::string addr = read_file(addr_file);
+  addr = addr.substr(0, addr.find('\n'));
   port_ = static_cast<unsigned short>(std::stoi(addr.substr(addr.rfind(':') + 1)));
 }
 
@@ -147,6 +150,6 @@ void Daemon::kill_hard() {
   pid_ = -1;
 }
 
-std::string Daemon::log() const { return read_file(data_ / "daemon.log"); }
+std::string Daemon::log() const { return read_file(log_file_); }
 
 }  // namespace ghostflow::test

@@ -32,9 +32,11 @@ class Daemon {
   // `ghostflowd serve --listen 127.0.0.1:0 --data DIR --log-level debug [--threads-per-job 1]
   // <extra_args>`, stderr appended to DIR/daemon.log; waits (bounded) for DIR/listen.addr and
   // reads the port from it.
-  // `launcher`: a command that runs the daemon (e.g. unshare --pid --fork: PID 1 of a namespace).
+  // `launcher`: a command that runs the daemon (e.g. unshare --pid --fork: PID 1 of a namespace);
+  // `log_file`: where its stderr goes instead of DIR/daemon.log (a data directory on a disk the
+  // test fills up).
   explicit Daemon(std::filesystem::path data_dir, std::vector<std::string> extra_args = {},
-                  std::vector<std::string> launcher = {});
+                  std::vector<std::string> launcher = {}, std::filesystem::path log_file = {});
   ~Daemon();
   Daemon(const Daemon&) = delete;
   Daemon& operator=(const Daemon&) = delete;
@@ -60,6 +62,7 @@ class Daemon {
  private:
   bool wait_exit(std::chrono::milliseconds timeout, int& status);
   std::filesystem::path data_;
+  std::filesystem::path log_file_;
   pid_t pid_ = -1;
   unsigned short port_ = 0;
 };

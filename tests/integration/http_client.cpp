@@ -21,7 +21,8 @@ using tcp = net::ip::tcp;
 namespace {
 
 // Sync Beast calls have no timeouts of their own: the socket's SO_RCVTIMEO/SO_SNDTIMEO bound them.
-void set_timeouts(tcp::socket& s, double seconds) {
+template <class Socket>
+void set_timeouts(Socket& s, double seconds) {
   timeval tv{};
   tv.tv_sec = static_cast<time_t>(seconds);
   tv.tv_usec = static_cast<suseconds_t>((seconds - double(tv.tv_sec)) * 1e6);
@@ -55,15 +56,14 @@ nlohmann::json HttpResponse::json() const {
   }
 }
 
-HttpResponse http_request(unsigned short port, const std::string& method, const std::string& target,
-                          const std::string& body, double timeout_s, const RequestHeaders& headers) {
-  net::io_context io;
-  tcp::socket socket(io);
-  socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-  set_timeouts(socket, timeout_s);
+namespace {
 
+template <class Socket>
+HttpResponse exchange(Socket& socket, const std::string& host, const std::string& method, const std::string& target,
+                      const std::string& body, double timeout_s, const RequestHeaders& headers) {
+  set_timeouts(socket, timeout_s);
   http::request<http::string_body> req{http::string_to_verb(method), target, 11};
-  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  req.set(http::field::host, host);
   req.set(http::field::content_type, "application/json");
   for (const auto& [name, value] : headers) req.set(name, value);
   req.body() = body;
@@ -73,11 +73,12 @@ HttpResponse http_request(unsigned short port, const std::string& method, const 
   beast::flat_buffer buffer;
   HttpResponse out = read_http_response(socket, buffer);
   beast::error_code ec;
-  socket.shutdown(tcp::socket::shutdown_both, ec);
+  socket.shutdown(Socket::shutdown_both, ec);
   return out;
 }
 
-HttpResponse read_http_response(tcp::socket& socket, beast::flat_buffer& buffer) {
+template <class Socket>
+HttpResponse read_response(Socket& socket, beast::flat_buffer& buffer) {
   http::response_parser<http::string_body> parser;
   parser.body_limit(256u << 20);
   http::read(socket, buffer, parser);
@@ -89,6 +90,30 @@ HttpResponse read_http_response(tcp::socket& socket, beast::flat_buffer& buffer)
   out.body = res.body();
   for (const auto& field : res) out.headers_text += std::string(field.name_string()) + ": " + std::string(field.value()) + "\r\n";
   return out;
+}
+
+}  // namespace
+
+HttpResponse http_request(unsigned short port, const std::string& method, const std::string& target,
+                          const std::string& body, double timeout_s, const RequestHeaders& headers) {
+  net::io_context io;
+  tcp::socket socket(io);
+  socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
+  return exchange(socket, "127.0.0.1:" + std::to_string(port), method, target, body, timeout_s, headers);
+}
+
+HttpResponse http_request_unix(const std::string& path, const std::string& method, const std::string& target,
+                               const std::string& body, double timeout_s, const RequestHeaders& headers) {
+  net::io_context io;
+  net::local::stream_protocol::socket socket(io);
+  socket.connect(net::local::stream_protocol::endpoint(path));
+  return exchange(socket, "localhost", method, target, body, timeout_s, headers);
+}
+
+HttpResponse read_http_response(tcp::socket& socket, beast::flat_buffer& buffer) { return read_response(socket, buffer); }
+
+HttpResponse read_http_response(net::local::stream_protocol::socket& socket, beast::flat_buffer& buffer) {
+  return read_response(socket, buffer);
 }
 
 }  // namespace ghostflow::test

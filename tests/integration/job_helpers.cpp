@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 #include <ctime>
 #include <fstream>
 #include <thread>
@@ -76,6 +79,33 @@ double parse_iso8601(const std::string& s) {
   tm.tm_year -= 1900;
   tm.tm_mon -= 1;
   return double(timegm(&tm)) + micro * 1e-6;
+}
+
+std::string create_token(const std::filesystem::path& data, const std::string& user, bool admin) {
+  const std::string command = std::string(GHOSTFLOWD_PATH) + " token create --data '" + data.string() + "' --user " +
+                              user + (admin ? " --admin" : "") + " 2>/dev/null";
+  FILE* out = ::popen(command.c_str(), "r");
+  if (!out) throw std::runtime_error("popen failed");
+  std::string text;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, out)) text += buffer;
+  const int status = ::pclose(out);
+  if (status != 0) throw std::runtime_error("token create failed: " + command);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
+int revoke_user(const std::filesystem::path& data, const std::string& user) {
+  const std::string command = std::string(GHOSTFLOWD_PATH) + " token revoke --data '" + data.string() + "' --user " +
+                              user + " >/dev/null 2>&1";
+  return std::system(command.c_str());
+}
+
+std::string Client::submit(const json& job, const std::string& query) const {
+  const auto r = post("/v1/jobs" + query, job.dump());
+  INFO(r.body);
+  REQUIRE(r.status == 201);
+  return r.json().at("id").get<std::string>();
 }
 
 }  // namespace ghostflow::test

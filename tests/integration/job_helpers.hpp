@@ -34,4 +34,23 @@ bool wait_for_checkpoint(const Daemon& d, const std::string& id, long step, std:
 // "2025-03-01T12:00:00.123456Z" -> Unix seconds.
 double parse_iso8601(const std::string& s);
 
+// `ghostflowd token create`, as an operator runs it beside the daemon: returns the token.
+std::string create_token(const std::filesystem::path& data, const std::string& user, bool admin = false);
+// `ghostflowd token revoke --user NAME`; its exit status.
+int revoke_user(const std::filesystem::path& data, const std::string& user);
+
+// One user's view of the daemon: every request with their token.
+struct Client {
+  const Daemon& d;
+  std::string token;
+  RequestHeaders headers() const { return {{"Authorization", "Bearer " + token}}; }
+  HttpResponse get(const std::string& t) const { return http_request(d.port(), "GET", t, "", 10.0, headers()); }
+  HttpResponse post(const std::string& t, const std::string& body = "") const {
+    return http_request(d.port(), "POST", t, body, 10.0, headers());
+  }
+  HttpResponse del(const std::string& t) const { return http_request(d.port(), "DELETE", t, "", 10.0, headers()); }
+  // POST /v1/jobs; checks the 201 and returns the id.
+  std::string submit(const nlohmann::json& job, const std::string& query = "") const;
+};
+
 }  // namespace ghostflow::test

@@ -16,46 +16,6 @@ using json = nlohmann::json;
 
 namespace {
 
-// `ghostflowd token create`, as an operator runs it beside the daemon: its stdout is the token.
-std::string create_token(const std::filesystem::path& data, const std::string& user, bool admin = false) {
-  const std::string command = std::string(GHOSTFLOWD_PATH) + " token create --data '" + data.string() + "' --user " +
-                              user + (admin ? " --admin" : "") + " 2>/dev/null";
-  FILE* out = ::popen(command.c_str(), "r");
-  if (!out) throw std::runtime_error("popen failed");
-  std::string text;
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, out)) text += buffer;
-  const int status = ::pclose(out);
-  if (status != 0) throw std::runtime_error("token create failed: " + command);
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
-}
-
-// `ghostflowd token revoke --user NAME`; its exit status.
-int revoke_user(const std::filesystem::path& data, const std::string& user) {
-  const std::string command = std::string(GHOSTFLOWD_PATH) + " token revoke --data '" + data.string() + "' --user " +
-                              user + " >/dev/null 2>&1";
-  return std::system(command.c_str());
-}
-
-// One user's view of the daemon: every request with their token.
-struct Client {
-  const Daemon& d;
-  std::string token;
-  RequestHeaders headers() const { return {{"Authorization", "Bearer " + token}}; }
-  HttpResponse get(const std::string& t) const { return http_request(d.port(), "GET", t, "", 10.0, headers()); }
-  HttpResponse post(const std::string& t, const std::string& body = "") const {
-    return http_request(d.port(), "POST", t, body, 10.0, headers());
-  }
-  HttpResponse del(const std::string& t) const { return http_request(d.port(), "DELETE", t, "", 10.0, headers()); }
-  std::string submit(const json& job, const std::string& query = "") const {
-    const auto r = post("/v1/jobs" + query, job.dump());
-    INFO(r.body);
-    REQUIRE(r.status == 201);
-    return r.json().at("id").get<std::string>();
-  }
-};
-
 json sweep_of(double end) {
   json job = tiny_job(end, "study");
   job["sweep"] = {{"capsule.membrane.G", {0.02, 0.04}}};
