@@ -196,6 +196,7 @@ int serve_command(const ServeOptions& o) {
     HttpServerSettings http_settings;
     http_settings.session.body_limit = limits.max_body_bytes;
     http_settings.session.loopback_only = loopback_only;
+    http_settings.session.reply_budget = std::make_shared<ReplyBudget>(std::size_t(o.max_reply_memory));
     http_settings.max_connections = std::size_t(o.max_connections);
     http_settings.max_connections_per_client = std::size_t(o.max_connections_per_client);
     http_settings.handler_threads = api_handler_threads;

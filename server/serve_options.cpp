@@ -106,9 +106,16 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   serve.add_option("--max-connections-per-client", o.max_connections_per_client,
-                   "most connections open at once from one client address; more: 503 too_many_connections")
+                   "most connections open at once from one client address (over a unix: socket, one uid); more: 503 "
+                   "too_many_connections")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  serve.add_option("--max-reply-memory", o.max_reply_memory,
+                   "memory the heavy answers (results, series, sweep tables) may hold at once until their clients "
+                   "have taken them, all clients together; past it an answer waits up to 10 s, then 503 server_busy")
+      ->transform(CLI::AsSizeValue(false))
+      ->default_str("256M")
+      ->check(CLI::Range(1LL << 20, 1LL << 50));
   serve.add_option("--max-attempts", o.max_attempts,
                    "a job lost this many times (its process crashed or was killed, its Slurm job ended without a "
                    "result, or the daemon stopped uncleanly while it ran) fails with worker_crashed instead of being "

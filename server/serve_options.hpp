@@ -18,7 +18,8 @@ struct ServeOptions {
   int threads_per_job = 0;  // 0: max(1, cores / workers)
   ServerLimits limits;
   int max_connections = 256;            // open at once, all clients together; more: 503
-  int max_connections_per_client = 32;  // open at once from one client address; more: 503
+  int max_connections_per_client = 32;  // open at once from one client address (or uid); more: 503
+  long long max_reply_memory = 256LL << 20;  // heavy answers held in memory at once, all clients together
   int retain_days = 0;                  // finished jobs older than this are deleted; 0: kept for ever
   int max_attempts = 2;                 // a job lost this many times to unclean stops fails (worker_crashed)
   double checkpoint_every = 60;         // seconds between a running job's checkpoints; 0: only at shutdown

@@ -79,14 +79,18 @@ find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
 add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
-               ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/log_text.cpp
+               ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/http/reply_budget.cpp
+               ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
                ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
                ${PROJECT_SOURCE_DIR}/server/files/no_follow.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp ${PROJECT_SOURCE_DIR}/server/jobs/slurm_array.cpp
-               ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp)
+               ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp
+               ${PROJECT_SOURCE_DIR}/server/jobs/job_process_protocol.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main ghostflow_store Threads::Threads spdlog::spdlog)
+# ghostflow_sim: the engine's sample and checkpoint types that the job-process frames carry.
+target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main ghostflow_store ghostflow_sim Threads::Threads
+                      spdlog::spdlog nlohmann_json::nlohmann_json)
 ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")

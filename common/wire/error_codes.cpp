@@ -29,6 +29,7 @@ const std::vector<ErrorCode>& error_codes() {
       {"quota_exceeded", S::server, 429, "the token's user already has --max-jobs-per-user jobs queued or running (Retry-After says when to try again)"},
       {"storage_quota_exceeded", S::server, 507, "the token's user keeps --max-stored-per-user bytes (results, series, snapshots, checkpoints), or this submission's estimate would pass it: delete finished jobs (GET /v1/users/me shows the usage)"},
       {"queue_full", S::server, 503, "--max-queue jobs are already queued (Retry-After says when to try again)"},
+      {"server_busy", S::server, 503, "the answers not yet taken by their clients hold --max-reply-memory; this one waited 10 s for room (Retry-After)"},
       {"insufficient_storage", S::server, 503, "the daemon's disk has less free space than --min-free-disk: nothing is accepted or started until it is freed (Retry-After)"},
       {"too_many_connections", S::server, 503, "--max-connections are open, or --max-connections-per-client from this address (Retry-After says when to try again)"},
       {"tolerance_unreachable", S::server, 422, "POST /v1/plan: no resolution within this daemon's limits is predicted to meet the tolerance (the answer gives the best achievable error and its cost)"},

@@ -76,34 +76,40 @@ ApiResponse output_list(ApiContext& ctx, const ApiCall& call, const char* key, R
   return json_response(200, body);
 }
 
+ApiResponse not_finished(const JobRecord& job) {
+  return api_error("wrong_state", "job " + std::to_string(job.id) + " is " + to_string(job.status) +
+                                      "; its result exists once it has finished (GET /v1/jobs/" +
+                                      std::to_string(job.id) + " shows its progress, /series what it has recorded so far)");
+}
+
 }  // namespace
 
 ApiResponse job_result(ApiContext& ctx, const ApiCall& call) {
   const auto job = ctx.store.find(call.id);
   if (!job) return unknown_job(call.id);
-  const auto result = is_finished(job->status) ? ctx.store.result(call.id) : std::nullopt;
-  if (!result || result->empty()) {
-    auto r = api_error("wrong_state",
-                       "job " + std::to_string(call.id) + " is " + to_string(job->status) +
-                           "; its result exists once it has finished (GET /v1/jobs/" + std::to_string(call.id) +
-                           " shows its progress, /series what it has recorded so far)");
-    return r;
-  }
+  if (!is_finished(job->status)) return not_finished(*job);
   // A child of a finished refinement sweep also reports its error against the sweep's
-  // extrapolation (computed when asked: the sweep may finish long after this child).
-  // The stored result is served whatever happens in this extra: it must never be lost to it.
+  // extrapolation (computed when asked: the sweep may finish long after this child). Its accuracy
+  // block is made from the summary and put into the result by SQLite: the result (every sample)
+  // is never parsed here. The stored result is served whatever happens in this extra.
   if (job->sweep_id) try {
       if (const auto table = finished_sweep_table(ctx, *job->sweep_id)) {
-        json r = json::parse(*result, nullptr, false);
-        if (r.is_object()) {
-          wire::add_richardson(r, *table, std::to_string(job->id));
-          return json_response(200, r);
+        const auto summary = ctx.store.summary(call.id);
+        json light = summary ? json::parse(*summary, nullptr, false) : json();
+        if (light.is_object() && light.contains("accuracy")) {
+          const json before = light["accuracy"];
+          wire::add_richardson(light, *table, std::to_string(job->id));
+          if (light["accuracy"] != before)
+            if (auto r = ctx.store.result_with(call.id, "$.accuracy", light["accuracy"].dump()))
+              return {200, "application/json", std::move(*r), {}};
         }
       }
     } catch (const std::exception& e) {
       spdlog::warn("job.result id={} sweep comparison skipped: error={}", job->id, log_quoted(e.what()));
     }
-  return {200, "application/json", *result, {}};
+  auto result = ctx.store.result(call.id);
+  if (!result || result->empty()) return not_finished(*job);
+  return {200, "application/json", std::move(*result), {}};
 }
 
 ApiResponse job_series(ApiContext& ctx, const ApiCall& call) {

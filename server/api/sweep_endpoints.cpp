@@ -188,6 +188,8 @@ ApiResponse get_sweep(ApiContext& ctx, const ApiCall& call) {
 ApiResponse sweep_table(ApiContext& ctx, const ApiCall& call) {
   const auto sweep = ctx.store.find_sweep(call.id);
   if (!sweep) return unknown_sweep(call.id);
+  if (const auto kept = ctx.store.finished_table(call.id)) return {200, "application/json", *kept, {}};
+  if (const auto table = finished_sweep_table(ctx, call.id)) return json_response(200, *table);
   return json_response(200, table_of(ctx, *sweep, ctx.store.sweep_jobs(call.id)));
 }
 
@@ -213,12 +215,16 @@ ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call) {
 }
 
 std::optional<json> finished_sweep_table(ApiContext& ctx, long long sweep_id) {
+  if (const auto kept = ctx.store.finished_table(sweep_id)) return json::parse(*kept);
   const auto sweep = ctx.store.find_sweep(sweep_id);
   if (!sweep) return std::nullopt;
   const auto jobs = ctx.store.sweep_jobs(sweep_id);
   for (const auto& j : jobs)
     if (!is_finished(j.status)) return std::nullopt;
-  return table_of(ctx, *sweep, jobs);
+  json table = table_of(ctx, *sweep, jobs);
+  // Its children will not change: the table is made once (every child's result asks for it).
+  ctx.store.keep_finished_table(sweep_id, (long long)jobs.size(), table.dump());
+  return table;
 }
 
 }  // namespace ghostflow::server

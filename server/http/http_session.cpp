@@ -52,6 +52,17 @@ ApiResponse call_handler(const ApiHandler& handler, const ApiRequest& request) {
   }
 }
 
+// A heavy answer waits this long for room in the reply budget before it is refused.
+constexpr auto reply_wait = std::chrono::seconds(10);
+
+ApiResponse server_busy(const ReplyBudget& budget) {
+  auto r = transport_error("server_busy", "the daemon holds " + std::to_string(budget.held() >> 20) +
+                                              " MiB of answers its clients have not taken yet, its limit (--max-reply-memory " +
+                                              std::to_string(budget.limit() >> 20) + " MiB); retry in a moment");
+  r.headers.emplace_back("Retry-After", "2");
+  return r;
+}
+
 }  // namespace
 
 ApiResponse transport_error(const std::string& code, const std::string& message) {
@@ -201,8 +212,15 @@ class StreamSession : public Session, public std::enable_shared_from_this<Stream
     // never destroyed on a pool thread beside a pending handler.
     net::post(pool_, [self = shared_from_this(), request, work = net::make_work_guard(stream_.get_executor())]() mutable {
       auto response = call_handler(self->handlers_->on_pool, *request);
+      // Its bytes count against the reply budget until the client has taken them.
+      std::optional<ReplyBudget::Hold> hold;
+      if (const auto& budget = self->settings_.reply_budget) {
+        hold = budget->reserve(response.body.size(), reply_wait);
+        if (!hold) response = server_busy(*budget);
+      }
       auto ex = self->stream_.get_executor();
-      net::post(ex, [self = std::move(self), request, r = std::move(response)]() mutable {
+      net::post(ex, [self = std::move(self), request, r = std::move(response), h = std::move(hold)]() mutable {
+        self->hold_ = std::move(h);
         self->answer(*request, std::move(r));
       });
     });
@@ -265,6 +283,8 @@ class StreamSession : public Session, public std::enable_shared_from_this<Stream
   void on_write(bool keep_alive, beast::error_code ec, std::size_t) {
     answering_ = false;
     file_res_.reset();  // closes the file
+    res_ = {};          // the answer's bytes go, and its hold on the reply budget
+    hold_.reset();
     if (ec) return;
     if (draining_) return drain();
     // The response said "Connection: close": close it.
@@ -307,6 +327,7 @@ class StreamSession : public Session, public std::enable_shared_from_this<Stream
   net::any_io_executor pool_;
   ConnectionSlot slot_;  // released with the session: the connection no longer counts
   std::optional<LocalPeer> peer_;  // a Unix socket's user
+  std::optional<ReplyBudget::Hold> hold_;  // the answer being written, on the reply budget
   std::optional<http::request_parser<http::string_body>> parser_;
   std::optional<http::response<http::empty_body>> continue_;
   http::response<http::string_body> res_;

@@ -6,6 +6,7 @@
 // answer.
 #include "http/api_message.hpp"
 #include "http/connection_limits.hpp"
+#include "http/reply_budget.hpp"
 
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -20,6 +21,8 @@ struct SessionSettings {
   std::size_t body_limit = 1 << 20;     // larger bodies: 413 body_too_large
   std::size_t header_limit = 16 << 10;  // a longer request line plus headers: 431 headers_too_large
   bool loopback_only = false;           // listening on loopback: foreign Host names are refused
+  // What heavy answers may hold in memory, all connections together (empty: no bound).
+  std::shared_ptr<ReplyBudget> reply_budget;
 };
 
 // A connection, over TCP or a Unix socket (the same HTTP either way).

@@ -13,7 +13,8 @@ void FrameRelay::feed(const char* data, std::size_t n) {
   reader_.feed(data, n);
   while (const auto f = reader_.next()) {
     if (skip_through_) {
-      if (f->kind == jp::Kind::checkpoint && jp::checkpoint_of(f->payload).step == *skip_through_) skip_through_.reset();
+      if (f->kind == jp::Kind::checkpoint && jp::checkpoint_of(std::move(f->payload)).step == *skip_through_)
+        skip_through_.reset();
       if (f->kind != jp::Kind::progress) last_was_checkpoint_ = f->kind == jp::Kind::checkpoint;
       continue;
     }
@@ -31,7 +32,7 @@ void FrameRelay::feed(const char* data, std::size_t n) {
         sink_.note_snapshot_file(s.at("t").get<double>(), s.at("file").get<std::string>());
         break;
       }
-      case jp::Kind::checkpoint: sink_.on_checkpoint(jp::checkpoint_of(f->payload)); break;
+      case jp::Kind::checkpoint: sink_.take_checkpoint(jp::checkpoint_of(std::move(f->payload))); break;
       case jp::Kind::result:
         result_ = json::parse(f->payload);
         checkpoint_last_before_result_ = last_was_checkpoint_;

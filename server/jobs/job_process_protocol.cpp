@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -28,8 +29,24 @@ bool write_frame(int fd, Kind kind, std::string_view payload) {
   return write_all(fd, std::string_view(header, sizeof header)) && write_all(fd, payload);
 }
 
+void FrameReader::feed(const char* data, std::size_t n) {
+  if (large_) {
+    const std::size_t take = std::min<std::uint64_t>(n, large_length_ - large_->payload.size());
+    large_->payload.append(data, take);
+    data += take;
+    n -= take;
+  }
+  buffer_.append(data, n);
+}
+
 std::optional<Frame> FrameReader::next() {
   constexpr std::size_t header = 1 + sizeof(std::uint64_t);
+  if (large_) {
+    if (large_->payload.size() < large_length_) return std::nullopt;
+    std::optional<Frame> done = std::move(large_);
+    large_.reset();
+    return done;
+  }
   if (buffer_.size() - at_ < header) return std::nullopt;
   const char kind = buffer_[at_];
   if (std::string_view("SHPGNCR").find(kind) == std::string_view::npos)
@@ -37,6 +54,17 @@ std::optional<Frame> FrameReader::next() {
   std::uint64_t length = 0;
   std::memcpy(&length, buffer_.data() + at_ + 1, sizeof length);
   if (length > max_frame_bytes) throw std::runtime_error("job process sent a frame of " + std::to_string(length) + " bytes");
+  if (length > large_frame_bytes) {
+    // What has come of it moves into a payload of its full size; the rest will be fed there.
+    large_.emplace(Frame{Kind(kind), std::string()});
+    large_->payload.reserve(length);
+    large_length_ = length;
+    const std::size_t have = std::min<std::uint64_t>(buffer_.size() - at_ - header, length);
+    large_->payload.append(buffer_, at_ + header, have);
+    buffer_.erase(0, at_ + header + have);
+    at_ = 0;
+    return next();
+  }
   if (buffer_.size() - at_ - header < length) return std::nullopt;
   Frame f{Kind(kind), buffer_.substr(at_ + header, length)};
   at_ += header + length;
@@ -116,11 +144,14 @@ std::string checkpoint_payload(const sim::Checkpoint& c) {
   return json{{"step", c.step}, {"t", c.t}}.dump() + "\n" + c.state;
 }
 
-sim::Checkpoint checkpoint_of(const std::string& payload) {
+sim::Checkpoint checkpoint_of(const std::string& payload) { return checkpoint_of(std::string(payload)); }
+
+sim::Checkpoint checkpoint_of(std::string&& payload) {
   const auto eol = payload.find('\n');
   if (eol == std::string::npos) throw std::runtime_error("job process sent a checkpoint without its header");
   const json head = json::parse(payload.substr(0, eol));
-  return {head.at("step").get<long>(), head.at("t").get<double>(), payload.substr(eol + 1)};
+  payload.erase(0, eol + 1);  // in place: the state is the rest
+  return {head.at("step").get<long>(), head.at("t").get<double>(), std::move(payload)};
 }
 
 }  // namespace ghostflow::server::job_process

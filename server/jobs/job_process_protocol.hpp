@@ -44,14 +44,19 @@ bool write_frame(int fd, Kind kind, std::string_view payload);
 // Reassembles frames from whatever read() delivered.
 class FrameReader {
  public:
-  void feed(const char* data, std::size_t n) { buffer_.append(data, n); }
+  void feed(const char* data, std::size_t n);
   // The next complete frame, if one has arrived; throws on a frame over max_frame_bytes or an
   // unknown kind.
   std::optional<Frame> next();
 
  private:
+  // A frame larger than this is read straight into its own payload, allocated once at its size (a
+  // checkpoint of a Navier-Stokes run is hundreds of MB: no buffer that doubles, no copy out).
+  static constexpr std::uint64_t large_frame_bytes = 1u << 20;
   std::string buffer_;
   std::size_t at_ = 0;
+  std::optional<Frame> large_;      // a large frame being read
+  std::uint64_t large_length_ = 0;  // its payload's length
 };
 
 // A profile's loops as JSON [[[x, y], ...], ...] and back (also the store's format).
@@ -69,5 +74,7 @@ sim::Progress progress_of(const nlohmann::json& j);
 
 std::string checkpoint_payload(const sim::Checkpoint& c);
 sim::Checkpoint checkpoint_of(const std::string& payload);
+// The same, taking the payload's bytes for the state (no copy of a state of gigabytes).
+sim::Checkpoint checkpoint_of(std::string&& payload);
 
 }  // namespace ghostflow::server::job_process

@@ -110,7 +110,9 @@ bool StoreSink::checkpoint_due(bool stopping) {
   return policy_.checkpoint_every_s > 0 && seconds(Clock::now() - last_checkpoint_) >= policy_.checkpoint_every_s;
 }
 
-void StoreSink::on_checkpoint(const sim::Checkpoint& c) {
+void StoreSink::on_checkpoint(const sim::Checkpoint& c) { take_checkpoint(sim::Checkpoint(c)); }
+
+void StoreSink::take_checkpoint(sim::Checkpoint&& c) {
   // Written with the outputs so far in one transaction; one the store refuses waits, replaced by
   // a later one if it comes first (outputs past a checkpoint are dropped when a job resumes).
   pending_checkpoint_ = CheckpointRecord{.step = c.step,
@@ -119,7 +121,7 @@ void StoreSink::on_checkpoint(const sim::Checkpoint& c) {
                                          .histogram_seq = histogram_seq_,
                                          .profile_seq = profile_seq_,
                                          .snapshots = json(snapshot_files()).dump(),
-                                         .state = c.state,
+                                         .state = std::move(c.state),
                                          .written_at = unix_now()};
   last_checkpoint_ = Clock::now();
   flush();

@@ -42,6 +42,8 @@ class StoreSink : public RunSink {
   bool checkpoint_due(bool stopping) override;
   // Writes the outputs so far, the progress and the engine's state in one transaction.
   void on_checkpoint(const sim::Checkpoint& c) override;
+  // The same for a checkpoint the relay has read (its state taken, not copied).
+  void take_checkpoint(sim::Checkpoint&& c);
 
   // A job resuming from `c`: what it had stored before (read back for the final result) and the
   // seq it goes on from, as if this sink had received all of it.

@@ -442,12 +442,38 @@ JobStore::RemoveOutcome JobStore::remove(long long id) {
   }
   // Samples, histograms, profiles and events go with the row: their foreign keys cascade.
   db_.prepare("DELETE FROM jobs WHERE id = ?1").bind_all(id).run();
-  if (sweep_id)
+  if (sweep_id) {
     db_.prepare("DELETE FROM sweeps WHERE id = ?1 AND NOT EXISTS (SELECT 1 FROM jobs WHERE sweep_id = ?1)")
         .bind_all(*sweep_id)
         .run();
+    // The sweep's table counted this child.
+    db_.prepare("UPDATE sweeps SET finished_table = NULL WHERE id = ?1").bind_all(*sweep_id).run();
+  }
   tx.commit();
   return RemoveOutcome::removed;
+}
+
+std::optional<std::string> JobStore::finished_table(long long sweep_id) {
+  auto st = db_.prepare("SELECT finished_table FROM sweeps WHERE id = ?1");
+  st.bind_all(sweep_id);
+  if (!st.step()) return std::nullopt;
+  return st.optional_text(0);
+}
+
+void JobStore::keep_finished_table(long long sweep_id, long long children, const std::string& table) {
+  // Only if the sweep still has exactly the children the table counts, all finished (a child
+  // deleted meanwhile would make it wrong).
+  db_.prepare("UPDATE sweeps SET finished_table = ?3 WHERE id = ?1 AND (SELECT count(*) FROM jobs WHERE sweep_id = ?1) "
+              "= ?2 AND NOT EXISTS (SELECT 1 FROM jobs WHERE sweep_id = ?1 AND status IN ('queued', 'running'))")
+      .bind_all(sweep_id, children, table)
+      .run();
+}
+
+std::optional<std::string> JobStore::result_with(long long id, const std::string& pointer, const std::string& value) {
+  auto st = db_.prepare("SELECT json_set(result, ?2, json(?3)) FROM jobs WHERE id = ?1 AND json_valid(result)");
+  st.bind_all(id, pointer, value);
+  if (!st.step()) return std::nullopt;
+  return st.optional_text(0);
 }
 
 std::vector<long long> JobStore::finished_before(double cutoff) {

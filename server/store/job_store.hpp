@@ -86,6 +86,14 @@ class JobStore {
   // The same without its series, histograms and profiles (those of capsules[] too): small
   // whatever the job's length, for sweep tables and the planner.
   std::optional<std::string> summary(long long id);
+  // The result with the value at `path` (SQLite's JSON path, "$.accuracy") replaced by `value`
+  // (JSON text), made by SQLite without the result ever being parsed here: nullopt when there is
+  // no such job or its result is not JSON.
+  std::optional<std::string> result_with(long long id, const std::string& path, const std::string& value);
+  // A finished sweep's table, once made (nullopt: not kept, or no such sweep); kept only while
+  // the sweep has exactly `children` children, all finished.
+  std::optional<std::string> finished_table(long long sweep_id);
+  void keep_finished_table(long long sweep_id, long long children, const std::string& table);
   // Newest first; an empty `statuses` matches every job.
   JobPage list(const std::vector<JobStatus>& statuses, long long limit, long long offset,
                const OwnerFilter& owner = std::nullopt);

@@ -47,7 +47,9 @@ Statement& Statement::bind(int i, std::string_view v) {
 }
 
 Statement& Statement::bind(int i, Blob v) {
-  if (sqlite3_bind_blob64(stmt_, i, v.bytes.data(), sqlite3_uint64(v.bytes.size()), SQLITE_TRANSIENT) != SQLITE_OK)
+  // Not copied (SQLITE_STATIC): a blob is a checkpoint of up to gigabytes, and its bytes outlive
+  // the statement's run (sqlite_db.hpp).
+  if (sqlite3_bind_blob64(stmt_, i, v.bytes.data(), sqlite3_uint64(v.bytes.size()), SQLITE_STATIC) != SQLITE_OK)
     fail(db_, "bind");
   return *this;
 }

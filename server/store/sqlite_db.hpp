@@ -26,7 +26,8 @@ class SqliteError : public std::runtime_error {
   int code_;
 };
 
-// Bytes bound as a BLOB rather than TEXT (binary, NULs included).
+// Bytes bound as a BLOB rather than TEXT (binary, NULs included). Bound without a copy: the bytes
+// must live until the statement has run (or is bound again).
 struct Blob {
   std::string_view bytes;
 };

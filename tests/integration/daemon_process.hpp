@@ -42,6 +42,7 @@ class Daemon {
   Daemon& operator=(const Daemon&) = delete;
 
   unsigned short port() const { return port_; }
+  pid_t pid() const { return pid_; }  // the daemon's, or its launcher's
   HttpResponse get(const std::string& target) const;
   HttpResponse post(const std::string& target, const std::string& body = "") const;
 
