@@ -115,6 +115,8 @@ json ApiClient::result(const std::string& id) const {
 
 json ApiClient::health() const { return call_json(Method::get, server().target("/v1/health")); }
 
+json ApiClient::me() const { return call_json(Method::get, server().target("/v1/users/me")); }
+
 json ApiClient::sweeps(const ListQuery& q) const { return call_json(Method::get, server().target("/v1/sweeps", page_of(q))); }
 
 json ApiClient::sweep(const std::string& id) const { return call_json(Method::get, server().target(sweep_path(id))); }

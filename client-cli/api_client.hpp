@@ -49,6 +49,7 @@ class ApiClient {
   nlohmann::json cancel(const std::string& id) const;
   nlohmann::json result(const std::string& id) const;
   nlohmann::json health() const;
+  nlohmann::json me() const;  // GET /v1/users/me: who the daemon takes the caller for, quotas, usage
   // POST /v1/plan: the cheapest resolution predicted to meet `tolerance` on `quantity`.
   nlohmann::json plan(const nlohmann::json& job, double tolerance, const std::string& quantity) const;
 

@@ -110,6 +110,9 @@ void define(CLI::App& app, CliOptions& o) {
     if (!o.fields.empty() && o.what != "series") throw CLI::ValidationError("--fields", "applies to --what series only");
   });
 
+  auto* whoami = app.add_subcommand("whoami", "Who the daemon takes you for: your quotas and what you use of them");
+  whoami->add_flag("--json", o.as_json, "print the daemon's JSON");
+
   auto* cancel = app.add_subcommand("cancel", "Cancel a queued or running job");
   add_id(cancel, o.id);
 

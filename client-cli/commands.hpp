@@ -26,6 +26,7 @@ int cmd_sweeps(const ApiClient& api, const CliOptions& o);
 int cmd_sweep(const ApiClient& api, const CliOptions& o);
 int cmd_report(const ApiClient& api, const CliOptions& o);
 int cmd_plan(const ApiClient& api, const CliOptions& o);
+int cmd_whoami(const ApiClient& api, const CliOptions& o);
 // submit --tolerance: the plan's choice, with a companion estimate and the tolerance.
 int submit_planned(const ApiClient& api, const CliOptions& o);
 

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   static const std::map<std::string, Command> commands{
       {"submit", cmd_submit}, {"list", cmd_list},     {"status", cmd_status}, {"wait", cmd_wait},
       {"fetch", cmd_fetch},   {"cancel", cmd_cancel}, {"plot", cmd_plot},     {"sweeps", cmd_sweeps},
-      {"sweep", cmd_sweep},   {"report", cmd_report}, {"plan", cmd_plan},
+      {"sweep", cmd_sweep},   {"report", cmd_report}, {"plan", cmd_plan},     {"whoami", cmd_whoami},
   };
   try {
     const auto timeout = std::chrono::milliseconds(static_cast<long>(o.timeout_s * 1000));

@@ -274,4 +274,9 @@ TEST_CASE("the CLI reaches the daemon over its Unix socket with --server unix:PA
   const CliRun over_socket = ghostflow::test::run_cli("unix:" + socket, {"list"}, 60s, run.path());
   show(over_socket);
   CHECK(over_socket.exit_code == 0);
+  // whoami names the uid's user; over the socket the daemon's own account is an admin.
+  const CliRun who = ghostflow::test::run_cli("unix:" + socket, {"whoami"}, 60s, run.path());
+  show(who);
+  CHECK(who.exit_code == 0);
+  CHECK(who.out.find("(admin") != std::string::npos);
 }
