@@ -1,5 +1,6 @@
 #include "companion_run.hpp"
 
+#include "integrator_traits.hpp"
 #include "periodic_grid.hpp"
 
 #include <algorithm>
@@ -57,7 +58,7 @@ bool whole_steps(double end, double dt) {
 double formal_order(CompanionAxis axis, Integrator integrator) {
   switch (axis) {
     case CompanionAxis::mesh: return 2;  // flat-triangle forces: second order in element size
-    case CompanionAxis::dt: return integrator == Integrator::rk2 || integrator == Integrator::ros2 ? 2 : 1;
+    case CompanionAxis::dt: return integrator_traits(integrator).order;
     default: return 1;  // the immersed boundary grid: first order in h
   }
 }

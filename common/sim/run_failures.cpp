@@ -1,5 +1,6 @@
 #include "run_failures.hpp"
 
+#include "integrator_traits.hpp"
 #include "message_number.hpp"
 #include "stable_dt_estimate.hpp"
 
@@ -7,12 +8,6 @@
 #include <sstream>
 
 namespace ghostflow::sim {
-
-namespace {
-
-const char* name_of_step(Integrator i) { return i == Integrator::ros2 ? "ros2" : "semi-implicit"; }
-
-}  // namespace
 
 void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const TriMesh& mesh, long step, double t,
                    const Alarm& alarm) {
@@ -53,7 +48,7 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
            "leak, first order in h, grows with the deformation and the length of the run): refine the grid "
            "(halving h about halves it), or end the run sooner";
   else if (implicit)
-    msg << "; the " << name_of_step(sc.numerics.integrator) << " step is not bound by that limit, so the failure is nonlinear: halve dt, or refine "
+    msg << "; the " << integrator_traits(sc.numerics.integrator).step_name << " step is not bound by that limit, so the failure is nonlinear: halve dt, or refine "
            "the grid or the mesh";
   else if (std::any_of(sc.capsules.begin(), sc.capsules.end(), [](const CapsuleSpec& c) { return c.membrane.bending.modulus > 0; }))
     msg << "; dt is within the linear limit, so the membrane itself has failed: refine the grid or the mesh, or "
@@ -71,7 +66,7 @@ void fail_unstable(RunSummary& r, const Scene& sc, CoupledSystem& sys, const Tri
 // A linearly implicit step whose Krylov solve did not reach its tolerance: the step was not taken.
 void fail_solve(RunSummary& r, const Scene& sc, long step, double t, const LinearSolveReport& solve) {
   std::ostringstream msg;
-  msg << "the " << name_of_step(sc.numerics.integrator) << " step's linear solve did not converge at step " << step << " (gamma_dot t = " << t
+  msg << "the " << integrator_traits(sc.numerics.integrator).step_name << " step's linear solve did not converge at step " << step << " (gamma_dot t = " << t
       << "): relative residual " << solve.residual << " after " << solve.iterations
       << " GMRES iterations, tolerance " << sc.numerics.implicit_tolerance << ". The linearisation no longer "
       << "describes the step (the membrane moves too far in one dt): halve dt (this job has dt = " << sc.time.dt

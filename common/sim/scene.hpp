@@ -15,9 +15,8 @@ enum class LawType { neo_hookean, evans_skalak, skalak, quadratic };
 enum class Driver { force_planes, imposed };
 enum class Symbols { finite_difference, spectral };
 enum class KernelType { cosine, peskin4 };
+// The built-in time integrators; what each is and does is its row of integrator_traits.hpp.
 enum class Integrator { euler, rk2, semi_implicit, ros2 };
-// The steps that solve a linear system with the membrane's Jacobian (semi_implicit.hpp): Stokes only.
-inline bool linearly_implicit(Integrator i) { return i == Integrator::semi_implicit || i == Integrator::ros2; }
 enum class FftPlanning { estimate, measure, patient };
 enum class Reference { none, linear_theory };
 // The refinement axis of a companion run (companion_run.hpp): none, or the one coarsened.

@@ -1,5 +1,7 @@
 #include "semi_implicit.hpp"
 
+#include "integrator_traits.hpp"
+
 #include "stiff_solve.hpp"
 
 #include <algorithm>
@@ -18,7 +20,7 @@ void SemiImplicitEuler::end_step(VelocityField& field, Positions& x, double dt) 
 }
 
 void Rosenbrock2::end_step(VelocityField& field, Positions& x, double dt) {
-  const double gamma = 1 + 1 / std::sqrt(2.0);
+  const double gamma = integrator_traits(Integrator::ros2).solve_shift;  // 1 + 1/sqrt(2)
   const std::size_t nn = x.size();
   guess1_.predict(k1_);
   report_ = solve_stiff_system(field, x, gamma * dt, u_, tolerance_, max_iterations_, k1_);

@@ -36,9 +36,6 @@ class LinearlyImplicitStep : public TimeIntegrator {
 class SemiImplicitEuler final : public LinearlyImplicitStep {
  public:
   using LinearlyImplicitStep::LinearlyImplicitStep;
-  const char* name() const override { return "semi_implicit"; }
-  // The right-hand side's; every Krylov iteration costs about one more (see last_solve()).
-  int evaluations_per_step() const override { return 1; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
   void save_state(StateWriter& w) const override { guess_.save(w); }
   void load_state(StateReader& r) override { guess_.load(r); }
@@ -52,8 +49,6 @@ class SemiImplicitEuler final : public LinearlyImplicitStep {
 class Rosenbrock2 final : public LinearlyImplicitStep {
  public:
   using LinearlyImplicitStep::LinearlyImplicitStep;
-  const char* name() const override { return "ros2"; }
-  int evaluations_per_step() const override { return 2; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
   void save_state(StateWriter& w) const override {
     guess1_.save(w);

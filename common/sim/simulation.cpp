@@ -5,6 +5,7 @@
 #include "capsule_contact.hpp"
 #include "companion_run.hpp"
 #include "coupled_system.hpp"
+#include "integrator_traits.hpp"
 #include "linear_theory.hpp"
 #include "message_number.hpp"
 #include "run_checkpoint.hpp"
@@ -32,10 +33,8 @@ double seconds_since(Clock::time_point t0) {
 void check_scene(const Scene& sc) {
   if (sc.flow.reynolds > 0 && sc.flow.driver == Driver::imposed)
     throw std::invalid_argument("the imposed shear driver is Stokes-only (reynolds must be 0)");
-  if (sc.flow.reynolds > 0 && sc.numerics.integrator == Integrator::rk2)
-    throw std::invalid_argument("rk2 needs two fluid solves per step and is Stokes-only");
-  if (sc.flow.reynolds > 0 && linearly_implicit(sc.numerics.integrator))
-    throw std::invalid_argument("the linearly implicit steps linearise the Stokes mobility and are Stokes-only");
+  if (sc.flow.reynolds > 0 && integrator_traits(sc.numerics.integrator).stokes_only)
+    throw std::invalid_argument(std::string(integrator_traits(sc.numerics.integrator).name) + " is Stokes-only");
   if (sc.domain.grid < 8 || sc.domain.grid % 2) throw std::invalid_argument("grid must be even, >= 8");
   if (!(sc.time.dt > 0) || !(sc.time.end > 0)) throw std::invalid_argument("dt and end must be > 0");
 }

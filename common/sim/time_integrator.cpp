@@ -1,6 +1,6 @@
 #include "time_integrator.hpp"
 
-#include "semi_implicit.hpp"
+#include "integrator_traits.hpp"
 
 #include <stdexcept>
 
@@ -24,14 +24,7 @@ void VelocityField::linear_response(const Positions&, const std::vector<Vec3>&, 
 }
 
 std::unique_ptr<TimeIntegrator> make_time_integrator(const NumericsSpec& numerics) {
-  switch (numerics.integrator) {
-    case Integrator::euler: return std::make_unique<ForwardEuler>();
-    case Integrator::rk2: return std::make_unique<Heun>();
-    case Integrator::semi_implicit:
-      return std::make_unique<SemiImplicitEuler>(numerics.implicit_tolerance, numerics.implicit_max_iterations);
-    case Integrator::ros2: return std::make_unique<Rosenbrock2>(numerics.implicit_tolerance, numerics.implicit_max_iterations);
-  }
-  throw std::invalid_argument("unknown time integrator");
+  return integrator_traits(numerics.integrator).make(numerics);
 }
 
 }  // namespace ghostflow::sim

@@ -41,12 +41,11 @@ struct LinearSolveReport {
   bool converged = true;
 };
 
+// What an integrator is (its name, order, evaluations a step, ...) is its row of
+// integrator_traits.hpp; this is what it does.
 class TimeIntegrator {
  public:
   virtual ~TimeIntegrator() = default;
-  virtual const char* name() const = 0;
-  // Velocity evaluations per step (each a spread, a fluid solve and an interpolation).
-  virtual int evaluations_per_step() const = 0;
 
   const std::vector<Vec3>& begin_step(VelocityField& field, const Positions& x) {
     field.velocity(x, u_, u_mem_);
@@ -68,8 +67,6 @@ class TimeIntegrator {
 // Forward Euler, eq 10: x^{n+1} = x^n + dt u(x^n).
 class ForwardEuler final : public TimeIntegrator {
  public:
-  const char* name() const override { return "euler"; }
-  int evaluations_per_step() const override { return 1; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
 };
 
@@ -77,8 +74,6 @@ class ForwardEuler final : public TimeIntegrator {
 // Euler, two evaluations a step.
 class Heun final : public TimeIntegrator {
  public:
-  const char* name() const override { return "rk2"; }
-  int evaluations_per_step() const override { return 2; }
   void end_step(VelocityField& field, Positions& x, double dt) override;
 
  private:

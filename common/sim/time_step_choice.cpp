@@ -1,6 +1,7 @@
 #include "time_step_choice.hpp"
 
 #include "inertia_limits.hpp"
+#include "integrator_traits.hpp"
 #include "stable_dt_estimate.hpp"
 
 #include <algorithm>
@@ -14,21 +15,10 @@ namespace {
 constexpr double stability_safety = 0.8;
 constexpr double first_order_fraction = 0.25, second_order_fraction = 1.0;
 
-// The cap on gamma_dot dt, by integrator (the measured D errors behind them: time_step_choice.hpp).
-double accuracy_cap(Integrator i) {
-  switch (i) {
-    case Integrator::euler: return 0.005;
-    case Integrator::semi_implicit: return 0.001;
-    case Integrator::rk2: return 0.04;
-    case Integrator::ros2: return 0.01;
-  }
-  return 0.001;
-}
 constexpr double solver_factor = 1000;
 // The measured scaling laws of the explicit limit (README, Stability and Bending).
 constexpr double elastic_limit_constant = 41, bending_limit_constant = 11;
 
-bool second_order(Integrator i) { return i == Integrator::rk2 || i == Integrator::ros2; }
 
 // Moduli in units of eta gamma_dot a (a's law modulus M is 1/G there).
 double shear_modulus(const MembraneSpec& m) { return shear_modulus_in_law_units(m) / m.G; }
@@ -48,8 +38,9 @@ double membrane_time_scale(const Scene& sc) {
 
 double accuracy_time_step(const Scene& sc) {
   const double tau = membrane_time_scale(sc);
-  const Integrator i = sc.numerics.integrator;
-  return std::min((second_order(i) ? second_order_fraction : first_order_fraction) * tau, accuracy_cap(i));
+  // The cap on gamma_dot dt is the integrator's (the measured D errors behind it: time_step_choice.hpp).
+  const IntegratorTraits& i = integrator_traits(sc.numerics.integrator);
+  return std::min((i.order >= 2 ? second_order_fraction : first_order_fraction) * tau, i.accuracy_cap);
 }
 
 double rule_of_thumb_explicit_limit(const Scene& sc) {

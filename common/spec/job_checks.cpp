@@ -3,6 +3,7 @@
 #include "job_fields.hpp"
 #include "job_spec.hpp"
 #include "json_input.hpp"
+#include "sim/integrator_traits.hpp"
 #include "sim/inertia_limits.hpp"
 #include "sim/periodic_grid.hpp"
 #include "sim/time_step_choice.hpp"

@@ -6,6 +6,7 @@
 // with documented_fields() once, in this order.
 #include "field_reader.hpp"
 #include "job_spec.hpp"
+#include "sim/integrator_traits.hpp"
 #include "sim/observables.hpp"
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,13 @@ using json = nlohmann::json;
 inline std::vector<std::string> observable_names() {
   std::vector<std::string> names;
   for (const auto& o : sim::observables()) names.push_back(o.name);
+  return names;
+}
+
+// The time integrators' names, as their table lists them (sim/integrator_traits.hpp).
+inline std::vector<std::string> integrator_names() {
+  std::vector<std::string> names;
+  for (const auto& row : sim::integrator_table()) names.push_back(row.name);
   return names;
 }
 
@@ -104,7 +112,7 @@ inline const FieldDoc symbols = declare(field("/numerics/symbols", F::string, "F
                                      .one_of({"finite_difference", "spectral"}).by_default("finite_difference"));
 inline const FieldDoc kernel = declare(field("/numerics/kernel", F::string, "delta kernel (support 4h)").one_of({"cosine", "peskin4"}).by_default("cosine"));
 inline const FieldDoc integrator = declare(field("/numerics/integrator", F::string, "membrane time stepping; semi_implicit (linearly implicit Euler) and ros2 (second-order Rosenbrock) for stiff membranes, Stokes only")
-                                        .one_of({"euler", "rk2", "semi_implicit", "ros2"}).by_default("euler"));
+                                        .one_of(integrator_names()).by_default("euler"));
 inline const FieldDoc implicit_tolerance = declare(field("/numerics/implicit_tolerance", F::number, "semi_implicit and ros2 only: relative residual each GMRES solve must reach")
                                                 .gt(0).le(0.01).by_default(1e-4));
 inline const FieldDoc implicit_max_iterations = declare(field("/numerics/implicit_max_iterations", F::integer, "semi_implicit and ros2 only: GMRES iterations after which a step counts as failed")

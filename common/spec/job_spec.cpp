@@ -3,6 +3,7 @@
 #include "enum_names.hpp"
 #include "job_checks.hpp"
 #include "job_fields.hpp"
+#include "sim/integrator_traits.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/geometry.hpp"
 #include "sim/mesh.hpp"
@@ -18,6 +19,24 @@ namespace ghostflow::spec {
 namespace {
 
 using json = nlohmann::json;
+
+// The names of the integrators whose traits satisfy `keep`, "a, b and c".
+template <class Keep>
+std::string integrator_names(Keep keep) {
+  std::vector<std::string> names;
+  for (const auto& row : sim::integrator_table())
+    if (keep(row)) names.push_back(row.name);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+std::string linearly_implicit_integrators() {
+  return integrator_names([](const sim::IntegratorTraits& t) { return t.linearly_implicit; });
+}
+std::string stokes_and_navier_stokes_integrators() {
+  return integrator_names([](const sim::IntegratorTraits& t) { return !t.stokes_only; });
+}
 
 // Counts the errors a block of reading adds, so cross-field checks run only on valid inputs.
 struct ErrorMark {
@@ -241,19 +260,22 @@ bool read_domain(FieldReader r, sim::DomainSpec& d) {
 void read_numerics(FieldReader r, sim::NumericsSpec& n, std::optional<double> reynolds) {
   read_enum(r, doc::symbols, n.symbols);
   read_enum(r, doc::kernel, n.kernel);
-  if (read_enum(r, doc::integrator, n.integrator) && n.integrator == sim::Integrator::rk2 && reynolds &&
-      *reynolds > 0)
+  read_enum(r, doc::integrator, n.integrator);
+  const sim::IntegratorTraits& traits = sim::integrator_traits(n.integrator);
+  const bool implicit = traits.linearly_implicit;
+  // Why a Navier-Stokes fluid (it advances once a step) cannot run it.
+  if (traits.stokes_only && reynolds && *reynolds > 0)
     r.error(r.path_of(doc::integrator), "incompatible_fields",
-            "rk2 evaluates the velocity twice a step, which a Navier-Stokes fluid (reynolds > 0) does not support; "
-            "use euler, or reynolds 0 (got reynolds " + format_number(*reynolds) + ")");
-  const bool implicit = sim::linearly_implicit(n.integrator);
-  if (implicit && reynolds && *reynolds > 0)
-    r.error(r.path_of(doc::integrator), "incompatible_fields",
-            std::string(name_of(n.integrator)) + " linearises u = S(X) F(X), which holds for Stokes flow only; use euler for "
-            "reynolds > 0 (got reynolds " + format_number(*reynolds) + ")");
+            std::string(traits.name) +
+                (implicit ? " linearises u = S(X) F(X), which holds for Stokes flow only"
+                          : " evaluates the velocity " + std::to_string(traits.evaluations) +
+                                " times a step, which a Navier-Stokes fluid (reynolds > 0) does not support") +
+                "; use an integrator a Navier-Stokes fluid can run (" + stokes_and_navier_stokes_integrators() +
+                "), or reynolds 0 (got reynolds " + format_number(*reynolds) + ")");
   for (const FieldDoc* f : {&doc::implicit_tolerance, &doc::implicit_max_iterations})
     if (r.has(*f) && !implicit)
-      r.error(r.path_of(*f), "incompatible_fields", "applies to numerics.integrator semi_implicit and ros2 only");
+      r.error(r.path_of(*f), "incompatible_fields",
+              "applies to numerics.integrator " + linearly_implicit_integrators() + " only");
   n.implicit_tolerance = r.number(doc::implicit_tolerance).value_or(n.implicit_tolerance);
   n.implicit_max_iterations = r.integer(doc::implicit_max_iterations).value_or(n.implicit_max_iterations);
   read_enum(r, doc::planning, n.planning);

@@ -3,6 +3,7 @@
 #include "job_spec.hpp"
 
 #include "enum_names.hpp"
+#include "sim/integrator_traits.hpp"
 #include "sim/observables.hpp"
 
 namespace ghostflow::spec {

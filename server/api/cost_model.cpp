@@ -1,5 +1,6 @@
 #include "api/cost_model.hpp"
 
+#include "sim/integrator_traits.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/fluid_solver.hpp"
 #include "sim/observables.hpp"
@@ -85,7 +86,7 @@ long long stored_bytes(const sim::Scene& sc, long long nodes, long long& snapsho
 // limit by the admission's rule of thumb, is within a factor 2 of every one of them.
 double implicit_products_per_solve(const sim::Scene& sc) {
   const double limit = sim::rule_of_thumb_explicit_limit(sc);
-  const double gamma = sc.numerics.integrator == sim::Integrator::ros2 ? 1 + 1 / std::sqrt(2.0) : 1.0;
+  const double gamma = sim::integrator_traits(sc.numerics.integrator).solve_shift;
   if (!(limit > 0) || !std::isfinite(limit)) return 1.0;
   const double products = 1 + 4 * std::log1p(gamma * sc.time.dt / limit);
   return std::min(products, double(std::max(1, sc.numerics.implicit_max_iterations)));
@@ -139,13 +140,9 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k, const K
   const double fluid_s =
       fluid_s_per_unit * double(N * N * N) * std::log2(double(N)) * (navier_stokes ? navier_stokes_fluid_factor : 1.0);
   // Velocity evaluations a step; each operator product of an implicit step's solve costs about one.
-  double solves_per_step = 1.0;
-  switch (sc.numerics.integrator) {
-    case sim::Integrator::euler: break;
-    case sim::Integrator::rk2: solves_per_step = 2.0; break;
-    case sim::Integrator::semi_implicit: solves_per_step = 1.0 + implicit_products_per_solve(sc); break;
-    case sim::Integrator::ros2: solves_per_step = 2.0 * (1.0 + implicit_products_per_solve(sc)); break;
-  }
+  const sim::IntegratorTraits& integrator = sim::integrator_traits(sc.numerics.integrator);
+  const double solves_per_step =
+      double(integrator.evaluations) * (integrator.linearly_implicit ? 1.0 + implicit_products_per_solve(sc) : 1.0);
   c.step_s = solves_per_step * (fluid_s + node_s * c.nodes) / speedup;
   c.fft_plans_known = known && known(sc);
   c.setup_s = planning_s(sc.numerics.planning, fluid_s, c.fft_plans_known) + 10 * node_s * c.nodes;

@@ -2,6 +2,7 @@
 
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
+#include "sim/integrator_traits.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/mesh.hpp"
 #include "sim/simulation.hpp"
@@ -91,7 +92,11 @@ const std::vector<int>& planned_mesh_ns() {
   return n;
 }
 const std::vector<std::string>& planned_integrators() {
-  static const std::vector<std::string> i = {"euler", "rk2", "semi_implicit", "ros2"};
+  static const std::vector<std::string> i = [] {
+    std::vector<std::string> names;
+    for (const auto& row : sim::integrator_table()) names.push_back(row.name);
+    return names;
+  }();
   return i;
 }
 
