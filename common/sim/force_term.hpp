@@ -1,13 +1,15 @@
 #pragma once
 // One term of the membrane's energy, and the forces it exerts on the fluid (IBAMR's
 // IBLagrangianForceStrategy, our names). The terms of a run are summed into one force vector by
-// MembraneForces (membrane_forces.hpp): today the elastic FEM (elastic_fem.hpp) and Helfrich
-// bending (helfrich_bending.hpp). A term works on the global node array of the run and adds into
-// the entries of its own capsule's nodes only, so that several capsules share one pass of
-// spreading and interpolation.
+// MembraneForces (membrane_forces.hpp): the elastic FEM (elastic_fem.hpp), the area term on node
+// patches (nodal_area.hpp), Helfrich bending (helfrich_bending.hpp), a global area penalty
+// (global_area.hpp). A term works on the global node array of the run and adds into the entries
+// of its own capsule's nodes only, so that several capsules share one pass of spreading and
+// interpolation.
 //
-// Adding a term (a wall or contact repulsion, a global area or volume penalty) is one new file
-// deriving from ForceTerm plus its line in make_membrane_forces and its spec declaration.
+// Adding a term (a wall or contact repulsion, a volume penalty) is one new file deriving from
+// ForceTerm, its row in force_term_kinds.cpp (when it applies, its stiffness, its energy column)
+// and its spec declaration.
 #include "types.hpp"
 
 #include <string>

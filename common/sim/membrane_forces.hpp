@@ -1,12 +1,10 @@
 #pragma once
 // The membranes' forces as a sum of terms (force_term.hpp), each adding into one force vector over
-// the run's global node array (capsule 0's nodes, then capsule 1's, ...): for every capsule its
-// elastic FEM, and Helfrich bending when its membrane has a bending modulus. What the time step,
-// the stable-dt estimate and the diagnostics call.
-#include "elastic_fem.hpp"
+// the run's global node array (capsule 0's nodes, then capsule 1's, ...): for every capsule the
+// terms its membrane has, built from their kinds' table (force_term_kinds.hpp). What the time
+// step, the stable-dt estimate and the diagnostics call; each capsule is a Capsule (capsule.hpp).
+#include "capsule.hpp"
 #include "force_term.hpp"
-#include "helfrich_bending.hpp"
-#include "nodal_area.hpp"
 #include "mesh.hpp"
 #include "scene.hpp"
 
@@ -27,22 +25,14 @@ class MembraneForces {
   double energy(const Positions& x) const;
 
   std::size_t capsule_count() const { return capsules_.size(); }
-  // Capsule c's terms; its triangles are in the global numbering.
-  const ElasticFem& elastic(std::size_t c = 0) const { return *capsules_[c].elastic; }
-  const HelfrichBending* bending(std::size_t c = 0) const { return capsules_[c].bending; }
-  // The law's area term when it is taken on node patches (area_discretisation node), else null.
-  const NodalAreaDilation* nodal_area(std::size_t c = 0) const { return capsules_[c].nodal_area; }
+  const Capsule& capsule(std::size_t c) const { return capsules_.at(c); }
+  const std::vector<Capsule>& capsules() const { return capsules_; }
   const std::vector<std::unique_ptr<ForceTerm>>& terms() const { return terms_; }
   std::size_t node_count() const { return nodes_; }
 
  private:
-  struct CapsuleTerms {
-    const ElasticFem* elastic = nullptr;
-    const HelfrichBending* bending = nullptr;
-    const NodalAreaDilation* nodal_area = nullptr;
-  };
   std::vector<std::unique_ptr<ForceTerm>> terms_;
-  std::vector<CapsuleTerms> capsules_;
+  std::vector<Capsule> capsules_;
   std::size_t nodes_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "observables.hpp"
 
+#include "force_term_kinds.hpp"
 #include "geometry.hpp"
 
 #include <algorithm>
@@ -23,7 +24,8 @@ const std::vector<ObservableInfo>& observables() {
        "smallest and largest element area ratio E/E0",
        {{"element_area_max", "element_area_max_change", 1}, {"element_area_min", "element_area_min_change", 1}}},
       {Observable::energy, "energy", {"energy", "bending_energy"}, "eta gamma_dot a^3",
-       "elastic energy of the membrane, and its bending energy when it has a bending modulus", {}},
+       "in-plane energy of the membrane (its law, with its area term on node patches and a global area penalty when "
+       "it has them), and its bending energy when it has a bending modulus", {}},
       {Observable::centroid, "centroid", {"centroid_x", "centroid_y", "centroid_z"}, "a",
        "volume centroid of the capsule in box coordinates, never wrapped",
        {{"centroid_x", "centroid_x", 0}, {"centroid_y", "centroid_y", 0}, {"centroid_z", "centroid_z", 0}}},
@@ -50,12 +52,27 @@ std::optional<Observable> observable_named(std::string_view name) {
 
 std::vector<std::string> series_columns(const Scene& sc, std::size_t capsule) {
   std::vector<std::string> out;
-  const bool bending = sc.capsules.at(capsule).membrane.bending.modulus > 0;
   for (const auto& i : observables()) {
     if (!sc.outputs.wants(i.id)) continue;
+    if (i.id != Observable::energy) {
+      out.insert(out.end(), i.columns.begin(), i.columns.end());
+      continue;
+    }
+    // The energy columns its terms add into, in the observable's order.
+    std::vector<std::string> have;
+    for (const ForceTermKind* kind : kinds_of(sc.capsules.at(capsule).membrane)) have.push_back(kind->energy_column);
     for (const auto& c : i.columns)
-      if (c != "bending_energy" || bending) out.push_back(c);
+      if (std::find(have.begin(), have.end(), c) != have.end()) out.push_back(c);
   }
+  return out;
+}
+
+std::vector<std::string> energy_columns(const std::vector<const ForceTerm*>& terms) {
+  std::vector<std::string> out;
+  for (const ForceTerm* t : terms)
+    for (const auto& kind : force_term_kinds())
+      if (t->name() == kind.name && std::find(out.begin(), out.end(), kind.energy_column) == out.end())
+        out.push_back(kind.energy_column);
   return out;
 }
 
@@ -82,7 +99,7 @@ const std::vector<std::string>& final_value_keys() {
 }
 
 void record_observable(Observable o, const SampleContext& c, Sample& s) {
-  const auto& tris = c.elastic.triangles();
+  const auto& tris = c.capsule.triangles();
   switch (o) {
     case Observable::taylor: s.values["taylor_D"] = c.section->taylor_D; break;
     case Observable::inclination: s.values["inclination_deg"] = c.section->inclination_deg; break;
@@ -91,7 +108,7 @@ void record_observable(Observable o, const SampleContext& c, Sample& s) {
     case Observable::element_area: {
       element_areas(c.x, tris, *c.scratch);
       double lo = 1e300, hi = 0;
-      const auto& A0 = c.elastic.reference_areas();
+      const auto& A0 = c.capsule.reference_areas();
       for (std::size_t e = 0; e < c.scratch->size(); ++e) {
         lo = std::min(lo, (*c.scratch)[e] / A0[e]);
         hi = std::max(hi, (*c.scratch)[e] / A0[e]);
@@ -101,9 +118,10 @@ void record_observable(Observable o, const SampleContext& c, Sample& s) {
       break;
     }
     case Observable::energy:
-      // The law's whole energy: on node patches its area term is a term of its own.
-      s.values["energy"] = c.elastic.energy(c.x) + (c.nodal_area ? c.nodal_area->energy(c.x) : 0.0);
-      if (c.bending) s.values["bending_energy"] = c.bending->energy(c.x);
+      // Each column the sum of the capsule's terms whose kind adds into it (force_term_kinds.hpp):
+      // "energy" the in-plane ones (the law, its area term on node patches, a global area
+      // penalty), "bending_energy" the bending one.
+      for (const auto& column : energy_columns(c.capsule.terms())) s.values[column] = c.capsule.energy(c.x, column);
       break;
     case Observable::membrane_phase: s.values["membrane_phase_deg"] = c.membrane_phase_deg; break;
     case Observable::centroid: {

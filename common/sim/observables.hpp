@@ -6,9 +6,7 @@
 // the series endpoint, the final block and the sweep table all read this table; the job schema
 // agrees with the spec layer's declarations (tests/schema). Adding an observable is one entry
 // here and its case in record_observable.
-#include "elastic_fem.hpp"
-#include "helfrich_bending.hpp"
-#include "nodal_area.hpp"
+#include "capsule.hpp"
 #include "cross_section.hpp"
 #include "result_sink.hpp"
 #include "scene.hpp"
@@ -61,14 +59,16 @@ const std::vector<std::string>& final_value_keys();
 // What a sample is computed from.
 struct SampleContext {
   const Positions& x;
-  const ElasticFem& elastic;          // triangles, reference areas
-  const HelfrichBending* bending;     // null without bending
-  const NodalAreaDilation* nodal_area = nullptr;  // the law's area term on node patches, or null
+  const Capsule& capsule;             // triangles, reference areas, its terms
   double V0 = 0, A0 = 0;              // initial volume and reference area
   const SectionShape* section = nullptr;  // when some requested observable needs it
   std::vector<double>* scratch = nullptr; // element areas
   double membrane_phase_deg = 0;          // the membrane phase at this sample (membrane_phase.hpp)
 };
+
+// The columns of the energy observable that `terms` add into (force_term_kinds.hpp), in the order
+// of the terms.
+std::vector<std::string> energy_columns(const std::vector<const ForceTerm*>& terms);
 
 // Adds the columns of observable `o` to `s`.
 void record_observable(Observable o, const SampleContext& c, Sample& s);

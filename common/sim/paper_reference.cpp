@@ -1,5 +1,7 @@
 #include "paper_reference.hpp"
 
+#include "force_term_kinds.hpp"
+
 #include <cmath>
 #include <optional>
 
@@ -34,10 +36,11 @@ bool matches(const PaperScene& p, const Scene& s) {
   if (p.beta && !same(c.membrane.beta, *p.beta)) return false;
   if (s.domain.grid != p.grid || c.mesh.n != p.mesh_n || !same(s.domain.box, p.box)) return false;
   if (s.flow.reynolds > max_paper_reynolds) return false;
-  if (c.membrane.bending.modulus > 0) return false;  // the paper's membranes have no bending stiffness
-  if (c.membrane.inflation > 0) return false;        // nor prestress
-  // Nor a global area penalty, and its area term is the per-element one of eq 12.
-  if (c.membrane.global_area_modulus > 0 || c.membrane.area_discretisation != AreaDiscretisation::element) return false;
+  // The paper's membranes have only the terms its equations describe (no bending stiffness, no
+  // global area penalty, the area term on the elements, eq 12), and no prestress.
+  for (const ForceTermKind* kind : kinds_of(c.membrane))
+    if (!kind->paper_values_apply) return false;
+  if (c.membrane.inflation > 0) return false;
   if (p.tilt_deg && !same(c.shape.tilt_deg, *p.tilt_deg)) return false;
   if (p.law == LawType::quadratic &&
       !(std::abs(c.membrane.alpha[0]) < 1e-12 && same(c.membrane.alpha[1], 2.0 / 3) && same(c.membrane.alpha[2], 1.0 / 3)))

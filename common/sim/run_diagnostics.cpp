@@ -23,7 +23,7 @@ std::set<long> steps_of(const std::vector<double>& times, double dt, long steps)
 
 RunDiagnostics::RunDiagnostics(const Scene& sc, std::size_t capsule, const MembraneForces& membrane,
                                const Positions& x0, long steps, WorkCounters& work)
-    : sc_(sc), capsule_(capsule), membrane_(membrane), elastic_(membrane.elastic(capsule)), work_(work), steps_(steps) {
+    : sc_(sc), capsule_(capsule), capsule_of_(membrane.capsule(capsule)), work_(work), steps_(steps) {
   const double dt = sc.time.dt;
   stride_ = std::max(1L, std::lround(sc.outputs.every / dt));
   histogram_steps_ = steps_of(sc.outputs.histogram_times, dt, steps);
@@ -31,13 +31,13 @@ RunDiagnostics::RunDiagnostics(const Scene& sc, std::size_t capsule, const Membr
   // Elements must still cross the plane of shear in both configurations: a lag of ~0.005/gamma_dot
   // turns the membrane by ~0.003 rad, a fraction of one element.
   if (sc.outputs.tank_treading) tank_lag_ = std::min(steps, std::max(1L, std::lround(0.005 / dt)));
-  V0_ = enclosed_volume(x0, elastic_.triangles());
-  A0_ = elastic_.reference_area();
+  V0_ = enclosed_volume(x0, capsule_of_.triangles());
+  A0_ = capsule_of_.reference_area();
   if (wants_section()) {
     std::set<int> nodes;
-    for (const auto& tri : elastic_.triangles())
+    for (const auto& tri : capsule_of_.triangles())
       for (const int v : tri) nodes.insert(v);
-    phase_.emplace(x0, std::vector<int>(nodes.begin(), nodes.end()), volume_centroid(x0, elastic_.triangles()).z());
+    phase_.emplace(x0, std::vector<int>(nodes.begin(), nodes.end()), volume_centroid(x0, capsule_of_.triangles()).z());
   }
 }
 
@@ -91,7 +91,7 @@ bool RunDiagnostics::wants_section() const {
 
 std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Positions& x, Sample& sample,
                                                    ResultSink& sink) {
-  const auto& tris = elastic_.triangles();
+  const auto& tris = capsule_of_.triangles();
   const OutputSpec& o = sc_.outputs;
   if (tank_lag_ > 0 && step == steps_ - tank_lag_) x_tank_ = x;
 
@@ -109,7 +109,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
       orientation_.add(t, section->inclination_deg, section->taylor_D);
       phase_->add(t, x);
     }
-    SampleContext context{x, elastic_, membrane_.bending(capsule_), membrane_.nodal_area(capsule_), V0_, A0_, section ? &*section : nullptr, &areas_};
+    SampleContext context{x, capsule_of_, V0_, A0_, section ? &*section : nullptr, &areas_};
     if (phase_) context.membrane_phase_deg = phase_->last_deg();
     for (const Observable ob : o.series) record_observable(ob, context, s);
     // The motion block's volume drift, at the last sample only (from the volume series if it has one).
@@ -124,7 +124,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
   }
   if (histogram_steps_.count(step)) {
     element_areas(x, tris, areas_);
-    StrainHistogram h = strain_histogram(areas_, elastic_.reference_areas(), o.histogram_bin_width);
+    StrainHistogram h = strain_histogram(areas_, capsule_of_.reference_areas(), o.histogram_bin_width);
     h.capsule = int(capsule_);
     sink.on_histogram(t, h);
     ++work_.histograms;
@@ -140,8 +140,7 @@ std::optional<std::string> RunDiagnostics::at_step(long step, double t, const Po
 
 RunSnapshots::RunSnapshots(const Scene& sc, const MembraneForces& membrane, long steps, WorkCounters& work)
     : sc_(sc), work_(work), steps_(steps_of(sc.outputs.snapshot_times, sc.time.dt, steps)) {
-  for (std::size_t c = 0; c < membrane.capsule_count(); ++c) {
-    const auto& e = membrane.elastic(c);
+  for (const Capsule& e : membrane.capsules()) {
     tris_.insert(tris_.end(), e.triangles().begin(), e.triangles().end());
     reference_.insert(reference_.end(), e.reference_areas().begin(), e.reference_areas().end());
   }
@@ -163,7 +162,7 @@ void RunSnapshots::write(double t, const Positions& x, ResultSink& sink, const s
 
 std::optional<TankTreading> RunDiagnostics::tank_treading(const Positions& x_end, double dt) const {
   if (!x_tank_) return std::nullopt;
-  return tank_treading_period(*x_tank_, x_end, elastic_.triangles(), double(tank_lag_) * dt);
+  return tank_treading_period(*x_tank_, x_end, capsule_of_.triangles(), double(tank_lag_) * dt);
 }
 
 }  // namespace ghostflow::sim

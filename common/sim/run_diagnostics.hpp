@@ -42,8 +42,7 @@ class RunDiagnostics {
   bool wants_section() const;
   const Scene& sc_;
   std::size_t capsule_;
-  const MembraneForces& membrane_;
-  const ElasticFem& elastic_;  // the capsule's triangles and reference areas
+  const Capsule& capsule_of_;  // its nodes, triangles, reference areas and terms
   WorkCounters& work_;
   long steps_;
   long stride_;

@@ -79,7 +79,7 @@ void assess_membranes(RunSummary& r, const Scene& sc, const MembraneForces& memb
                       const std::vector<TriMesh>& reference, const Positions& x) {
   const double h = sc.domain.box / sc.domain.grid;
   for (std::size_t c = 0; c < membranes.capsule_count(); ++c) {
-    const MeshHealth m = mesh_health(x, membranes.elastic(c).triangles());
+    const MeshHealth m = mesh_health(x, membranes.capsule(c).triangles());
     const double edge0 = mesh_quality(reference[c]).edge_max;
     const std::string who = membranes.capsule_count() > 1 ? "capsule " + std::to_string(c) + ": " : "";
     if (m.edge_max > h || (m.edge_max > 0.5 * h && m.edge_max > 1.5 * edge0))

@@ -120,13 +120,13 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
   std::vector<StabilityWatch> watches;
   for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c) {
     diags.emplace_back(sc, c, membranes, x, steps, r.work);
-    watches.emplace_back(x, membranes.elastic(c).triangles(), first, meshes[c].nodes.size(), sc.numerics.threads);
+    watches.emplace_back(x, membranes.capsule(c).triangles(), first, meshes[c].nodes.size(), sc.numerics.threads);
   }
   // How close the capsules' membranes come (to each other's and their own periodic images), and
   // whether one passes into another.
   std::vector<CapsuleNodes> capsule_nodes;
   for (std::size_t c = 0, first = 0; c < capsules; first += meshes[c].nodes.size(), ++c)
-    capsule_nodes.push_back({first, meshes[c].nodes.size(), &membranes.elastic(c).triangles()});
+    capsule_nodes.push_back({first, meshes[c].nodes.size(), &membranes.capsule(c).triangles()});
   const CapsuleContact contact(std::move(capsule_nodes), sc.domain.box, sys.grid().h);
   ClosestApproach closest;
   ContactSchedule contact_schedule;
@@ -232,7 +232,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
         }
       }
       for (std::size_t c = 0; c < capsules && !alarm; ++c)
-        if ((alarm = watches[c].check_positions(x, membranes.elastic(c).area_ratio(), step))) {
+        if ((alarm = watches[c].check_positions(x, membranes.capsule(c).area_ratio(), step))) {
           alarm->reason = about(c) + alarm->reason;
           alarm->capsule = int(c);
         }

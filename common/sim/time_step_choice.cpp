@@ -1,5 +1,6 @@
 #include "time_step_choice.hpp"
 
+#include "force_term_kinds.hpp"
 #include "inertia_limits.hpp"
 #include "integrator_traits.hpp"
 #include "stable_dt_estimate.hpp"
@@ -19,20 +20,12 @@ constexpr double solver_factor = 1000;
 // The measured scaling laws of the explicit limit (README, Stability and Bending).
 constexpr double elastic_limit_constant = 41, bending_limit_constant = 11;
 
-
-// Moduli in units of eta gamma_dot a (a's law modulus M is 1/G there).
-double shear_modulus(const MembraneSpec& m) { return shear_modulus_in_law_units(m) / m.G; }
-double area_modulus(const MembraneSpec& m) { return area_modulus_in_law_units(m) / m.G; }
-double bending_modulus(const MembraneSpec& m) { return m.bending.modulus / m.G; }
-
 }  // namespace
 
 double membrane_time_scale(const Scene& sc) {
   double tau = std::numeric_limits<double>::infinity();
-  for (const auto& c : sc.capsules) {
-    tau = std::min(tau, 1.0 / shear_modulus(c.membrane));
-    if (c.membrane.bending.modulus > 0) tau = std::min(tau, 1.0 / bending_modulus(c.membrane));
-  }
+  for (const auto& c : sc.capsules)
+    for (const ForceTermKind* kind : kinds_of(c.membrane)) tau = std::min(tau, kind->time_scale(c.membrane));
   return tau;
 }
 
@@ -48,16 +41,21 @@ double rule_of_thumb_explicit_limit(const Scene& sc) {
   double limit = std::numeric_limits<double>::infinity();
   for (const auto& c : sc.capsules) {
     const auto& m = c.membrane;
-    // A global area penalty is counted as a local area modulus of the same size: on the cases
-    // measured its own limit is about 4 times looser (8.2e-6 against 1.85e-6 for k_A = 2.8e6
-    // eta gamma_dot a on 32^3), so the prediction errs towards more steps, never fewer.
-    // An inflated membrane is stretched by 1 + inflation in both directions: the incremental area
-    // stiffness of a law with an area term grows about as its fourth power (area^2 in the
-    // current configuration), which the rule takes for every law, on the safe side.
+    // Each of its terms' stiffness (force_term_kinds.hpp; a global area penalty counts as a local
+    // area modulus of the same size: on the cases measured its own limit is about 4 times looser,
+    // 8.2e-6 against 1.85e-6 for k_A = 2.8e6 eta gamma_dot a on 32^3, so the prediction errs
+    // towards more steps, never fewer). An inflated membrane is stretched by 1 + inflation in
+    // both directions: the incremental area stiffness of a law with an area term grows about as
+    // its fourth power (area^2 in the current configuration), which the rule takes for every law,
+    // on the safe side.
+    double in_plane = 0, bending = 0;
+    for (const ForceTermKind* kind : kinds_of(m)) {
+      in_plane += kind->in_plane_stiffness(m);
+      bending += kind->bending_stiffness(m);
+    }
     const double prestress = std::pow(1 + m.inflation, 4);
-    limit = std::min(limit, elastic_limit_constant * h /
-                                (prestress * (area_modulus(m) + shear_modulus(m) + m.global_area_modulus / m.G)));
-    if (m.bending.modulus > 0) limit = std::min(limit, bending_limit_constant * h * h * h / bending_modulus(m));
+    limit = std::min(limit, elastic_limit_constant * h / (prestress * in_plane));
+    if (bending > 0) limit = std::min(limit, bending_limit_constant * h * h * h / bending);
   }
   return limit;
 }

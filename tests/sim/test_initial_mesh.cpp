@@ -52,7 +52,7 @@ TEST_CASE("an inflated membrane starts with the law's energy and tension at its 
   CoupledSystem sys(sc, meshes, work);
   const Positions& x = meshes[0].nodes;
   const double Eh = 1 / sc.capsule().membrane.G;  // the law's modulus in units of eta gamma_dot a
-  const double A_rest = sys.membrane().elastic().reference_area();
+  const double A_rest = sys.membrane().capsule(0).reference_area();
   CHECK(A_rest == Approx(surface_area(x, meshes[0].tris) / (s * s)).epsilon(1e-12));
   CHECK(sys.membrane().energy(x) == Approx(Eh * W(s) * A_rest).epsilon(1e-10));
   // The tension pulls every node toward the centre, and its virial is -s dE/ds of the scaled mesh.

@@ -125,8 +125,8 @@ TEST_CASE("node patches on the second of two capsules act on that capsule's node
   MembraneForces pair({m, m}, {soft, stiff}, 1);
   MembraneForces alone({m}, {stiff}, 1);
   REQUIRE(pair.node_count() == 2 * m.nodes.size());
-  REQUIRE(pair.nodal_area(0) == nullptr);
-  REQUIRE(pair.nodal_area(1) != nullptr);
+  REQUIRE(pair.capsule(0).term("nodal_area") == nullptr);
+  REQUIRE(pair.capsule(1).term("nodal_area") != nullptr);
   // The second capsule deformed and moved away; its forces and force derivative are those of the
   // same capsule alone.
   const Positions y = jittered(m, 0.03, 8, Vec3(1.1, 0.95, 1.0));
