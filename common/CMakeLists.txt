@@ -23,7 +23,7 @@ target_link_libraries(ghostflow_wire PUBLIC ghostflow_spec nlohmann_json::nlohma
 
 # Boost.Asio, Beast and URL compiled once, in their separate-compilation modes, for the daemon,
 # the CLI and the tests: every file that includes them then parses and optimises only the
-# templates it uses, not the libraries' own code again (README "Build time").
+# templates it uses, not the libraries' own code again (docs/operations.md#build-time).
 find_package(Boost 1.81 REQUIRED)
 find_package(Threads REQUIRED)
 file(GLOB BOOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/boost/*.cpp)

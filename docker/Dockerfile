@@ -4,7 +4,7 @@
 #   docker run --init --stop-timeout 120 -p 127.0.0.1:8787:8787 -v ghostflow-data:/data ghostflow
 # (without --init the daemon is PID 1, which it handles too: its job processes know its pid)
 #   docker exec CONTAINER ghostflowd token create --data /data --user NAME   # the daemon listens on
-#   0.0.0.0 inside the container, so every API request needs a token (README: Access control)
+#   0.0.0.0 inside the container, so every API request needs a token (docs/operations.md#access-control-owners-and-tokens)
 FROM debian:12 AS build
 WORKDIR /src
 COPY docker/ docker/

@@ -2,7 +2,7 @@
 # docker compose -f docker/compose.yaml exec ghostflowd ghostflowd token create --data /data --user NAME
 # GHOSTFLOW_URL=http://127.0.0.1:8787 GHOSTFLOW_TOKEN=<the printed token> ghostflow list
 # Published on the host's loopback only: to serve other machines, put a TLS-terminating proxy in
-# front (README: TLS through a reverse proxy) rather than publishing 8787 on every interface.
+# front (docs/operations.md#tls-through-a-reverse-proxy) rather than publishing 8787 on every interface.
 services:
   ghostflowd:
     build:

@@ -1,6 +1,6 @@
 #pragma once
 // `ghostflowd fields`: the job-spec field table, generated from the spec layer's declarations
-// (the same ones that validate jobs and feed GET /v1/schema), as Markdown for the README or JSON.
+// (the same ones that validate jobs and feed GET /v1/schema), as Markdown for docs/jobs.md or JSON.
 #include <string>
 
 namespace ghostflow::server {

@@ -109,8 +109,8 @@ void limit_address_space(long long bytes) {
   if (bytes <= 0) return;
 #if defined(__SANITIZE_ADDRESS__)
   // AddressSanitizer reserves terabytes of shadow address space up front: under any limit a job
-  // could live in, its allocator fails at once. The sanitizer build (README, "Fuzzing and
-  // sanitizers") runs its job processes without one.
+  // could live in, its allocator fails at once. The sanitizer build
+  // (docs/operations.md#fuzzing-and-sanitizers) runs its job processes without one.
   spdlog::info("job-process: no RLIMIT_AS under AddressSanitizer (asked for {} bytes)", bytes);
   return;
 #endif

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   std::string fields_format = "markdown";
   CLI::App* fields = app.add_subcommand(
       "fields", "Print every job-spec field with its type, default, bounds, unit and help line");
-  fields->add_option("--format", fields_format, "markdown (the README's table) or json")
+  fields->add_option("--format", fields_format, "markdown (the table of docs/jobs.md) or json")
       ->check(CLI::IsMember({"markdown", "json"}))
       ->capture_default_str();
 

@@ -137,7 +137,7 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
                  "takes the daemon down with it)");
   serve.add_option("--executor", o.executor,
                    "where job processes run: local (children of the daemon) or slurm (one sbatch job each; "
-                   "needs --slurm-dir; README: Running on a cluster)")
+                   "needs --slurm-dir; docs/operations.md#running-on-a-cluster)")
       ->capture_default_str()
       ->check(CLI::IsMember({"local", "slurm"}));
   serve.add_option("--slurm-dir", o.slurm_dir,
@@ -179,7 +179,7 @@ void add_serve_options(CLI::App& serve, ServeOptions& o, unsigned cores) {
       "  curl -s localhost:8787/v1/health\n"
       "  curl -s -X POST --data-binary @schema/examples/quick.json localhost:8787/v1/jobs\n"
       "  curl -s -H \"Authorization: Bearer $GHOSTFLOW_TOKEN\" localhost:8787/v1/jobs   # once tokens exist\n"
-      "The API is described in the README (section API).");
+      "The API is described in docs/api.md, serving and access in docs/operations.md.");
 }
 
 }  // namespace ghostflow::server

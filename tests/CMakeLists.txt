@@ -9,7 +9,7 @@ target_link_libraries(ghostflow_test_main PUBLIC Catch2::Catch2)
 target_compile_options(ghostflow_test_main PRIVATE -O1)
 
 # Precompiled headers for the test executables: Catch2, and nlohmann/json where named, parsed once
-# per executable instead of in every test file (README "Build time"). Off by default under ccache:
+# per executable instead of in every test file (docs/operations.md#build-time). Off by default under ccache:
 # it cannot cache a file compiled with a precompiled header unless its sloppiness setting allows
 # it, and its hits save more than the header does.
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
@@ -95,13 +95,13 @@ ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
 
-# The reproduction record of the paper (README "Validation"): runs schema/examples/paper and writes
-# the Markdown table. A tool, not a test: see the README for how long it takes.
+# The reproduction record of the paper (docs/results.md#the-reproduction-record): runs schema/examples/paper and writes
+# the Markdown table. A tool, not a test: docs/results.md says how long it takes.
 add_executable(ghostflow_reproduce validation/reproduce/reproduce_paper.cpp validation/reproduce/paper_record.cpp)
 target_link_libraries(ghostflow_reproduce PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11)
 target_include_directories(ghostflow_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce)
 
-# The stability map (README "Stability"): every cell of shape x beta x G x integrator, printed as
+# The stability map (docs/results.md#the-stability-map): every cell of shape x beta x G x integrator, printed as
 # the Markdown table. A tool, not a test: the long test runs a sample of its cells.
 add_executable(ghostflow_stability_map validation/stability_map/stability_map_main.cpp
                validation/stability_map/stability_map.cpp)
@@ -110,6 +110,10 @@ target_link_libraries(ghostflow_stability_map PRIVATE ghostflow_sim CLI11::CLI11
 # The JSON Schemas (tests/schema) and the command-line client (tests/cli).
 add_subdirectory(schema)
 add_subdirectory(cli)
+
+# The README and docs/ (tests/docs/check_docs.py): every link resolves, the README stays a front page.
+add_test(NAME "docs: every link of the README and docs/ resolves, and the README stays a front page"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 
 # Every Catch2 test case must be runnable by its ctest name (check_test_names.cmake says why).
 set(GHOSTFLOW_CATCH_BINARIES "")
@@ -145,7 +149,7 @@ catch_discover_tests(ghostflow_integration_tests TEST_SPEC "[load]" TEST_PREFIX 
 
 # The Slurm executor against a real one-node cluster on localhost (tests/slurm): Debian's slurmctld,
 # slurmd, slurm-client and munge, started as root by start_cluster.sh as a ctest fixture. Registered
-# only on request, under the label `slurm` (README: Running on a cluster).
+# only on request, under the label `slurm` (docs/operations.md#running-on-a-cluster).
 option(GHOSTFLOW_SLURM_TESTS "Register the Slurm executor tests (need slurmctld, slurmd, slurm-client, munge; run as root)" OFF)
 if(GHOSTFLOW_SLURM_TESTS)
   target_sources(ghostflow_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_executor.cpp)
@@ -164,7 +168,7 @@ endif()
 
 # The web page in a real browser (tests/browser): Debian's chromium driven by playwright-core
 # against a real daemon. It needs chromium, node and `npm ci` in tests/browser, which the default
-# suite does not, so it is registered only on request, under the label `browser` (README: Web page).
+# suite does not, so it is registered only on request, under the label `browser` (docs/operations.md#web-page).
 option(GHOSTFLOW_BROWSER_TESTS "Register the browser test of the web page (needs chromium and tests/browser/node_modules)" OFF)
 if(GHOSTFLOW_BROWSER_TESTS)
   find_program(NODE_EXECUTABLE node REQUIRED)

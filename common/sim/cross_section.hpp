@@ -26,7 +26,7 @@ struct SectionShape {
 };
 
 // Inertia-ellipse Taylor parameter and inclination of the section (smoother than the
-// extreme-diameter rule; README, Physics notes).
+// extreme-diameter rule; docs/method.md#physics-notes).
 SectionShape section_shape(const std::vector<SectionSegment>& segments);
 
 // Closed polygon(s) of the section, chained through shared mesh edges, for profile output.

@@ -3,7 +3,7 @@
 // of red-cell models (Fedosov, Caswell & Karniadakis 2010 keep the total area with one such term
 // beside a softer local one). It holds the area as a whole and leaves each triangle free to
 // change its own, so it does not lock the membrane's tangential motion the way a stiff local
-// area modulus does (the `membrane_area_locking` warning; README, "The paper's open question").
+// area modulus does (the `membrane_area_locking` warning; docs/results.md#the-papers-open-question-k--).
 // k_A is `capsule.membrane.global_area_modulus` in units of the law's modulus M, divided by G
 // here into units of eta gamma_dot a like the other terms.
 #include "force_term.hpp"

@@ -15,7 +15,7 @@
 // but its pointwise 2H scatters between 0.75 and 1.5 times 2/R at every resolution and its force on
 // an exact sphere (zero in the continuum) grows like n^2 (4,800 kappa/R^3 per unit area at n = 36).
 // The cotangent operator over Voronoi areas gives 2H within 1e-4 and a force that stays below
-// 0.5 kappa/R^3 (its rms falling with n). Both were measured (README, "Bending").
+// 0.5 kappa/R^3 (its rms falling with n). Both were measured (docs/method.md#bending).
 #include "force_term.hpp"
 #include "mesh.hpp"
 #include "scene.hpp"

@@ -2,7 +2,7 @@
 // Small-deformation theory of an initially spherical capsule in simple shear (Barthes-Biesel &
 // Rallison 1981; the paper's eqs 17-21 with lambda = 1, equal viscosities). In units where
 // eta*gamma_dot*a = 1 the coefficients are alpha1 (pre-stress), alpha2 = K - mu, alpha3 = mu;
-// D(t) = K(t) + (J-K)(t) with K(0) = (J-K)(0) = 0 (README, Physics notes). Inclination: 45 degrees.
+// D(t) = K(t) + (J-K)(t) with K(0) = (J-K)(0) = 0 (docs/method.md#physics-notes). Inclination: 45 degrees.
 #include "strain_energy.hpp"
 
 #include <vector>

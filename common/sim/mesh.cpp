@@ -121,7 +121,7 @@ double spheroid_equal_area_radius(double aspect) {
 }
 
 TriMesh make_biconcave(int n, double r_rim, double tilt_deg) {
-  // Evans & Fung, eq 38 with the negative C2 of the original (README, Physics notes).
+  // Evans & Fung, eq 38 with the negative C2 of the original (docs/method.md#physics-notes).
   constexpr double C0 = 0.207161, C1 = 2.002558, C2 = -1.122762;
   TriMesh m = make_cubed_sphere(n, 1.0);
   // (x, y, z) -> (x, y f(rho), z) with f > 0 on [0, 1] (f >= C0) has a positive Jacobian, so the

@@ -25,7 +25,7 @@ TriMesh make_spheroid(int n, double r_long, double aspect, double tilt_deg);
 double spheroid_equal_volume_radius(double aspect);
 double spheroid_equal_area_radius(double aspect);
 
-// Evans & Fung biconcave discoid (eqs 38-39, C2 = -1.122762, README, Physics notes), rim radius
+// Evans & Fung biconcave discoid (eqs 38-39, C2 = -1.122762, docs/method.md#physics-notes), rim radius
 // `r_rim`, symmetry axis along y rotated by tilt_deg about z (tilt 0: disc edge-on along x).
 TriMesh make_biconcave(int n, double r_rim, double tilt_deg);
 // Surface area of the discoid with rim radius 1 (numerically, on a fine mesh), to scale to an area.

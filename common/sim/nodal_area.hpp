@@ -4,8 +4,8 @@
 // a_n the same at rest. A stiff local area modulus on flat triangles imposes one constraint per
 // triangle, about 2 per node for 3 degrees of freedom, and the tension that enforces them
 // oscillates from element to element, which the immersed boundary's velocity does not filter
-// exactly: the membrane locks (the `membrane_area_locking` warning; README, "The paper's open
-// question"). Node patches impose one constraint per node, as a nodal ("F-bar"-like) dilation
+// exactly: the membrane locks (the `membrane_area_locking` warning;
+// docs/results.md#the-papers-open-question-k--). Node patches impose one constraint per node, as a nodal ("F-bar"-like) dilation
 // does in solid mechanics, and leave the tangential motion free. `capsule.membrane.
 // area_discretisation: "node"` puts the law's area term here (Evans-Skalak's K/2 (J - 1)^2: the
 // elastic term then keeps only the shear part mu (I/(2J) - 1)); K in units of eta gamma_dot a.

@@ -31,7 +31,7 @@ struct PaperValue {
 // Every published value for this scene (empty when the paper has none).
 std::vector<PaperValue> paper_values_for(const Scene& scene);
 
-// What the paper's printed text gets wrong or leaves out for these values, once, for the README
+// What the paper's printed text gets wrong or leaves out for these values, once, for docs/results.md
 // and a result's note.
 inline constexpr const char* paper_reference_caveats =
     "Table IV's row printed '10, 64^3' is beta 100 on 64^3 (the rows run 60 at 32/64/128, 80, 100 at "

@@ -1,5 +1,5 @@
 #pragma once
-// Watches a run for numerical blow-up, which is not always a NaN (README, Physics notes): non-finite
+// Watches a run for numerical blow-up, which is not always a NaN (docs/method.md#physics-notes): non-finite
 // velocities or positions, degenerate or inverted elements, runaway area or volume, and the
 // bounded every-other-step oscillation a soft membrane settles into past the explicit limit
 // (detected as u_n . u_{n+1} < 0 at most nodes, i.e. |u_n + u_{n+1}| < |u_n - u_{n+1}|, for

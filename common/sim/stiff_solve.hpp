@@ -8,7 +8,7 @@
 //
 // Unpreconditioned on purpose: a sparse near-field mobility (I - c S_near dF) was tried and made it
 // worse, because S_near does not filter the sub-grid force patterns that the kernel's own S
-// filters (README, "Stiff membranes"); and deflating a few eigenvectors would not help either: the
+// filters (docs/results.md#stiff-membranes-semi_implicit-and-ros2); and deflating a few eigenvectors would not help either: the
 // spectrum of I - c J at the red-cell modulus is dense, not a few outliers (of 200 Ritz values, 158
 // between 100 and the largest, 1,276, at dt = 1e-3). The iterations therefore grow with c times the stiffest
 // grid-resolved mode: from zero ~25 at 100x the explicit limit, ~90 at 600x (32^3); the warm

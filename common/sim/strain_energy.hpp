@@ -3,7 +3,7 @@
 // I = l1^2 + l2^2 (trace of the right Cauchy-Green tensor) and J = l1 l2 (area ratio). Moduli
 // are dimensionless, in units of eta*gamma_dot*a (so a modulus is (law units)/G).
 //  neo-Hookean (eq 22):       W = Eh/6 (I + 1/J^2 - 3)
-//  Evans-Skalak (README, Physics notes): W = K/2 (J - 1)^2 + mu (I/(2J) - 1)   [consistent with eqs 27-28]
+//  Evans-Skalak (docs/method.md#physics-notes): W = K/2 (J - 1)^2 + mu (I/(2J) - 1)   [consistent with eqs 27-28]
 //  Skalak 1973:               W = Gs/4 (I1^2 + 2 I1 - 2 I2 + C I2^2), I1 = I - 2, I2 = J^2 - 1
 //  quadratic (eq 15):         W = a1 A + (a1 + a2) A^2/2 + a3 (I/2 - A - 1), A = ln J
 #include "scene.hpp"

@@ -17,7 +17,7 @@ constexpr double stability_safety = 0.8;
 constexpr double first_order_fraction = 0.25, second_order_fraction = 1.0;
 
 constexpr double solver_factor = 1000;
-// The measured scaling laws of the explicit limit (README, Stability and Bending).
+// The measured scaling laws of the explicit limit (docs/results.md#stability, docs/method.md#bending).
 constexpr double elastic_limit_constant = 41, bending_limit_constant = 11;
 
 }  // namespace

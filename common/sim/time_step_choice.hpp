@@ -51,7 +51,7 @@ double membrane_time_scale(const Scene& sc);
 double accuracy_time_step(const Scene& sc);
 // Before the run, without a solver: the explicit limit from the measured scaling laws,
 // 41 eta h / (K + G_s) for the elastic term and 11 eta h^3 / kappa for bending (5-15 % above
-// the power iteration on the cases in the README).
+// the power iteration on the cases in docs/results.md#dt-auto).
 double rule_of_thumb_explicit_limit(const Scene& sc);
 // The rule above for a given explicit limit (0: unknown, so no stability or solver bound).
 TimeStepChoice choose_time_step(const Scene& sc, double explicit_limit, std::string explicit_limit_source);

@@ -1,6 +1,6 @@
 #pragma once
 // The fields of a job, each declared once: name, type, bounds, default and help. The help line is
-// what a user reads in an error message, the README's field table and GET /v1/schema, so it says
+// what a user reads in an error message, the field table of docs/jobs.md and GET /v1/schema, so it says
 // what the field means and when it applies. The reader (job_spec.cpp) and the cross-field checks
 // (job_checks.cpp) name their paths through these. Inline variables: one object each, registered
 // with documented_fields() once, in this order.

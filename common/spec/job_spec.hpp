@@ -1,5 +1,5 @@
 #pragma once
-// A job spec (JSON: the README's Fields and API sections) -> a validated sim::Scene, and back to the
+// A job spec (JSON: docs/jobs.md#fields and docs/api.md) -> a validated sim::Scene, and back to the
 // normalised spec a result reports: every default filled in, physical inputs echoed next to the
 // dimensionless numbers derived from them (normalised_spec.cpp). The field declarations in
 // job_fields.hpp are the single source of truth for names, bounds, defaults and help (see

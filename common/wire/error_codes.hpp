@@ -2,7 +2,7 @@
 // Every error code the service hands out, in one table: the code (a stable id clients switch on),
 // where it comes from, the HTTP status it is sent with (0 for the outcome of a job, which is
 // stored in its result rather than sent as a refusal) and what it means. The daemon takes a
-// refusal's status from here, the README's error table lists exactly these rows, and the tests
+// refusal's status from here, docs/api.md's error table lists exactly these rows, and the tests
 // check that every code the spec layer or the daemon emits is one of them.
 #include <optional>
 #include <string_view>

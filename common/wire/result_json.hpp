@@ -1,6 +1,6 @@
 #pragma once
 // The result of a job as clients receive it (GET /v1/jobs/{id}/result, `ghostflowd run` stdout),
-// in the shape the README's API section documents (schema/result.schema.json). Only the parts the job produced are present, and no
+// in the shape docs/api.md documents (schema/result.schema.json). Only the parts the job produced are present, and no
 // number in it is ever NaN or infinite (JSON has no such numbers; nlohmann would write null).
 #include "sim/result_sink.hpp"
 #include "sim/simulation.hpp"

@@ -32,7 +32,7 @@ double formal_order(const std::string& path, const json& result) {
     const json::json_pointer p("/spec/numerics/integrator");
     return result.contains(p) && result.at(p) == "rk2" ? 2 : 1;
   }
-  return 1;  // the immersed boundary grid: first order in h (README, Physics notes)
+  return 1;  // the immersed boundary grid: first order in h (docs/method.md#physics-notes)
 }
 
 // A result's own accuracy, with errors keyed by quantity as in the table.

@@ -81,7 +81,7 @@ long long stored_bytes(const sim::Scene& sc, long long nodes, long long& snapsho
 // Operator products (each about one velocity evaluation) a solve of an implicit step takes, the
 // first guess's own included. They grow with how far the solve's coefficient c (dt, or gamma dt
 // for ros2's matrix) is past the explicit limit; measured with the extrapolated first guess
-// (README, "Stiff membranes"): 1.7 a solve at 0.8 times the limit, 7.6 at 10x, 12 at 15x, 16-29
+// (docs/results.md#stiff-membranes-semi_implicit-and-ros2): 1.7 a solve at 0.8 times the limit, 7.6 at 10x, 12 at 15x, 16-29
 // at 600-800x and 32 at 1,500x (semi_implicit), 30 at 52x (ros2). 1 + 4 ln(1 + c / limit), the
 // limit by the admission's rule of thumb, is within a factor 2 of every one of them.
 double implicit_products_per_solve(const sim::Scene& sc) {

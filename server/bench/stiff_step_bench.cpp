@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   struct Case {
     double beta, dt_semi, dt_ros2;
   };
-  // The implicit steps' dt: what the README's table found accurate (ros2 within 0.03 % of rk2 at
+  // The implicit steps' dt: what the table of docs/results.md#stiff-membranes-semi_implicit-and-ros2 found accurate (ros2 within 0.03 % of rk2 at
   // beta 100; both agreeing to 1e-5 at beta 8.3e4).
   for (const Case& k : {Case{100, 0.02, 0.04}, Case{8.3e4, 1e-3, 2e-3}}) {
     const Scene sc = oblate(k.beta, n, threads);

@@ -86,6 +86,19 @@ const char* to_string(RunOutcome o) {
 
 namespace {
 
+// A job that succeeded has put its solvers' plans (and its companion's) into the wisdom file the
+// next job reads: later estimates price that grid without planning. Only a hint for the cost
+// model, so a store that cannot take it loses nothing.
+void record_planned_grids(JobStore& store, const sim::Scene& scene) {
+  try {
+    record_fft_plans(store.db(), fft_plan_key(scene), int(scene.numerics.planning));
+    if (const auto sibling = sim::companion_sibling(scene))
+      record_fft_plans(store.db(), fft_plan_key(sibling->scene), int(sibling->scene.numerics.planning));
+  } catch (const std::exception& e) {
+    spdlog::warn("fftw.planned_grid_not_recorded grid={} error={}", scene.domain.grid, log_quoted(e.what()));
+  }
+}
+
 // The job's result, stored with its last outputs and the terminal status the result names. A
 // store that refuses it (disk full) is waited out: the run is done, and its result must not be
 // lost to a pause (unless the daemon stops meanwhile: the next start requeues the job).
@@ -138,6 +151,8 @@ RunOutcome run_in_this_process(const JobRecord& job, JobStore& store, const Stop
   json result = wire::result_json(std::to_string(job.id), normalised, summary, sink, sink.snapshot_files());
   if (stopped && stop.reason() == StopFlag::Reason::wall_limit)
     return fail_past_wall_limit(job, store, sink, std::move(result), normalised, stop, max_job_wall_s);
+  // Before it shows as succeeded: a dry run right after it prices its grid as planned.
+  if (summary.status == sim::RunSummary::Status::succeeded) record_planned_grids(store, scene);
   return finish_with(job, store, sink, result, stop);
 }
 
@@ -206,7 +221,11 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
   }
   if (stop.reason() == StopFlag::Reason::wall_limit && (!out.result || out.result->value("status", "") == "cancelled"))
     return fail_past_wall_limit(job, store, sink, out.result, normalised, stop, settings.max_job_wall_s);
-  if (out.result) return finish_with(job, store, sink, *out.result, stop);
+  if (out.result) {
+    // Before it shows as succeeded: a dry run right after it prices its grid as planned.
+    if (out.result->value("status", "") == "succeeded") record_planned_grids(store, scene);
+    return finish_with(job, store, sink, *out.result, stop);
+  }
   if (stop.reason() == StopFlag::Reason::cancel || out.cancelled_outside) {
     // A cancel that reached the child before it had set up its signals ends it at once, with no
     // result: still a cancel, not a crash. So does a scancel of a Slurm job that had not started.
@@ -220,18 +239,6 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
                                                                                             : RunOutcome::failed;
 }
 
-// A job that succeeded has put its solvers' plans (and its companion's) into the wisdom file the
-// next job reads: later estimates price that grid without planning. Only a hint for the cost
-// model, so a store that cannot take it loses nothing.
-void record_planned_grids(JobStore& store, const sim::Scene& scene) {
-  try {
-    record_fft_plans(store.db(), fft_plan_key(scene), int(scene.numerics.planning));
-    if (const auto sibling = sim::companion_sibling(scene))
-      record_fft_plans(store.db(), fft_plan_key(sibling->scene), int(sibling->scene.numerics.planning));
-  } catch (const std::exception& e) {
-    spdlog::warn("fftw.planned_grid_not_recorded grid={} error={}", scene.domain.grid, log_quoted(e.what()));
-  }
-}
 
 }  // namespace
 
@@ -277,7 +284,6 @@ RunOutcome run_job(const JobRecord& job, JobStore& store, const StopFlag& stop, 
                                                        settings.max_job_wall_s)
                                  : run_in_job_process(job, store, stop, scene, normalised, sink, resume, snapshot_dir,
                                                       settings, follow_again);
-  if (outcome == RunOutcome::succeeded) record_planned_grids(store, scene);
   // What its snapshots take on disk now, for its owner's storage quota (only a count: a store
   // that cannot take it loses nothing, the next start counts again).
   try {

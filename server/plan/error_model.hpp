@@ -12,7 +12,7 @@
 // constant, i.e. C = exp(mean(log(e_i / basis_i))), the geometric mean of the observations.
 // Similar: the same shape, law and quantity, and a capillary number within a factor 2.
 // Without an observation a constant falls back on the method's orders calibrated as follows:
-//   C_h = 0.56        the neo-Hookean sphere's grid error, +6-8 % at h = a/8 (README, Validation)
+//   C_h = 0.56        the neo-Hookean sphere's grid error, +6-8 % at h = a/8 (docs/results.md#validation)
 //   C_n = 0.45        the oblate ghost of Fig 6: n = 36 -> 100 moves D by 0.03 %
 //   C_dt,1 = 0.018    the first-order steps' D(2) error, 1.8 % x dt/tau (time_step_choice.hpp)
 //   C_dt,2 = 0.0002   the second-order ones', 0.02 % x (dt/tau)^2 (the same runs)

@@ -1,5 +1,5 @@
 // The planner's error model: each constant the geometric mean of its similar observations, the
-// documented fallback without any, and "similar" as the README defines it (an inflated membrane
+// documented fallback without any, and "similar" as docs/accuracy.md defines it (an inflated membrane
 // apart from a stress-free one).
 #include "plan/error_model.hpp"
 

@@ -42,7 +42,7 @@ TEST_CASE("Peskin 4-point kernel has a zero first moment, the cosine kernel only
   CHECK(worst_peskin < 1e-14);
   CHECK(std::abs(moment(KernelType::cosine, 0.0, 1)) < 1e-14);
   CHECK(std::abs(moment(KernelType::cosine, 0.5, 1)) < 1e-14);
-  // Not zero elsewhere: this is why an interpolated exact shear ripples (README, Physics notes).
+  // Not zero elsewhere: this is why an interpolated exact shear ripples (docs/method.md#physics-notes).
   CHECK(worst_cos > 1e-3);
   CHECK(worst_cos < 0.05);
 }

@@ -18,7 +18,7 @@ using namespace ghostflow::sim;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double C0 = 0.207161, C1 = 2.002558, C2 = -1.122762;  // Evans & Fung, README, Physics notes
+constexpr double C0 = 0.207161, C1 = 2.002558, C2 = -1.122762;  // Evans & Fung, docs/method.md#physics-notes
 
 // Directed-edge multiplicities: on a closed, consistently oriented surface every directed edge
 // appears once and its reverse once.

@@ -140,7 +140,7 @@ TEST_CASE("the predicted explicit limit separates stable from unstable time step
   sc.outputs.reference = Reference::none;
   const StableDtEstimate est = estimate_stable_dt(sc);
   const double h = sc.domain.box / sc.domain.grid;
-  const double rule = 41 * h * sc.capsule().membrane.G / (sc.capsule().membrane.beta + 1);  // README, Physics notes
+  const double rule = 41 * h * sc.capsule().membrane.G / (sc.capsule().membrane.beta + 1);  // docs/method.md#physics-notes
   std::cout << "ES beta 10 G 0.01 32^3: predicted dt_max " << est.dt_max << " (" << est.iterations
             << " iterations), rule of thumb 41 h G/(beta+1) = " << rule << "\n";
   CHECK(est.dt_max == Approx(rule).epsilon(0.25));

@@ -1,6 +1,6 @@
 // The daemon with --executor slurm against a real one-node Slurm cluster (start_cluster.sh, which
 // ctest runs first as a fixture; SLURM_CONF points at it). Registered only with
-// -DGHOSTFLOW_SLURM_TESTS=ON, under the label `slurm` (README: Running on a cluster).
+// -DGHOSTFLOW_SLURM_TESTS=ON, under the label `slurm` (docs/operations.md#running-on-a-cluster).
 #include "../integration/daemon_process.hpp"
 #include "../integration/job_helpers.hpp"
 #include "store/sqlite_db.hpp"

@@ -1,7 +1,7 @@
 // Long validation run (ctest label `long`): area locking. A stiff sphere's membrane in shear turns
 // with the flow, at about gamma_dot/2 (32 degrees per unit of gamma_dot t when soft, on this grid);
 // with the area modulus on each triangle and K = 3.3e5 eta gamma_dot a it turns at less than
-// half that (the triangles lock), on node patches at nearly the free rate (README, Stability).
+// half that (the triangles lock), on node patches at nearly the free rate (docs/results.md#stability).
 #include "sim/simulation.hpp"
 
 #include <catch2/catch.hpp>

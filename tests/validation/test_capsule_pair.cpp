@@ -1,5 +1,5 @@
-// Long validation run (ctest label `long`) of two capsules passing each other in shear (README,
-// "Several capsules"): the pair of schema/examples/capsule_pair.json in a 16a box, large enough
+// Long validation run (ctest label `long`) of two capsules passing each other in shear
+// (docs/jobs.md#several-capsules): the pair of schema/examples/capsule_pair.json in a 16a box, large enough
 // that one encounter ends before either capsule meets the other's periodic image. Stokes flow is
 // reversible for rigid spheres, which come back to their streamlines; deformable capsules end
 // farther apart (Lac, Morel & Barthes-Biesel, J. Fluid Mech. 573, 2007).
@@ -54,7 +54,7 @@ TEST_CASE("two capsules passing each other end with an irreversible cross-stream
   CHECK(crossed_at < 9.0);
   // One encounter is over: the separation no longer changes (the next image is ~12 gd*t away).
   CHECK(high - low < 0.05);
-  // The shift is irreversible and large: 0.92 a at this resolution, 0.65 a at h = a/8 (README).
+  // The shift is irreversible and large: 0.92 a at this resolution, 0.65 a at h = a/8 (docs/results.md).
   CHECK(low - 0.5 > 0.5);
   // The pair is symmetric under a half turn about the vorticity axis through its centre: the
   // midpoint of the two centroids stays on its streamline.

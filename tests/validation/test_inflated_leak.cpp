@@ -1,7 +1,7 @@
 // Validation (a few seconds, so in the default suite): the immersed boundary's leak under an
 // inflated membrane. A 5 %-inflated, stiff neo-Hookean sphere (G = 0.0125) pushes on its contents with
 // Delta p = 2 T0 / a, about 13 eta gamma_dot, and loses volume through the kernel's smeared
-// membrane; the leak is the method's and falls with the grid spacing (README, "The method":
+// membrane; the leak is the method's and falls with the grid spacing (docs/method.md, "The method":
 // 0.26 % on 32^3 and 0.10 % on 64^3 by gamma_dot t = 1), while the same sphere stress-free
 // barely leaks at all.
 #include "sim/simulation.hpp"

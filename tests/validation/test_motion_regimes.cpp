@@ -59,7 +59,7 @@ TEST_CASE("the rigid limit: a stiff 2:1 oblate capsule flips with Jeffery's half
   CHECK(m.regime == "tumbling");
   CHECK(m.flips >= 3);
   REQUIRE(m.flip_period);
-  // The periodic box (4a, images 4a apart) and the grid: measured +-1 % at box 4a and 8a (README).
+  // The periodic box (4a, images 4a apart) and the grid: measured +-1 % at box 4a and 8a (docs/results.md).
   CHECK(std::abs(*m.flip_period - half_period) / half_period < 0.03);
   // A rigid body's material turns with it: membrane and shape rotate alike.
   REQUIRE(m.membrane_rotation_deg);

@@ -111,14 +111,14 @@ TEST_CASE("the oblate ghost's volume loss is the IB leak (first order in h), not
   const double dt = 0.001, t = 2.0;
   std::cout << "oblate ghost volume loss to gd t = 2: 32^3 Euler " << 100 * e32 << " %, RK2 "
             << 100 * r32 << " %, 64^3 Euler " << 100 * e64 << " %; ratio 32/64 " << e32 / e64
-            << "; Euler - RK2 " << 100 * euler_inflation << " % (README, Physics notes: ~0.2 dt t = "
+            << "; Euler - RK2 " << 100 * euler_inflation << " % (docs/method.md#physics-notes: ~0.2 dt t = "
             << 100 * 0.2 * dt * t << " %)\n";
   // The spread/interpolated velocity is not discretely divergence-free at the membrane: the leak
   // halves with h.
   CHECK(e32 > 0);
   CHECK(e32 / e64 > 1.6);
   CHECK(e32 / e64 < 2.8);
-  // Forward Euler inflates relative to the second-order scheme, by the order the README's Physics notes give.
+  // Forward Euler inflates relative to the second-order scheme, by the order docs/method.md#physics-notes gives.
   CHECK(euler_inflation > 0.2 * (0.2 * dt * t));
   CHECK(euler_inflation < 3.0 * (0.2 * dt * t));
 }

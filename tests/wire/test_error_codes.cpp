@@ -1,4 +1,4 @@
-// One table of error codes (common/wire/error_codes.*): the README lists exactly its rows, and
+// One table of error codes (common/wire/error_codes.*): docs/api.md lists exactly its rows, and
 // every code the spec layer gives the agreement cases and the invalid examples is declared there.
 #include "spec/job_spec.hpp"
 #include "spec/sweep.hpp"
@@ -39,8 +39,8 @@ void merge_patch(json& target, const json& patch) {
 
 }  // namespace
 
-TEST_CASE("the README's error table lists every declared code with its status, and nothing else", "[wire][docs]") {
-  const std::string readme = source_text("README.md");
+TEST_CASE("the error table of docs/api.md lists every declared code with its status, and nothing else", "[wire][docs]") {
+  const std::string readme = source_text("docs/api.md");
   std::set<std::string> listed;
   std::istringstream lines(readme);
   std::string line;

@@ -4,7 +4,7 @@
 // change and any warnings), failed with its diagnosis, or refused because the auto step would
 // need more steps than the map allows (what --max-steps does on a shared daemon). Used by the
 // long test (tests/validation/test_stability_map.cpp) and by ghostflow_stability_map, which
-// prints the README's table.
+// prints the table of docs/results.md#the-stability-map.
 #include "sim/scene.hpp"
 
 #include <string>

@@ -1,4 +1,4 @@
-// ghostflow_stability_map: runs every cell of the stability map and prints the README's table,
+// ghostflow_stability_map: runs every cell of the stability map and prints the table of docs/results.md#the-stability-map,
 // one row as each cell ends. A tool, not a test (the long test runs a sample of its cells).
 #include "stability_map.hpp"
 
