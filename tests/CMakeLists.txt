@@ -88,8 +88,9 @@ add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/job_process_protocol.cpp)
 target_include_directories(ghostflow_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/server)
-# ghostflow_sim: the engine's sample and checkpoint types that the job-process frames carry.
-target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main ghostflow_store ghostflow_sim Threads::Threads
+# ghostflow_wire (and the engine under it): the job-process frames' sample and checkpoint types, and
+# the error results crash recovery writes.
+target_link_libraries(ghostflow_server_tests PRIVATE ghostflow_test_main ghostflow_store ghostflow_wire Threads::Threads
                       spdlog::spdlog nlohmann_json::nlohmann_json)
 ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)

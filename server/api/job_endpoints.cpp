@@ -11,6 +11,7 @@
 #include "api/user_quota.hpp"
 #include "log_text.hpp"
 #include "store/unix_time.hpp"
+#include "wire/error_result.hpp"
 #include "wire/time_step_json.hpp"
 
 #include <spdlog/spdlog.h>
@@ -124,9 +125,8 @@ namespace {
 
 // A queued job is cancelled in the store at once, with the result a client will fetch.
 bool cancel_in_store(ApiContext& ctx, const JobRecord& job) {
-  const json error = {{"code", "cancelled"}, {"message", "cancelled before it started"}};
-  const json result = {{"id", std::to_string(job.id)}, {"status", "cancelled"},
-                       {"spec", json::parse(job.normalised_spec)}, {"error", error}};
+  const json error = wire::error_json("cancelled", "cancelled before it started");
+  const json result = wire::error_result(job.id, "cancelled", json::parse(job.normalised_spec), error);
   if (!ctx.store.cancel_queued(job.id, error.dump(), result.dump())) return false;
   spdlog::info("job.cancelled id={} (was queued)", job.id);
   return true;
@@ -138,8 +138,7 @@ bool cancel_abandoned_in_store(ApiContext& ctx, const JobRecord& job) {
   const json error = {{"code", "cancelled"},
                       {"message", "cancelled; it had been left running by a failure of the job store, and nothing "
                                   "ran it any more"}};
-  const json result = {{"id", std::to_string(job.id)}, {"status", "cancelled"},
-                       {"spec", json::parse(job.normalised_spec)}, {"error", error}};
+  const json result = wire::error_result(job.id, "cancelled", json::parse(job.normalised_spec), error);
   if (!ctx.store.cancel_abandoned(job.id, error.dump(), result.dump())) return false;
   spdlog::warn("job.cancelled id={} (was left running by a store failure)", job.id);
   return true;

@@ -1,6 +1,7 @@
 #include "api/job_json.hpp"
 
 #include "store/unix_time.hpp"
+#include "wire/job_progress.hpp"
 
 #include <cmath>
 
@@ -12,12 +13,13 @@ using json = nlohmann::json;
 
 // Before the first flush of a run there is no stored progress: derive it from the spec.
 // With "dt": "auto" the step count is the run's to decide: it appears with the first progress.
+// (steps_total 0: not known yet).
 json initial_progress(const json& normalised) {
   const json& dt = normalised.at("time").at("dt");
-  const double end = normalised.at("time").at("end").get<double>();
-  json p = {{"step", 0}, {"t", 0.0}, {"t_end", end}, {"fraction", 0.0}};
-  if (dt.is_number()) p["steps_total"] = std::lround(end / dt.get<double>());
-  return p;
+  wire::JobProgress p;
+  p.t_end = normalised.at("time").at("end").get<double>();
+  if (dt.is_number()) p.steps_total = std::lround(p.t_end / dt.get<double>());
+  return wire::to_json(p);
 }
 
 }  // namespace

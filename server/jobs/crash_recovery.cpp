@@ -1,5 +1,7 @@
 #include "jobs/crash_recovery.hpp"
 
+#include "wire/error_result.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -22,10 +24,8 @@ bool handle_lost_job(JobStore& store, const JobRecord& job, int max_attempts, co
       {"message", what + "; that is " + std::to_string(lost) + " time(s) this job was lost to a crash, so it is not run "
                   "again (--max-attempts " + std::to_string(max_attempts) + "). Its outputs up to the last checkpoint "
                   "are kept; if the job itself is the cause, make it smaller (grid, mesh, outputs)"}};
-  const nlohmann::json result = {{"id", std::to_string(job.id)},
-                                 {"status", "failed"},
-                                 {"spec", nlohmann::json::parse(job.normalised_spec, nullptr, false)},
-                                 {"error", error}};
+  const nlohmann::json result =
+      wire::error_result(job.id, "failed", nlohmann::json::parse(job.normalised_spec, nullptr, false), error);
   store.finish(job.id, JobStatus::failed, {}, job.progress.value_or("{}"), error.dump(), result.dump());
   return false;
 }

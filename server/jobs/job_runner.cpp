@@ -15,6 +15,7 @@
 #include "spec/field_reader.hpp"
 #include "spec/job_spec.hpp"
 #include "store/fft_plan_table.hpp"
+#include "wire/error_result.hpp"
 #include "wire/result_json.hpp"
 
 #include "log_text.hpp"
@@ -50,8 +51,8 @@ sim::Scene scene_of(const json& spec, const json& normalised) {
 // tightened validation) still ends with a result, not in limbo.
 RunOutcome fail_before_start(const JobRecord& job, JobStore& store, const json& normalised, const std::string& code,
                              const std::string& message) {
-  const json error = {{"code", code}, {"message", message}};
-  const json result = {{"id", std::to_string(job.id)}, {"status", "failed"}, {"spec", normalised}, {"error", error}};
+  const json error = wire::error_json(code, message);
+  const json result = wire::error_result(job.id, "failed", normalised, error);
   store.finish(job.id, JobStatus::failed, {}, job.progress.value_or("{}"), error.dump(), result.dump());
   return RunOutcome::failed;
 }
@@ -135,7 +136,7 @@ RunOutcome fail_past_wall_limit(const JobRecord& job, JobStore& store, StoreSink
       {"step", p.step},
       {"t", p.t},
       {"limit_s", limit_s}};
-  if (!result || !result->is_object()) result = json{{"id", std::to_string(job.id)}, {"spec", normalised}};
+  if (!result || !result->is_object()) result = wire::error_result(job.id, "failed", normalised, error);
   (*result)["status"] = "failed";
   (*result)["error"] = error;
   spdlog::warn("job.wall_time_exceeded id={} limit_s={} step={}", job.id, limit_s, p.step);
@@ -231,7 +232,7 @@ RunOutcome run_in_job_process(const JobRecord& job, JobStore& store, const StopF
     // result: still a cancel, not a crash. So does a scancel of a Slurm job that had not started.
     const json error = {{"code", "cancelled"}, {"message", "cancelled; " + (out.what.empty() ? std::string("its job process stopped before it sent a result") : out.what)}};
     return finish_with(job, store, sink,
-                       {{"id", std::to_string(job.id)}, {"status", "cancelled"}, {"spec", normalised}, {"error", error}},
+                       wire::error_result(job.id, "cancelled", normalised, error),
                        stop);
   }
   spdlog::error("job.process_crashed id={} pid={} what={}", job.id, out.pid, log_quoted(out.what));

@@ -3,6 +3,7 @@
 #include "jobs/job_process_protocol.hpp"
 #include "store/output_tables.hpp"
 #include "store/unix_time.hpp"
+#include "wire/job_progress.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -176,19 +177,15 @@ OutputBatch StoreSink::take_pending() {
 
 std::string StoreSink::progress_json() const {
   const auto& p = last_progress;
-  const double fraction = p.steps_total > 0 ? double(p.step) / double(p.steps_total) : 0.0;
-  json j = {{"step", p.step}, {"steps_total", p.steps_total}, {"t", p.t}, {"t_end", t_end_},
-            {"fraction", fraction}, {"wall_s", p.wall_s}};
-  // After the job's own steps, its companion (outputs.error_estimate): t stays at the job's end.
-  if (p.companion_t) {
-    j["phase"] = "companion";
-    j["companion_t"] = *p.companion_t;
-  }
+  wire::JobProgress out{p.step, p.steps_total, p.t, t_end_, p.steps_total > 0 ? double(p.step) / double(p.steps_total) : 0.0,
+                        p.wall_s};
   if (steps_per_s_ > 0 && std::isfinite(steps_per_s_)) {
-    j["steps_per_s"] = steps_per_s_;
-    j["eta_s"] = double(p.steps_total - p.step) / steps_per_s_;
+    out.steps_per_s = steps_per_s_;
+    out.eta_s = double(p.steps_total - p.step) / steps_per_s_;
   }
-  return j.dump();
+  // After the job's own steps, its companion (outputs.error_estimate): t stays at the job's end.
+  out.companion_t = p.companion_t;
+  return wire::to_json(out).dump();
 }
 
 }  // namespace ghostflow::server

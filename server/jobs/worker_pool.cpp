@@ -7,6 +7,7 @@
 #include "jobs/wisdom_file.hpp"
 #include "log_text.hpp"
 #include "spec/job_spec.hpp"
+#include "wire/error_result.hpp"
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -28,9 +29,8 @@ constexpr auto error_backoff = std::chrono::seconds(1);
 void record_store_failure(JobStore& store, const JobRecord& job, int worker, const std::string& what) {
   spdlog::error("job.store_failed id={} worker={} error={}", job.id, worker, log_quoted(what));
   try {
-    const nlohmann::json error = {{"code", "store_error"}, {"message", "the job store failed: " + what}};
-    const nlohmann::json result = {{"id", std::to_string(job.id)}, {"status", "failed"},
-                                   {"spec", nlohmann::json::parse(job.normalised_spec)}, {"error", error}};
+    const nlohmann::json error = wire::error_json("store_error", "the job store failed: " + what);
+    const nlohmann::json result = wire::error_result(job.id, "failed", nlohmann::json::parse(job.normalised_spec), error);
     store.finish(job.id, JobStatus::failed, {}, job.progress.value_or("{}"), error.dump(), result.dump());
   } catch (const std::exception& again) {
     spdlog::critical("job.unrecorded id={} error={} (left running; requeued at the next start)", job.id,

@@ -1,6 +1,5 @@
 // client-cli/job_view, progress_bar, job_table, result_summary: what `status`, `wait` and `list`
-// print, from status and result JSON, including progress blocks whose names differ a little from
-// the documented ones.
+// print, from the daemon's status and result JSON (the progress read by wire/job_progress).
 #include "job_table.hpp"
 #include "job_view.hpp"
 #include "progress_bar.hpp"
@@ -11,7 +10,7 @@
 using namespace ghostflow::cli;
 using json = nlohmann::json;
 
-TEST_CASE("progress is read under the documented names and near variants", "[cli][view]") {
+TEST_CASE("progress is read under the documented names, and a queued job's has none yet", "[cli][view]") {
   const json documented = json::parse(R"({"id": "3", "status": "running",
       "progress": {"step": 40, "steps_total": 100, "t": 0.08, "t_end": 0.2, "fraction": 0.4,
                    "steps_per_s": 2150.5, "eta_s": 0.03, "wall_s": 0.02}})");
@@ -22,26 +21,20 @@ TEST_CASE("progress is read under the documented names and near variants", "[cli
   CHECK(*p.steps_per_s == 2150.5);
   CHECK(*p.eta_s == 0.03);
 
-  // percent instead of fraction, "end" instead of "t_end", no rate at all.
-  const auto q = job_progress(json::parse(R"({"status": "running", "progress": {"gd_t": 0.1, "end": 0.2, "percent": 50}})"));
+  // Before a rate is known there is none to show.
+  const auto q = job_progress(json::parse(R"({"status": "running", "progress": {"t": 0.1, "t_end": 0.2, "fraction": 0.5}})"));
   CHECK(*q.t == 0.1);
   CHECK(*q.fraction == 0.5);
   CHECK_FALSE(q.steps_per_s);
-
-  // Only t and the spec's end: the fraction follows from them.
-  const auto r = job_progress(json::parse(R"({"progress": {"t": 0.05}, "spec": {"time": {"end": 0.2}}})"));
-  CHECK(*r.fraction == Approx(0.25));
 
   const auto none = job_progress(json::parse(R"({"status": "queued"})"));
   CHECK_FALSE(none.fraction);
   CHECK_FALSE(none.t);
 }
 
-TEST_CASE("ids, names and creation times read from numbers or strings", "[cli][view]") {
-  CHECK(job_id(json::parse(R"({"id": 12})")) == "12");
-  CHECK(job_id(json::parse(R"({"id": "a-12"})")) == "a-12");
+TEST_CASE("ids, names and creation times read as the daemon writes them", "[cli][view]") {
+  CHECK(job_id(json::parse(R"({"id": "12"})")) == "12");
   CHECK(job_created(json::parse(R"({"created_at": "2024-05-01T12:00:03Z"})")) == "2024-05-01 12:00:03");
-  CHECK(job_created(json::parse(R"({"created": 0})")) == "1970-01-01 00:00:00");
   CHECK(is_final("succeeded"));
   CHECK(is_final("cancelled"));
   CHECK_FALSE(is_final("running"));
