@@ -1,5 +1,6 @@
 #include "companion_run.hpp"
 
+#include "initial_mesh.hpp"
 #include "integrator_traits.hpp"
 #include "periodic_grid.hpp"
 

@@ -1,5 +1,7 @@
 #include "coupled_system.hpp"
 
+#include "initial_mesh.hpp"
+
 #include <chrono>
 
 namespace ghostflow::sim {

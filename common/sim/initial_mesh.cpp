@@ -1,9 +1,10 @@
 // Where the capsules start: each reference shape scaled to the reference radius a = 1 and placed
 // at its center relative to the placement point, the box centre moved onto the zero-velocity plane
 // of the driver (so that a lone capsule does not drift along the flow).
+#include "initial_mesh.hpp"
+
 #include "geometry.hpp"
 #include "shear_driver.hpp"
-#include "simulation.hpp"
 
 #include <cmath>
 

@@ -5,6 +5,7 @@
 #include "capsule_contact.hpp"
 #include "companion_run.hpp"
 #include "coupled_system.hpp"
+#include "initial_mesh.hpp"
 #include "integrator_traits.hpp"
 #include "linear_theory.hpp"
 #include "message_number.hpp"

@@ -1,5 +1,7 @@
 #include "stable_dt_estimate.hpp"
 
+#include "initial_mesh.hpp"
+
 #include <cmath>
 #include <random>
 

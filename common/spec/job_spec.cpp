@@ -3,6 +3,7 @@
 #include "enum_names.hpp"
 #include "job_checks.hpp"
 #include "job_fields.hpp"
+#include "sim/initial_mesh.hpp"
 #include "sim/integrator_traits.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/geometry.hpp"

@@ -1,5 +1,6 @@
 #include "api/cost_calibration.hpp"
 
+#include "sim/initial_mesh.hpp"
 #include "sim/coupled_system.hpp"
 
 #include <nlohmann/json.hpp>

@@ -12,6 +12,7 @@
 #include "sim/cross_section.hpp"
 #include "sim/fft_pair.hpp"
 #include "sim/geometry.hpp"
+#include "sim/initial_mesh.hpp"
 #include "sim/simulation.hpp"
 
 #include <sys/resource.h>

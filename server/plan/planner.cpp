@@ -5,6 +5,7 @@
 #include "sim/integrator_traits.hpp"
 #include "sim/companion_run.hpp"
 #include "sim/mesh.hpp"
+#include "sim/initial_mesh.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step_choice.hpp"
 

@@ -3,6 +3,7 @@
 // the energy observable and the paper gate.
 #include "sim/force_term_kinds.hpp"
 
+#include "sim/initial_mesh.hpp"
 #include "sim/simulation.hpp"
 #include "sim/membrane_forces.hpp"
 #include "sim/observables.hpp"

@@ -2,6 +2,8 @@
 // initial shape; an inflated one in that shape shrunk about its centroid, so that the run starts
 // under the isotropic tension of the law at the stretch 1 + inflation, exactly (a uniformly
 // scaled flat triangle has the stretch in both directions).
+#include "sim/initial_mesh.hpp"
+
 #include "sim/coupled_system.hpp"
 #include "sim/geometry.hpp"
 #include "sim/simulation.hpp"

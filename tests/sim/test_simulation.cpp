@@ -3,6 +3,7 @@
 // only what it asked for.
 #include "sim/simulation.hpp"
 
+#include "sim/initial_mesh.hpp"
 #include "sim/stable_dt_estimate.hpp"
 #include "sim/strain_energy.hpp"
 #include "test_scenes.hpp"
