@@ -38,7 +38,9 @@ void assess_contact(RunSummary& r, const ClosestApproach& closest, double h) {
 // per-element term is stuck.
 constexpr double max_unlocked_area_stiffness_element = 1e5, max_unlocked_area_stiffness_node = 1e6;
 
-void warn_of_area_locking(RunSummary& r, const Scene& sc) {
+namespace {
+
+void warn_of_area_locking(std::vector<RunWarning>& warnings, const Scene& sc) {
   for (std::size_t c = 0; c < sc.capsules.size(); ++c) {
     const MembraneSpec& m = sc.capsules[c].membrane;
     const double stiffness = area_modulus_in_law_units(m) / m.G;  // K / (eta gamma_dot a)
@@ -48,13 +50,13 @@ void warn_of_area_locking(RunSummary& r, const Scene& sc) {
     const std::string who = sc.capsules.size() > 1 ? "capsule " + std::to_string(c) + ": " : "";
     const std::string head = who + "the area modulus is K = " + message_number(stiffness) + " eta gamma_dot a, above " + message_number(limit);
     if (nodal) {
-      r.warnings.push_back(
+      warnings.push_back(
           {"membrane_area_locking",
            head + ": even on node patches the areas slow the membrane's tangential motion (a sphere's membrane turns "
                   "at about three quarters of its free rate at K = 2.8e6 on 32^3), so read its motion and "
                   "inclination as partly locked; a finer grid locks less"});
     } else {
-      r.warnings.push_back(
+      warnings.push_back(
           {"membrane_area_locking",
            head + ": the triangles' areas then lock the membrane's tangential motion (a sphere's membrane that "
                   "should turn at gamma_dot/2 turns at half that rate at K = 3.3e5 and at a fifth or less at 2.8e6 on "
@@ -70,6 +72,8 @@ void warn_of_area_locking(RunSummary& r, const Scene& sc) {
     }
   }
 }
+
+}  // namespace
 
 // Resolution and wrinkling of each capsule at the end (or at the last good state of a failed run).
 // Resolution: Peskin's rule wants node spacings below h/2, which the paper's own 7,778-node mesh
@@ -98,12 +102,15 @@ void assess_membranes(RunSummary& r, const Scene& sc, const MembraneForces& memb
   }
 }
 
+namespace {
+
 // The spec layer refuses time steps the explicit advection cannot take; this says whether the grid
 // resolves the flow at all.
-void warn_of_unresolved_inertia(RunSummary& r, const Scene& sc) {
+void warn_of_unresolved_inertia(std::vector<RunWarning>& warnings, const Scene& sc) {
+  if (!(sc.flow.reynolds > 0)) return;
   const InertiaLimits in = inertia_limits(sc);
   if (in.cell_reynolds > max_resolved_cell_reynolds)
-    r.warnings.push_back(
+    warnings.push_back(
         {"unresolved_inertia",
          "the cell Reynolds number reynolds * U * h = " + message_number(in.cell_reynolds) + " (U = " + message_number(in.speed) +
              ", the shear's largest speed) is above " + message_number(max_resolved_cell_reynolds) +
@@ -111,6 +118,15 @@ void warn_of_unresolved_inertia(RunSummary& r, const Scene& sc) {
              "cells; refine the grid to N >= " +
              std::to_string(int(std::ceil(sc.flow.reynolds * in.speed * sc.domain.box / max_resolved_cell_reynolds))) +
              " or lower reynolds"});
+}
+
+}  // namespace
+
+std::vector<RunWarning> scene_warnings(const Scene& sc) {
+  std::vector<RunWarning> warnings;
+  warn_of_unresolved_inertia(warnings, sc);
+  warn_of_area_locking(warnings, sc);
+  return warnings;
 }
 
 }  // namespace ghostflow::sim

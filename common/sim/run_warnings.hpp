@@ -14,12 +14,13 @@ namespace ghostflow::sim {
 
 // capsules_in_contact: the closest approach of the run, when below h.
 void assess_contact(RunSummary& r, const ClosestApproach& closest, double h);
-// membrane_area_locking: an area modulus far above the viscous stress.
-void warn_of_area_locking(RunSummary& r, const Scene& sc);
+// What the scene alone says before anything runs (the dry run shows them, the run's result
+// carries them): membrane_area_locking, an area modulus far above the viscous stress, and
+// unresolved_inertia, a Navier-Stokes scene whose cell Reynolds number is past what the grid
+// resolves.
+std::vector<RunWarning> scene_warnings(const Scene& sc);
 // under_resolved_membrane and membrane_wrinkling, from each capsule's elements at x.
 void assess_membranes(RunSummary& r, const Scene& sc, const MembraneForces& membranes,
                       const std::vector<TriMesh>& reference, const Positions& x);
-// unresolved_inertia: a Navier-Stokes run whose cell Reynolds number is past what the grid resolves.
-void warn_of_unresolved_inertia(RunSummary& r, const Scene& sc);
 
 }  // namespace ghostflow::sim

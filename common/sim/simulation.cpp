@@ -135,8 +135,7 @@ RunSummary run_simulation(const Scene& job, ResultSink& sink, const Checkpoint* 
   const auto integrator = make_time_integrator(sc.numerics);
   if (linearly_implicit(sc.numerics.integrator))
     r.implicit = ImplicitSolveStats{.tolerance = sc.numerics.implicit_tolerance};
-  if (sc.flow.reynolds > 0) warn_of_unresolved_inertia(r, sc);
-  warn_of_area_locking(r, sc);
+  for (auto& w : scene_warnings(sc)) r.warnings.push_back(std::move(w));
   // The positions at the start of the current step: the last state that passed every check, kept
   // for the snapshot of a failed run.
   Positions x_good = x;

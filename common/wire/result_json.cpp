@@ -225,11 +225,7 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
     r["capsules"] = all;
   }
 
-  if (!summary.warnings.empty()) {
-    json w = json::array();
-    for (const auto& warning : summary.warnings) w.push_back({{"code", warning.code}, {"message", warning.message}});
-    r["warnings"] = w;
-  }
+  if (!summary.warnings.empty()) r["warnings"] = warnings_json(summary.warnings);
 
   json runtime = {{"steps", summary.steps}};
   if (summary.time_step.dt > 0) runtime["time_step"] = time_step_json(summary.time_step);
@@ -265,6 +261,12 @@ json result_json(const std::string& id, const json& normalised_spec, const sim::
   r["derived"] = derived;
   r["work"] = work_json(summary.work);
   return r;
+}
+
+json warnings_json(const std::vector<sim::RunWarning>& warnings) {
+  json w = json::array();
+  for (const auto& warning : warnings) w.push_back({{"code", warning.code}, {"message", warning.message}});
+  return w;
 }
 
 json spec_error_json(const spec::SpecException& e) {

@@ -19,6 +19,10 @@ nlohmann::json result_json(const std::string& id, const nlohmann::json& normalis
                            const sim::RunSummary& summary, const sim::MemorySink& sink,
                            const std::vector<std::pair<double, std::string>>& snapshot_files);
 
+// [{"code", "message"}, ...]: a run's warnings (the result's "warnings"), or a scene's before it
+// runs (the dry run's).
+nlohmann::json warnings_json(const std::vector<sim::RunWarning>& warnings);
+
 // {"error": {code, message, path} (the first error), "errors": [every error]}.
 nlohmann::json spec_error_json(const spec::SpecException& e);
 

@@ -10,8 +10,10 @@
 #include "api/sweep_endpoints.hpp"
 #include "api/user_quota.hpp"
 #include "log_text.hpp"
+#include "sim/run_warnings.hpp"
 #include "store/unix_time.hpp"
 #include "wire/error_result.hpp"
+#include "wire/result_json.hpp"
 #include "wire/time_step_json.hpp"
 
 #include <spdlog/spdlog.h>
@@ -29,12 +31,15 @@ constexpr const char* queue_full_retry_after_s = "30";
 
 // The time step is the prediction the job was admitted on: for "dt": "auto" the run recomputes
 // its explicit limit by power iteration (runtime.time_step in the result).
+// With what the scene alone says before it runs (sim/run_warnings.hpp): the run's result would
+// carry the same warnings.
 ApiResponse dry_run(const AdmittedJob& job, const CostConstants& cost, const KnownFftPlans& known) {
   return json_response(200, {{"dry_run", true},
                              {"spec", job.normalised},
                              {"priority", job.priority},
                              {"time_step", wire::time_step_json(sim::predict_time_step(job.scene))},
-                             {"estimate", to_json(estimate_cost(job.scene, cost, known))}});
+                             {"estimate", to_json(estimate_cost(job.scene, cost, known))},
+                             {"warnings", wire::warnings_json(sim::scene_warnings(job.scene))}});
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include <filesystem>
 
 #include <sstream>
@@ -158,6 +160,28 @@ TEST_CASE("the job list filters by status, is newest first and pages with a tota
   CHECK(d.get("/v1/jobs?status=queued,running").json().at("total") == 0);
   CHECK(d.get("/v1/jobs?status=finished").status == 400);
   CHECK(d.get("/v1/jobs?limit=0").status == 400);
+}
+
+TEST_CASE("a dry run shows the warnings the scene alone gives, as the run's result would carry them", "[integration]") {
+  TempDir dir;
+  Daemon d(dir.path(), {"--workers", "1"});
+  std::ifstream in(std::string(GHOSTFLOW_SOURCE_DIR) + "/schema/examples/oblate_red_cell_modulus.json");
+  const json red_cell = json::parse(in);
+  const json body = d.post("/v1/jobs?dry_run=true", red_cell.dump()).json();
+  INFO(body.dump());
+  REQUIRE(body.at("warnings").size() == 1);
+  CHECK(body.at("warnings")[0].at("code") == "membrane_area_locking");
+  CHECK(d.post("/v1/jobs?dry_run=true", tiny_job(0.02).dump()).json().at("warnings").empty());
+  // A Navier-Stokes scene whose grid does not resolve its inertia.
+  json fast = tiny_job(0.02);
+  fast["flow"]["reynolds"] = 50;
+  fast["time"]["dt"] = 0.0005;
+  fast["outputs"]["every"] = 0.01;
+  const json inertia = d.post("/v1/jobs?dry_run=true", fast.dump()).json();
+  INFO(inertia.dump());
+  bool unresolved = false;
+  for (const auto& w : inertia.at("warnings")) unresolved = unresolved || w.at("code") == "unresolved_inertia";
+  CHECK(unresolved);
 }
 
 TEST_CASE("a dry run returns the normalised spec and estimates without queueing anything", "[integration]") {
