@@ -34,6 +34,10 @@ inline std::vector<std::string> integrator_names() {
 
 inline const FieldDoc name = declare(field("/name", F::string, "label of the job; names its output files: letters, digits, space and . _ - + = , : ( )")
                                   .at_most_chars(max_name_length).by_default("job"));
+// The queue's, not the engine's: the daemon takes it out of the job (take_priority) before it is
+// stored; a job that still carries it is read all the same.
+inline const FieldDoc priority = declare(field("/priority", F::integer, "queue priority: higher runs first, FIFO among equals; or ?priority=N on POST /v1/jobs; one for a whole sweep, which may not vary it")
+                                      .ge(min_priority).le(max_priority).by_default(0));
 inline const FieldDoc capsule = declare(field("/capsule", F::object, "one capsule: shape, mesh, membrane and center; required unless capsules is given"));
 inline const FieldDoc capsules = declare(field("/capsules", F::array, "several capsules, each an object like capsule; instead of capsule")
                                       .of(F::object).at_most_items(max_capsules));

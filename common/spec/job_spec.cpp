@@ -476,6 +476,7 @@ sim::Scene parse_job(const json& job) {
   sim::Scene s;
   const bool name_given = r.has(doc::name);
   s.name = r.string(doc::name).value_or("job");
+  r.integer(doc::priority);  // the queue's: checked here, taken by take_priority
   if (name_given) check_name(r, s.name);
   const bool several = r.has(doc::capsules);
   const bool shape_ok = read_capsules(r, s);
@@ -497,6 +498,16 @@ sim::Scene parse_job(const json& job) {
 
   if (!errors.empty()) throw SpecException(std::move(errors));
   return s;
+}
+
+std::optional<int> take_priority(json& job, std::vector<SpecError>& errors) {
+  if (!job.is_object() || !job.contains("priority")) return std::nullopt;
+  // Read as the declaration says, on an object of that field alone (its other fields are the
+  // job's, read by parse_job).
+  const json alone = {{"priority", job["priority"]}};
+  job.erase("priority");
+  FieldReader r(alone, "", errors);
+  return r.integer(doc::priority);
 }
 
 }  // namespace ghostflow::spec

@@ -10,6 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+#include <vector>
+
 namespace ghostflow::spec {
 
 // Most time steps one job may take (a guard against a typo in dt, not a physical limit).
@@ -32,6 +35,12 @@ sim::Scene parse_job(const nlohmann::json& job);
 // The spec as run. `original` is the job as submitted (already accepted by parse_job); only its
 // physical membrane inputs are taken from it, everything else comes from the scene.
 nlohmann::json normalised_spec(const sim::Scene& scene, const nlohmann::json& original);
+
+// Queue priority (the "priority" field): higher runs first, FIFO among equals.
+inline constexpr int min_priority = -1000, max_priority = 1000;
+// Takes "priority" out of a job, checked as its declaration says (an integer in [min_priority,
+// max_priority], else an error at /priority); nullopt when the job has none.
+std::optional<int> take_priority(nlohmann::json& job, std::vector<SpecError>& errors);
 
 // The scene of a normalised spec (as stored with every job). Its membranes carry G (and beta, kb)
 // next to the physical inputs they came from, which parse_job would call conflicting: the echoes

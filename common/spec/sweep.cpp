@@ -88,6 +88,14 @@ SweepPlan::SweepPlan(const json& job) {
       report(errors, {where, "invalid_path", "a sweep cannot sweep itself"});
       continue;
     }
+    // One priority for the whole sweep: varying it would give a user any priority through one
+    // submission, past their ceiling's single check.
+    if (key == "priority") {
+      report(errors, {where, "invalid_path",
+                      "the priority is the queue's, not the job's: give it once for the whole sweep (\"priority\" or "
+                      "?priority=)"});
+      continue;
+    }
     if (const std::string problem = path_problem(job, key); !problem.empty()) {
       report(errors, {where, "invalid_path", problem});
       continue;

@@ -18,24 +18,6 @@ int threads_for(const json& job, int threads_per_job) {
 
 }  // namespace
 
-std::optional<int> take_priority(json& job, std::vector<spec::SpecError>& errors) {
-  if (!job.is_object() || !job.contains("priority")) return std::nullopt;
-  const json p = job["priority"];
-  job.erase("priority");
-  std::string range = "[";  // built in steps: GCC 12 warns falsely (-Wrestrict) on "[" + to_string(...)
-  range += std::to_string(min_priority) + ", " + std::to_string(max_priority) + "]";
-  if (!p.is_number_integer()) {
-    errors.push_back({"/priority", "wrong_type", std::string("must be an integer in ") + range + " (got " + p.type_name() + ")"});
-    return std::nullopt;
-  }
-  const auto v = p.get<long long>();
-  if (v < min_priority || v > max_priority) {
-    errors.push_back({"/priority", "out_of_range", "must be in " + range + " (got " + std::to_string(v) + ")"});
-    return std::nullopt;
-  }
-  return int(v);
-}
-
 std::variant<json, ApiResponse> parse_body(const std::string& body) {
   auto parsed = spec::parse_json_input(body);
   if (auto* error = std::get_if<spec::JsonInputError>(&parsed)) return api_error(error->code, error->message);

@@ -3,12 +3,13 @@
 // JSON, 422 (with JSON paths) when the spec layer or this server's limits reject it. Shared by
 // POST /v1/jobs and its dry run, so that a dry run answers exactly what a submission would.
 //
-// "priority" is the queue's business, not the spec's: it comes from ?priority=N or a top-level
-// "priority" key, which is removed before the spec layer sees the job (the query wins when both
-// are given).
+// The priority is the queue's: it comes from ?priority=N or a top-level "priority" key, which the
+// spec layer declares and checks (spec::take_priority) and which is taken out of the stored job
+// (the query wins when both are given).
 #include "api/server_limits.hpp"
 #include "http/api_message.hpp"
 #include "sim/scene.hpp"
+#include "spec/job_spec.hpp"
 #include "spec/spec_error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -20,8 +21,9 @@
 
 namespace ghostflow::server {
 
-// Queue priority: higher runs first, FIFO among equals.
-inline constexpr int min_priority = -1000, max_priority = 1000;
+using spec::max_priority;
+using spec::min_priority;
+using spec::take_priority;
 
 struct AdmittedJob {
   nlohmann::json spec;        // as submitted, without "priority"
@@ -43,9 +45,6 @@ std::variant<AdmittedJob, ApiResponse> admit_job_value(nlohmann::json job, std::
                                                        const std::string& context = "",
                                                        const std::string& path_prefix = "");
 
-// Takes "priority" out of a job; records an error (path /priority) if it is not an integer in
-// [min_priority, max_priority]. Nothing when the job has none.
-std::optional<int> take_priority(nlohmann::json& job, std::vector<spec::SpecError>& errors);
 
 // The body as JSON, or the 400 refusing it (malformed_json, json_too_complex): parsed within
 // spec::JsonLimits, so that nothing deeper or larger than a job can hold is ever built.

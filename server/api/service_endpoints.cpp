@@ -81,13 +81,6 @@ ApiResponse user_me(ApiContext& ctx, const ApiCall& call) {
 ApiResponse job_schema(ApiContext& ctx, const ApiCall&) {
   json fields = json::array();
   for (const auto& f : spec::documented_fields()) fields.push_back(spec::to_json(f));
-  // Read by the queue, not the spec layer (see api/job_admission.hpp), but a job may carry it.
-  fields.push_back(spec::to_json(
-      spec::field("/priority", spec::FieldType::integer,
-                  "queue priority: higher runs first, FIFO among equals; or ?priority=N on POST /v1/jobs")
-          .ge(min_priority)
-          .le(max_priority)
-          .by_default(0)));
   json body = {{"fields", fields}, {"limits", limits_json(ctx.limits)}};
   if (!embedded::job_schema.empty()) body["json_schema"] = json::parse(embedded::job_schema, nullptr, false);
   return json_response(200, body);

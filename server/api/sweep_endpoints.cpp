@@ -90,13 +90,8 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   const auto body_priority = take_priority(body, priority_errors);
   if (!priority_errors.empty()) return spec_error_response(spec::SpecException(std::move(priority_errors)));
   if (!query_priority && body_priority) query_priority = *body_priority;
-  // Nor may a sweep vary it: one priority for the whole sweep, checked once against the caller's
-  // ceiling below.
-  if (body.contains("sweep") && body["sweep"].is_object() && body["sweep"].contains("priority"))
-    return spec_error_response(spec::SpecException(
-        {{"/sweep/priority", "invalid_path",
-          "the priority is the queue's, not the job's: give it once for the whole sweep (\"priority\" or "
-          "?priority=)"}}));
+  // Nor may a sweep vary it (the sweep's plan refuses that): one priority for the whole sweep,
+  // checked against the caller's ceiling below.
   std::optional<spec::SweepPlan> plan;
   try {
     plan.emplace(body);

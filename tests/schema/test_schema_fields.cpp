@@ -139,9 +139,6 @@ TEST_CASE("each declared job field is in job.schema.json with the same type, bou
 TEST_CASE("job.schema.json has no property that job_fields.hpp does not declare", "[schema]") {
   std::set<std::string> declared;
   for (const FieldDoc& f : documented_fields()) declared.insert(f.path);
-  // The queue's field, which a body to POST /v1/jobs may carry: the daemon takes it out before
-  // the spec layer reads the job (GET /v1/schema documents it beside the declared fields).
-  declared.insert("/priority");
   std::vector<std::string> properties;
   collect_properties(resolve(job_schema()), "", properties);
   CHECK(properties.size() == declared.size());

@@ -560,3 +560,21 @@ TEST_CASE("a refusal quotes the value as given and adds no second cause of its o
     CHECK(e.path.rfind("/outputs/series", 0) == 0);
   }
 }
+
+TEST_CASE("the priority is taken out of a job as its declaration says, an integer from -1000 to 1000", "[spec]") {
+  std::vector<SpecError> errors;
+  json job = json::parse(R"({"priority": 5, "name": "p"})");
+  CHECK(take_priority(job, errors) == 5);
+  CHECK_FALSE(job.contains("priority"));
+  CHECK(errors.empty());
+  json none = json::parse(R"({"name": "p"})");
+  CHECK_FALSE(take_priority(none, errors));
+  for (const char* bad : {R"({"priority": "high"})", R"({"priority": 1001})", R"({"priority": 1.5})"}) {
+    INFO(bad);
+    json j = json::parse(bad);
+    std::vector<SpecError> e;
+    CHECK_FALSE(take_priority(j, e));
+    REQUIRE(e.size() == 1);
+    CHECK(e[0].path == "/priority");
+  }
+}

@@ -159,3 +159,15 @@ TEST_CASE("a sweep plan builds child k on demand in the documented order", "[spe
   long_name["sweep"] = {{"name", {std::string(500, 'n')}}};
   CHECK(ghostflow::spec::describe_settings(ghostflow::spec::SweepPlan(long_name).child(0)).size() < 100);
 }
+
+TEST_CASE("a sweep may not vary the priority: one for the whole sweep", "[spec]") {
+  const json job = json::parse(R"({"name": "s", "sweep": {"priority": [0, 1000]}})");
+  try {
+    SweepPlan plan(job);
+    FAIL("a sweep over the priority was accepted");
+  } catch (const SpecException& e) {
+    REQUIRE(!e.errors().empty());
+    CHECK(e.errors()[0].path == "/sweep/priority");
+    CHECK(e.errors()[0].code == "invalid_path");
+  }
+}
