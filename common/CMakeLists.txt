@@ -1,5 +1,7 @@
-# The engine: FFTW, Eigen, OpenMP and the standard library only (no JSON, HTTP or SQLite).
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+# The engine: FFTW, Eigen, OpenMP and the standard library only (no JSON, HTTP or SQLite). Its
+# folders are its layers: fluid, coupling, membrane, time, diagnostics, run, reference (and the
+# scene and state types they share at the top).
+file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(ghostflow_sim STATIC ${SIM_SOURCES})
 target_include_directories(ghostflow_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostflow_sim PUBLIC Eigen3::Eigen PkgConfig::FFTW3 ${FFTW3_OMP_LIB} OpenMP::OpenMP_CXX)

@@ -3,7 +3,7 @@
 #include "jobs/job_process_protocol.hpp"
 #include "jobs/wisdom_file.hpp"
 #include "run_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/result_json.hpp"
 

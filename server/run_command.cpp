@@ -1,7 +1,7 @@
 #include "run_command.hpp"
 
 #include "run_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "spec/json_input.hpp"
 #include "wire/result_json.hpp"

@@ -2,7 +2,7 @@
 // The sink of `ghostflowd run`: keeps the results in memory for the final JSON, writes VTK
 // snapshots to files as they come (they are large), logs progress on stderr about once a
 // second, and stops the run within one step after SIGINT or SIGTERM.
-#include "sim/result_sink.hpp"
+#include "sim/run/result_sink.hpp"
 
 #include <chrono>
 #include <filesystem>

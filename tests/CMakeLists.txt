@@ -34,12 +34,13 @@ endfunction()
 
 # Unit and validation tests of the engine, the spec layer and the wire (JSON) layer. Test cases tagged [long] are the
 # slow validation runs: registered under the ctest label `long`, which the default run excludes.
-file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp
+# tests/sim mirrors the engine's folders.
+file(GLOB_RECURSE SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
-add_executable(ghostflow_tests ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp
+add_executable(ghostflow_tests ${SIM_TEST_SOURCES} ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map/stability_map.cpp)
-target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce
+target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce
                            ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map)
 target_link_libraries(ghostflow_tests PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim ghostflow_test_main)
 target_compile_definitions(ghostflow_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

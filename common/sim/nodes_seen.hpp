@@ -3,7 +3,7 @@
 // array), to tell whether a later call is at the same positions: the products of a Krylov solve
 // (and of the power iteration) all act at one x, and the step's force evaluation at that x
 // precedes them.
-#include "types.hpp"
+#include "sim/types.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "sim/scene.hpp"
 
 namespace ghostflow::sim {
 

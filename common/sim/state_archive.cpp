@@ -1,4 +1,4 @@
-#include "state_archive.hpp"
+#include "sim/state_archive.hpp"
 
 #include <cstring>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 // that wrote it, and the header's format version and the run's shape (checkpoint.cpp) turn any
 // other bytes into an error instead of a wrong state. The reader checks every length against what
 // is left before it allocates.
-#include "types.hpp"
+#include "sim/types.hpp"
 
 #include <cstdint>
 #include <optional>

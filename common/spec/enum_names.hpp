@@ -2,7 +2,7 @@
 // The names of the spec's enums, in one place for reading a job (read_enum) and for writing the
 // normalised spec (name_of).
 #include "field_reader.hpp"
-#include "sim/integrator_traits.hpp"
+#include "sim/time/integrator_traits.hpp"
 #include "sim/scene.hpp"
 
 #include <span>

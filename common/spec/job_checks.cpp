@@ -3,10 +3,10 @@
 #include "job_fields.hpp"
 #include "job_spec.hpp"
 #include "json_input.hpp"
-#include "sim/integrator_traits.hpp"
-#include "sim/inertia_limits.hpp"
-#include "sim/periodic_grid.hpp"
-#include "sim/time_step_choice.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/time/inertia_limits.hpp"
+#include "sim/fluid/periodic_grid.hpp"
+#include "sim/time/time_step_choice.hpp"
 
 #include <array>
 #include <cctype>

@@ -6,8 +6,8 @@
 // with documented_fields() once, in this order.
 #include "field_reader.hpp"
 #include "job_spec.hpp"
-#include "sim/integrator_traits.hpp"
-#include "sim/observables.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/diagnostics/observables.hpp"
 
 #include <nlohmann/json.hpp>
 

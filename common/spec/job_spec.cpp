@@ -3,12 +3,12 @@
 #include "enum_names.hpp"
 #include "job_checks.hpp"
 #include "job_fields.hpp"
-#include "sim/initial_mesh.hpp"
-#include "sim/integrator_traits.hpp"
-#include "sim/companion_run.hpp"
-#include "sim/geometry.hpp"
-#include "sim/mesh.hpp"
-#include "sim/observables.hpp"
+#include "sim/membrane/initial_mesh.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/run/companion_run.hpp"
+#include "sim/membrane/geometry.hpp"
+#include "sim/membrane/mesh.hpp"
+#include "sim/diagnostics/observables.hpp"
 
 #include <algorithm>
 #include <cmath>

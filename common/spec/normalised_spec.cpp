@@ -3,8 +3,8 @@
 #include "job_spec.hpp"
 
 #include "enum_names.hpp"
-#include "sim/integrator_traits.hpp"
-#include "sim/observables.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/diagnostics/observables.hpp"
 
 namespace ghostflow::spec {
 

@@ -9,8 +9,8 @@
 //   comparisons  every value compared, from every reference: quantity, t, ours, value, difference,
 //                rel_error, source
 #include "final_values.hpp"
-#include "sim/result_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/result_sink.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 #include "companion_json.hpp"
 
-#include "sim/companion_run.hpp"
+#include "sim/run/companion_run.hpp"
 
 #include <cmath>
 #include <optional>

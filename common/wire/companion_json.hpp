@@ -15,7 +15,7 @@
 //                        richardson), else by the companion; tolerance_met is absent when neither
 //                        gives one
 #include "final_values.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 #include "final_values.hpp"
 
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 
 #include <cmath>
 

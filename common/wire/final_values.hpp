@@ -9,8 +9,8 @@
 //   element_area_max_change, _min_change           error means something: 1.0012 vs 1.0013 is 8 %)
 //   tank_treading_period                           gd*tau, eqs 35-37
 //   strain_fraction_within_0.75pct                 area fraction with |E/E0 - 1| < 0.75 % (Table IV)
-#include "sim/result_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/result_sink.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <map>
 #include <optional>

@@ -3,7 +3,7 @@
 #include "accuracy_json.hpp"
 #include "companion_json.hpp"
 #include "final_values.hpp"
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "time_step_json.hpp"
 
 #include <cmath>

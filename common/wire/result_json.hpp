@@ -2,8 +2,8 @@
 // The result of a job as clients receive it (GET /v1/jobs/{id}/result, `ghostflowd run` stdout),
 // in the shape docs/api.md documents (schema/result.schema.json). Only the parts the job produced are present, and no
 // number in it is ever NaN or infinite (JSON has no such numbers; nlohmann would write null).
-#include "sim/result_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/result_sink.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/spec_error.hpp"
 
 #include <nlohmann/json.hpp>

@@ -2,8 +2,8 @@
 
 #include "accuracy_json.hpp"
 #include "companion_json.hpp"
-#include "sim/observables.hpp"
-#include "sim/richardson.hpp"
+#include "sim/diagnostics/observables.hpp"
+#include "sim/reference/richardson.hpp"
 
 #include <cmath>
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 // The time step a run took and why (sim/time_step_choice.hpp), as the result's runtime.time_step
 // and the dry run's time_step report it.
-#include "sim/time_step_choice.hpp"
+#include "sim/time/time_step_choice.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 #include "api/cost_calibration.hpp"
 
-#include "sim/initial_mesh.hpp"
-#include "sim/coupled_system.hpp"
+#include "sim/membrane/initial_mesh.hpp"
+#include "sim/coupling/coupled_system.hpp"
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>

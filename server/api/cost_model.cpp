@@ -1,11 +1,11 @@
 #include "api/cost_model.hpp"
 
-#include "sim/integrator_traits.hpp"
-#include "sim/companion_run.hpp"
-#include "sim/fluid_solver.hpp"
-#include "sim/observables.hpp"
-#include "sim/stable_dt_estimate.hpp"
-#include "sim/time_step_choice.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/run/companion_run.hpp"
+#include "sim/fluid/fluid_solver.hpp"
+#include "sim/diagnostics/observables.hpp"
+#include "sim/time/stable_dt_estimate.hpp"
+#include "sim/time/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +123,7 @@ CostEstimate estimate_cost(const sim::Scene& sc, const CostConstants& k, const K
     c.elements += 12 * n * n;
   }
 
-  // The solver's own count of its grid fields (common/sim/fluid_solver.hpp).
+  // The solver's own count of its grid fields (common/sim/fluid/fluid_solver.hpp).
   const bool navier_stokes = sc.flow.reynolds > 0;
   c.fluid_bytes = sim::fluid_solver_bytes(sim::PeriodicGrid(int(N), sc.domain.box), navier_stokes);
   if (sc.flow.driver == sim::Driver::force_planes) c.fluid_bytes += N * double_bytes;

@@ -10,7 +10,7 @@
 #include "api/sweep_endpoints.hpp"
 #include "api/user_quota.hpp"
 #include "log_text.hpp"
-#include "sim/run_warnings.hpp"
+#include "sim/run/run_warnings.hpp"
 #include "store/unix_time.hpp"
 #include "wire/error_result.hpp"
 #include "wire/result_json.hpp"

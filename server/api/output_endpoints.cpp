@@ -6,7 +6,7 @@
 #include "api/series_table.hpp"
 #include "api/sweep_endpoints.hpp"
 #include "log_text.hpp"
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "store/output_tables.hpp"
 #include "wire/sweep_table.hpp"
 

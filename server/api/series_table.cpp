@@ -1,6 +1,6 @@
 #include "api/series_table.hpp"
 
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "spec/job_spec.hpp"
 
 #include <utility>

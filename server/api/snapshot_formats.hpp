@@ -1,6 +1,6 @@
 #pragma once
 // The other forms the API serves a job's snapshots in, made from the legacy VTK files its run
-// wrote (common/sim/vtk_writer.cpp): each one as VTK XML PolyData (.vtp), and a ParaView
+// wrote (common/sim/diagnostics/vtk_writer.cpp): each one as VTK XML PolyData (.vtp), and a ParaView
 // collection (.pvd) that ties them into one time series. A .pvd can only hold XML datasets
 // (ParaView's collection reader picks a reader by extension, and knows no legacy .vtk), hence
 // the .vtp.

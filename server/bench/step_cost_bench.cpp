@@ -8,12 +8,12 @@
 //
 // --bending KB adds Helfrich bending of modulus kb = KB (c0 = 0) to the membrane: the forces
 // column then holds the elastic and the bending term.
-#include "sim/coupled_system.hpp"
-#include "sim/cross_section.hpp"
-#include "sim/fft_pair.hpp"
-#include "sim/geometry.hpp"
-#include "sim/initial_mesh.hpp"
-#include "sim/simulation.hpp"
+#include "sim/coupling/coupled_system.hpp"
+#include "sim/diagnostics/cross_section.hpp"
+#include "sim/fluid/fft_pair.hpp"
+#include "sim/membrane/geometry.hpp"
+#include "sim/membrane/initial_mesh.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

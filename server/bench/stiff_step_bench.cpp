@@ -7,8 +7,8 @@
 // semi-implicit step with the area term on node patches.
 //
 //   ghostflow_stiff_bench [--threads 2] [--n 24] [--steps 6]
-#include "sim/simulation.hpp"
-#include "sim/stable_dt_estimate.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/time/stable_dt_estimate.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -6,7 +6,7 @@
 // on stdout with frames, one per thing the engine produced, in order: a kind byte, a 64-bit
 // length and the payload (JSON, except a checkpoint's state). Its logs go to stderr. The daemon
 // alone writes SQLite; the child only writes its VTK files.
-#include "sim/result_sink.hpp"
+#include "sim/run/result_sink.hpp"
 
 #include <nlohmann/json.hpp>
 

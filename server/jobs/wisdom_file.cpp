@@ -2,7 +2,7 @@
 
 #include "store/fft_plan_table.hpp"
 
-#include "sim/fft_plans.hpp"
+#include "sim/fluid/fft_plans.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -1,7 +1,7 @@
 #include "plan/observation_store.hpp"
 
-#include "sim/companion_run.hpp"
-#include "sim/time_step_choice.hpp"
+#include "sim/run/companion_run.hpp"
+#include "sim/time/time_step_choice.hpp"
 #include "spec/job_spec.hpp"
 
 #include <cmath>

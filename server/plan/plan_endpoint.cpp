@@ -6,7 +6,7 @@
 #include "api/sweep_endpoints.hpp"
 #include "plan/observation_store.hpp"
 #include "plan/planner.hpp"
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "spec/job_spec.hpp"
 
 #include <algorithm>

@@ -2,12 +2,12 @@
 
 #include "api/cost_model.hpp"
 #include "api/job_admission.hpp"
-#include "sim/integrator_traits.hpp"
-#include "sim/companion_run.hpp"
-#include "sim/mesh.hpp"
-#include "sim/initial_mesh.hpp"
-#include "sim/simulation.hpp"
-#include "sim/time_step_choice.hpp"
+#include "sim/time/integrator_traits.hpp"
+#include "sim/run/companion_run.hpp"
+#include "sim/membrane/mesh.hpp"
+#include "sim/membrane/initial_mesh.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/time/time_step_choice.hpp"
 
 #include <algorithm>
 #include <cmath>

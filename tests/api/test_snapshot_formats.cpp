@@ -13,7 +13,7 @@ using namespace ghostflow::server;
 
 namespace {
 
-// What common/sim/vtk_writer.cpp writes for two triangles.
+// What common/sim/diagnostics/vtk_writer.cpp writes for two triangles.
 const std::string two_triangles =
     "# vtk DataFile Version 3.0\nghostflow membrane t=0.5\nASCII\nDATASET POLYDATA\nPOINTS 4 double\n"
     "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\nPOLYGONS 2 8\n3 0 1 2\n3 1 3 2\n"

@@ -37,7 +37,7 @@
 #include "jobs/store_sink.hpp"
 #include "jobs/worker_pool.hpp"
 #include "run_sink.hpp"
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "store/job_store.hpp"
 #include "store/migrations.hpp"

@@ -3,7 +3,7 @@
 // help text, unit, default, bounds and choices, and required where the declaration says so; and
 // the schema has no property that is not declared. Editing one without the other fails here.
 #include "schema_files.hpp"
-#include "sim/observables.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "spec/job_spec.hpp"
 
 #include <catch2/catch.hpp>

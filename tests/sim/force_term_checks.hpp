@@ -1,7 +1,7 @@
 #pragma once
 // Checks every force term's tests share.
-#include "sim/force_term.hpp"
-#include "sim/mesh.hpp"
+#include "sim/membrane/force_term.hpp"
+#include "sim/membrane/mesh.hpp"
 
 #include <Eigen/Geometry>
 

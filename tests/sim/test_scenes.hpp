@@ -1,7 +1,7 @@
 #pragma once
 // Scenes shared by the engine's validation tests: a capsule in the paper's 4a box, Stokes,
 // force planes, two threads, the series the checks read.
-#include "sim/result_sink.hpp"
+#include "sim/run/result_sink.hpp"
 #include "sim/scene.hpp"
 
 namespace ghostflow::test {

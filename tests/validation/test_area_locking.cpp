@@ -2,7 +2,7 @@
 // with the flow, at about gamma_dot/2 (32 degrees per unit of gamma_dot t when soft, on this grid);
 // with the area modulus on each triangle and K = 3.3e5 eta gamma_dot a it turns at less than
 // half that (the triangles lock), on node patches at nearly the free rate (docs/results.md#stability).
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

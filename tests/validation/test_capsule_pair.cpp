@@ -3,7 +3,7 @@
 // that one encounter ends before either capsule meets the other's periodic image. Stokes flow is
 // reversible for rigid spheres, which come back to their streamlines; deformable capsules end
 // farther apart (Lac, Morel & Barthes-Biesel, J. Fluid Mech. 573, 2007).
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

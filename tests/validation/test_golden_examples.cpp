@@ -5,7 +5,7 @@
 // differently in FFTW's vector code, hence the 1e-12 bound; how many matched exactly is printed.
 // GHOSTFLOW_WRITE_GOLDEN=1 writes the file anew (after a change of the physics, said why in its
 // commit).
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/result_json.hpp"
 

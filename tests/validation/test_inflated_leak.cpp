@@ -4,7 +4,7 @@
 // membrane; the leak is the method's and falls with the grid spacing (docs/method.md, "The method":
 // 0.26 % on 32^3 and 0.10 % on 64^3 by gamma_dot t = 1), while the same sphere stress-free
 // barely leaks at all.
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // against Jeffery's orbit, and the two regimes it shows at viscosity ratio 1 without bending,
 // tumbling at low capillary number and swinging at higher (Dupont et al., J. Fluid Mech. 2016),
 // read from both the inclination and the membrane's own material points.
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Long validation runs (ctest label `long`, tag [long]): the paper's refinement checks and the
 // long tank-treading runs that the default suite is too short for. Each prints what it measured.
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "../sim/test_scenes.hpp"
 
 #include <catch2/catch.hpp>

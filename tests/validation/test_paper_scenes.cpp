@@ -2,7 +2,7 @@
 // schema/examples/paper/: the checkpoints of Figs 5 and 6 and Tables II-IV, each against the
 // number the paper prints and within the spread its own refinement studies show. Each prints what
 // it measured; the reproduction record (tests/validation/reproduce) tabulates all of them.
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/final_values.hpp"
 

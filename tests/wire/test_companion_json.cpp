@@ -3,7 +3,7 @@
 // tolerance verdict names what judged it.
 #include "wire/companion_json.hpp"
 
-#include "sim/companion_run.hpp"
+#include "sim/run/companion_run.hpp"
 
 #include <catch2/catch.hpp>
 

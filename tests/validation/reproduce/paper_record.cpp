@@ -1,6 +1,6 @@
 #include "paper_record.hpp"
 
-#include "sim/orientation_tracker.hpp"
+#include "sim/diagnostics/orientation_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 // can be rewritten without running anything again.
 #include "paper_record.hpp"
 
-#include "sim/simulation.hpp"
+#include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/result_json.hpp"
 

@@ -1,7 +1,7 @@
 #include "stability_map.hpp"
 
-#include "sim/simulation.hpp"
-#include "sim/time_step_choice.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/time/time_step_choice.hpp"
 
 #include <cmath>
 #include <cstdio>
