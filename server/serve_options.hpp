@@ -1,7 +1,7 @@
 #pragma once
 // The options of `ghostflowd serve`, each declared once (flag, default, help) in
 // add_serve_options(); the same declarations read the --config file.
-#include "api/server_limits.hpp"
+#include "admission/server_limits.hpp"
 
 #include <CLI/CLI.hpp>
 

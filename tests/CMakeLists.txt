@@ -78,12 +78,13 @@ catch_discover_tests(ghostflow_auth_tests TEST_PREFIX "auth: ")
 # quoting; tests/api: the snapshot listing and formats; tests/server: the sbatch line, the job array's rendezvous, scontrol's answer and crash recovery's reading of a job's events), compiled from their sources, without a daemon.
 find_package(Threads REQUIRED)
 file(GLOB SERVER_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/server/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plan/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/files/*.cpp)
 add_executable(ghostflow_server_tests ${SERVER_UNIT_TEST_SOURCES}
                ${PROJECT_SOURCE_DIR}/server/http/connection_limits.cpp ${PROJECT_SOURCE_DIR}/server/http/reply_budget.cpp
                ${PROJECT_SOURCE_DIR}/server/log_text.cpp
                ${PROJECT_SOURCE_DIR}/server/http/request_origin.cpp ${PROJECT_SOURCE_DIR}/server/plan/error_model.cpp
-               ${PROJECT_SOURCE_DIR}/server/api/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
+               ${PROJECT_SOURCE_DIR}/server/files/snapshot_listing.cpp ${PROJECT_SOURCE_DIR}/server/api/snapshot_formats.cpp
                ${PROJECT_SOURCE_DIR}/server/files/no_follow.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/slurm_job.cpp ${PROJECT_SOURCE_DIR}/server/jobs/slurm_array.cpp
                ${PROJECT_SOURCE_DIR}/server/jobs/external_command.cpp ${PROJECT_SOURCE_DIR}/server/jobs/crash_recovery.cpp

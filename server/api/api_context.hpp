@@ -1,9 +1,9 @@
 #pragma once
 // What the API handlers share: a store connection of the calling thread's own, the worker pool (to wake it
 // and to cancel running jobs) and the daemon's settings.
-#include "api/cost_calibration.hpp"
+#include "admission/cost_calibration.hpp"
 #include "api/request_target.hpp"
-#include "api/server_limits.hpp"
+#include "admission/server_limits.hpp"
 #include "auth/access_policy.hpp"
 #include "auth/caller.hpp"
 #include "jobs/worker_pool.hpp"

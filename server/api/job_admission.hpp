@@ -6,7 +6,7 @@
 // The priority is the queue's: it comes from ?priority=N or a top-level "priority" key, which the
 // spec layer declares and checks (spec::take_priority) and which is taken out of the stored job
 // (the query wins when both are given).
-#include "api/server_limits.hpp"
+#include "admission/server_limits.hpp"
 #include "http/api_message.hpp"
 #include "sim/scene.hpp"
 #include "spec/job_spec.hpp"

@@ -3,7 +3,7 @@
 #include "api/api_error.hpp"
 #include "api/job_endpoints.hpp"
 #include "api/snapshot_formats.hpp"
-#include "api/snapshot_listing.hpp"
+#include "files/snapshot_listing.hpp"
 #include "run_sink.hpp"
 
 #include <memory>

@@ -2,11 +2,11 @@
 
 #include "api/access_control.hpp"
 #include "api/api_error.hpp"
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "api/job_endpoints.hpp"
 #include "api/job_json.hpp"
-#include "api/known_fft_plans.hpp"
+#include "admission/known_fft_plans.hpp"
 #include "api/list_page.hpp"
 #include "api/user_quota.hpp"
 #include "log_text.hpp"

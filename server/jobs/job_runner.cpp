@@ -1,7 +1,7 @@
 #include "jobs/job_runner.hpp"
 
-#include "api/cost_model.hpp"
-#include "api/known_fft_plans.hpp"
+#include "admission/cost_model.hpp"
+#include "admission/known_fft_plans.hpp"
 #include "jobs/crash_recovery.hpp"
 #include "jobs/job_process.hpp"
 #include "jobs/job_process_protocol.hpp"

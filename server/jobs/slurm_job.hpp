@@ -2,7 +2,7 @@
 // What the daemon asks of Slurm for one job and what it reads back, without running anything:
 // the sbatch command line (resources from the job's estimates), scontrol's and squeue's view of
 // the job, and the small files the daemon keeps beside it. slurm_executor.hpp runs the commands.
-#include "api/cost_calibration.hpp"
+#include "admission/cost_calibration.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "jobs/slurm_job.hpp"
 
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 
 #include <algorithm>
 #include <cmath>

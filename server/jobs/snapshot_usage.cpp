@@ -1,6 +1,6 @@
 #include "jobs/snapshot_usage.hpp"
 
-#include "api/snapshot_listing.hpp"
+#include "files/snapshot_listing.hpp"
 #include "files/no_follow.hpp"
 
 #include <charconv>

@@ -1,6 +1,6 @@
 #include "jobs/worker_pool.hpp"
 
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 #include "files/disk_space.hpp"
 #include "jobs/job_runner.hpp"
 #include "jobs/slurm_array.hpp"

@@ -2,7 +2,7 @@
 
 #include "api/api_error.hpp"
 #include "api/job_admission.hpp"
-#include "api/known_fft_plans.hpp"
+#include "admission/known_fft_plans.hpp"
 #include "api/sweep_endpoints.hpp"
 #include "plan/observation_store.hpp"
 #include "plan/planner.hpp"

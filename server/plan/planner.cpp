@@ -1,6 +1,6 @@
 #include "plan/planner.hpp"
 
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 #include "api/job_admission.hpp"
 #include "sim/time/integrator_traits.hpp"
 #include "sim/run/companion_run.hpp"

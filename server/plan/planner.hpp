@@ -6,9 +6,9 @@
 // the explicit steps take at most dt auto's stability bound (0.8 of the explicit limit), never
 // more. Its error comes from error_model.hpp, fitted on this daemon's observations of similar
 // scenes; its time from the cost model with this machine's calibrated constants.
-#include "api/cost_calibration.hpp"
-#include "api/cost_model.hpp"
-#include "api/server_limits.hpp"
+#include "admission/cost_calibration.hpp"
+#include "admission/cost_model.hpp"
+#include "admission/server_limits.hpp"
 #include "plan/error_model.hpp"
 #include "sim/scene.hpp"
 
@@ -52,7 +52,7 @@ const std::vector<int>& planned_grids();
 const std::vector<int>& planned_mesh_ns();
 const std::vector<std::string>& planned_integrators();
 
-// `known`: the grids whose FFTW plans this daemon's wisdom holds (api/cost_model.hpp), priced
+// `known`: the grids whose FFTW plans this daemon's wisdom holds (admission/cost_model.hpp), priced
 // without their planning.
 Plan make_plan(const PlanRequest& request, const ErrorModel& model, const ServerLimits& limits, int threads_per_job,
                const CostConstants& cost, const KnownFftPlans& known = {});

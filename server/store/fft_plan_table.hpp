@@ -2,7 +2,7 @@
 // The fft_plans table (schema/sql/008_fft_plans.sql): the grids (and thread counts) whose FFTW
 // plans this daemon's wisdom file holds, because a job on them succeeded. FFTW's measured planning
 // costs a solver 0.2-2 s the first time (24^3-128^3 here) and the reading of its wisdom next to
-// nothing after, so the cost model (api/cost_model.hpp) asks here before pricing it. A row
+// nothing after, so the cost model (admission/cost_model.hpp) asks here before pricing it. A row
 // says what a job planned, not what the wisdom file still holds: serve empties the table when it
 // starts and finds no wisdom file.
 #include "store/sqlite_db.hpp"

@@ -1,4 +1,4 @@
-#include "api/cost_calibration.hpp"
+#include "admission/cost_calibration.hpp"
 
 #include "sim/membrane/initial_mesh.hpp"
 #include "sim/coupling/coupled_system.hpp"

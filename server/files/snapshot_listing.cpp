@@ -1,4 +1,4 @@
-#include "api/snapshot_listing.hpp"
+#include "files/snapshot_listing.hpp"
 
 #include <algorithm>
 #include <cctype>

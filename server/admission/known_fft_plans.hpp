@@ -2,7 +2,7 @@
 // The cost model's question to the store: are the FFTW plans of this scene's solver already in
 // this daemon's wisdom (store/fft_plan_table.hpp)? Kept apart from the cost model, which prices
 // what it is told and knows nothing of SQLite.
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 #include "store/fft_plan_table.hpp"
 #include "store/sqlite_db.hpp"
 

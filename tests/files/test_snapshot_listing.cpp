@@ -1,6 +1,6 @@
 // Which files of a job's snapshot folder the API lists and serves, by name, and that a link
 // planted under the data directory is never followed.
-#include "api/snapshot_listing.hpp"
+#include "files/snapshot_listing.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,7 +4,7 @@
 // grows as N^3 log N, forces, spreading and interpolation as the number of membrane nodes.
 // The two constants are measured on this machine at the daemon's first start (cost_calibration);
 // read the estimate as "about", not as a promise.
-#include "api/cost_calibration.hpp"
+#include "admission/cost_calibration.hpp"
 #include "sim/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -15,7 +15,7 @@ namespace ghostflow::server {
 
 // Whether this daemon's FFTW wisdom already holds the plans of the scene's solver (its grid,
 // thread count, Stokes or Navier-Stokes) at its planning effort (the store's answer:
-// api/known_fft_plans.hpp); empty: never, so every job is priced as the first on its grid.
+// admission/known_fft_plans.hpp); empty: never, so every job is priced as the first on its grid.
 using KnownFftPlans = std::function<bool(const sim::Scene&)>;
 
 struct CostEstimate {

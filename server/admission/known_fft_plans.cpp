@@ -1,4 +1,4 @@
-#include "api/known_fft_plans.hpp"
+#include "admission/known_fft_plans.hpp"
 
 namespace ghostflow::server {
 

@@ -1,8 +1,8 @@
-#include "api/server_limits.hpp"
+#include "admission/server_limits.hpp"
 
 #include "spec/field_reader.hpp"
 
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "api/cost_model.hpp"
+#include "admission/cost_model.hpp"
 
 #include "sim/time/integrator_traits.hpp"
 #include "sim/run/companion_run.hpp"
