@@ -60,7 +60,6 @@ target_include_directories(ghostflow_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ghostflow_auth PUBLIC ghostflow_store PRIVATE OpenSSL::Crypto ghostflow_boost)
 
 file(GLOB_RECURSE SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER SERVER_SOURCES EXCLUDE REGEX "/bench/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/store/")
 list(FILTER SERVER_SOURCES EXCLUDE REGEX "/auth/")
 # The web page and the example jobs as a library of their own: the daemon and the API's fuzz
@@ -75,9 +74,3 @@ target_link_libraries(ghostflowd PRIVATE ghostflow_embedded_files ghostflow_auth
                       spdlog::spdlog ghostflow_boost SQLite::SQLite3 Threads::Threads)
 install(TARGETS ghostflowd)
 
-if(GHOSTFLOW_BUILD_BENCH)
-  add_executable(ghostflow_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/step_cost_bench.cpp)
-  target_link_libraries(ghostflow_bench PRIVATE ghostflow_sim)
-  add_executable(ghostflow_stiff_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/stiff_step_bench.cpp)
-  target_link_libraries(ghostflow_stiff_bench PRIVATE ghostflow_sim)
-endif()

@@ -38,10 +38,10 @@ endfunction()
 file(GLOB_RECURSE SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/wire/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
-add_executable(ghostflow_tests ${SIM_TEST_SOURCES} ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce/paper_record.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map/stability_map.cpp)
-target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce
-                           ${CMAKE_CURRENT_SOURCE_DIR}/validation/stability_map)
+add_executable(ghostflow_tests ${SIM_TEST_SOURCES} ${TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tools/reproduce/paper_record.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/tools/stability_map/stability_map.cpp)
+target_include_directories(ghostflow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim ${CMAKE_CURRENT_SOURCE_DIR}/tools/reproduce
+                           ${CMAKE_CURRENT_SOURCE_DIR}/tools/stability_map)
 target_link_libraries(ghostflow_tests PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim ghostflow_test_main)
 target_compile_definitions(ghostflow_tests PRIVATE GHOSTFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GHOSTFLOWD_PATH="$<TARGET_FILE:ghostflowd>")
@@ -98,16 +98,25 @@ ghostflow_test_pch(ghostflow_server_tests)
 ghostflow_test_without_numerics(ghostflow_server_tests)
 catch_discover_tests(ghostflow_server_tests TEST_PREFIX "server: ")
 
+# The tools (tests/tools): the step-cost and stiff-step benchmarks, the reproduction record and the
+# stability map. Not tests: docs/results.md says what each prints and how long it takes.
+if(GHOSTFLOW_BUILD_BENCH)
+  add_executable(ghostflow_bench tools/bench/step_cost_bench.cpp)
+  target_link_libraries(ghostflow_bench PRIVATE ghostflow_sim)
+  add_executable(ghostflow_stiff_bench tools/bench/stiff_step_bench.cpp)
+  target_link_libraries(ghostflow_stiff_bench PRIVATE ghostflow_sim)
+endif()
+
 # The reproduction record of the paper (docs/results.md#the-reproduction-record): runs schema/examples/paper and writes
 # the Markdown table. A tool, not a test: docs/results.md says how long it takes.
-add_executable(ghostflow_reproduce validation/reproduce/reproduce_paper.cpp validation/reproduce/paper_record.cpp)
+add_executable(ghostflow_reproduce tools/reproduce/reproduce_paper.cpp tools/reproduce/paper_record.cpp)
 target_link_libraries(ghostflow_reproduce PRIVATE ghostflow_wire ghostflow_spec ghostflow_sim CLI11::CLI11)
-target_include_directories(ghostflow_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/reproduce)
+target_include_directories(ghostflow_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools/reproduce)
 
 # The stability map (docs/results.md#the-stability-map): every cell of shape x beta x G x integrator, printed as
 # the Markdown table. A tool, not a test: the long test runs a sample of its cells.
-add_executable(ghostflow_stability_map validation/stability_map/stability_map_main.cpp
-               validation/stability_map/stability_map.cpp)
+add_executable(ghostflow_stability_map tools/stability_map/stability_map_main.cpp
+               tools/stability_map/stability_map.cpp)
 target_link_libraries(ghostflow_stability_map PRIVATE ghostflow_sim CLI11::CLI11)
 
 # The JSON Schemas (tests/schema) and the command-line client (tests/cli).

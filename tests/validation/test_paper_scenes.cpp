@@ -1,7 +1,7 @@
 // Long validation runs (ctest label `long`) of the paper's own scenes, loaded from
 // schema/examples/paper/: the checkpoints of Figs 5 and 6 and Tables II-IV, each against the
 // number the paper prints and within the spread its own refinement studies show. Each prints what
-// it measured; the reproduction record (tests/validation/reproduce) tabulates all of them.
+// it measured; the reproduction record (tests/tools/reproduce) tabulates all of them.
 #include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
 #include "wire/final_values.hpp"
