@@ -2,7 +2,6 @@
 
 #include "api/api_error.hpp"
 #include "api/job_endpoints.hpp"
-#include "jobs/job_removal.hpp"
 
 namespace ghostflow::server {
 
@@ -13,8 +12,7 @@ ApiResponse delete_job(ApiContext& ctx, const ApiCall& call) {
   if (!job) return unknown_job(call.id);
   const std::string id = std::to_string(call.id);
   // A job left running by a store failure, which nothing runs any more, may go too.
-  if (job->status == JobStatus::running && !ctx.pool.runs(call.id)) cancel_unfinished_job(ctx, *job);
-  switch (remove_job(ctx.store, ctx.snapshots_root, call.id)) {
+  switch (jobs_of(ctx).remove(*job)) {
     case JobStore::RemoveOutcome::removed: return json_response(200, {{"id", id}, {"deleted", true}});
     case JobStore::RemoveOutcome::absent: return unknown_job(call.id);  // deleted by another request meanwhile
     case JobStore::RemoveOutcome::running: break;

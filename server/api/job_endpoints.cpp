@@ -12,7 +12,6 @@
 #include "log_text.hpp"
 #include "sim/run/run_warnings.hpp"
 #include "store/unix_time.hpp"
-#include "wire/error_result.hpp"
 #include "wire/result_json.hpp"
 #include "wire/time_step_json.hpp"
 
@@ -86,8 +85,7 @@ ApiResponse submit_job(ApiContext& ctx, const ApiCall& call) {
 
   // Committed before the 201 goes out: an accepted job survives any crash after this line.
   const long long id =
-      ctx.store.submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()}, call.caller.user);
-  ctx.pool.notify();
+      jobs_of(ctx).submit({job.scene.name, job.priority, job.spec.dump(), job.normalised.dump()}, call.caller.user);
   spdlog::info("job.submitted id={} name={} priority={} owner={}", id, log_quoted(job.scene.name), job.priority,
                log_quoted(call.caller.user.value_or("")));
   auto r = json_response(201, {{"id", std::to_string(id)}, {"status", "queued"}});
@@ -126,66 +124,11 @@ ApiResponse get_job(ApiContext& ctx, const ApiCall& call) {
   return json_response(200, body);
 }
 
-namespace {
-
-// A queued job is cancelled in the store at once, with the result a client will fetch.
-bool cancel_in_store(ApiContext& ctx, const JobRecord& job) {
-  const json error = wire::error_json("cancelled", "cancelled before it started");
-  const json result = wire::error_result(job.id, "cancelled", json::parse(job.normalised_spec), error);
-  if (!ctx.store.cancel_queued(job.id, error.dump(), result.dump())) return false;
-  spdlog::info("job.cancelled id={} (was queued)", job.id);
-  return true;
-}
-
-// A job the store says is running but no worker runs: its worker gave up on a failing store
-// (jobs/worker_pool.cpp) and left it so. It is cancelled in the store, as a queued one is.
-bool cancel_abandoned_in_store(ApiContext& ctx, const JobRecord& job) {
-  const json error = {{"code", "cancelled"},
-                      {"message", "cancelled; it had been left running by a failure of the job store, and nothing "
-                                  "ran it any more"}};
-  const json result = wire::error_result(job.id, "cancelled", json::parse(job.normalised_spec), error);
-  if (!ctx.store.cancel_abandoned(job.id, error.dump(), result.dump())) return false;
-  spdlog::warn("job.cancelled id={} (was left running by a store failure)", job.id);
-  return true;
-}
-
-void note_requested(ApiContext& ctx, long long id) {
-  ctx.store.add_event(id, "cancel requested");
-  spdlog::info("job.cancel_requested id={}", id);
-}
-
-// A running job: its worker stops within one step and records it as cancelled. A second request
-// while it stops is no new event.
-std::optional<CancelOutcome> ask_running_job(ApiContext& ctx, long long id) {
-  switch (ctx.pool.request_cancel(id)) {
-    case WorkerPool::CancelRequest::requested: note_requested(ctx, id); return CancelOutcome::requested;
-    case WorkerPool::CancelRequest::already_stopping: return CancelOutcome::already_requested;
-    case WorkerPool::CancelRequest::not_running: break;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
-CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job) {
-  if (const auto asked = ask_running_job(ctx, job.id)) return *asked;
-  if (job.status == JobStatus::queued) {
-    if (cancel_in_store(ctx, job)) return CancelOutcome::cancelled;
-    // A worker claimed it in the meantime; the claim registered its stop flag before the
-    // status changed in the store, so it is now found.
-    if (const auto asked = ask_running_job(ctx, job.id)) return *asked;
-  }
-  // Running in the store, and no worker has it (a claim registers in the pool before the store
-  // says running, and a worker leaves the pool only after recording the end).
-  if (job.status == JobStatus::running && cancel_abandoned_in_store(ctx, job)) return CancelOutcome::cancelled;
-  return CancelOutcome::already_finished;
-}
-
 ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call) {
   const long long id = call.id;
   const auto job = ctx.store.find(id);
   if (!job) return unknown_job(id);
-  switch (cancel_unfinished_job(ctx, *job)) {
+  switch (jobs_of(ctx).cancel(*job)) {
     case CancelOutcome::requested:
     case CancelOutcome::already_requested: {
       auto now = ctx.store.find(id);

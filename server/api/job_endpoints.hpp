@@ -1,6 +1,7 @@
 #pragma once
 // /v1/jobs: submit (and dry run), list, status, cancel, events.
 #include "api/api_context.hpp"
+#include "jobs/job_service.hpp"
 
 #include <optional>
 
@@ -12,12 +13,8 @@ ApiResponse get_job(ApiContext& ctx, const ApiCall& call);      // GET  /v1/jobs
 ApiResponse cancel_job(ApiContext& ctx, const ApiCall& call);   // POST /v1/jobs/{id}/cancel
 ApiResponse job_events(ApiContext& ctx, const ApiCall& call);   // GET  /v1/jobs/{id}/events
 
-// Cancels one queued or running job: a queued one now (cancelled), a running one within a step
-// (requested: its worker records it).
-// requested: asked to stop by this call; already_requested: asked before (or stopping for a
-// shutdown), still running.
-enum class CancelOutcome { cancelled, requested, already_requested, already_finished };
-CancelOutcome cancel_unfinished_job(ApiContext& ctx, const JobRecord& job);
+// The job service (jobs/job_service.hpp) over this thread's store and the pool.
+inline JobService jobs_of(ApiContext& ctx) { return JobService(ctx.store, ctx.pool, ctx.snapshots_root); }
 
 // 503 queue_full (with Retry-After) when `adding` more jobs would pass this server's queue limit.
 std::optional<ApiResponse> refuse_if_queue_full(ApiContext& ctx, long long adding);

@@ -145,8 +145,7 @@ ApiResponse submit_sweep(ApiContext& ctx, json body, std::optional<long long> qu
   for (const auto& a : admitted)
     rows.push_back({{a.job.scene.name, a.job.priority, a.job.spec.dump(), a.job.normalised.dump()}, a.settings.dump()});
   // Committed before the 201: the sweep and every child, or (on failure) none of them.
-  const SubmittedSweep s = ctx.store.submit_sweep({name, body.dump(), axes.dump()}, rows, caller.user);
-  ctx.pool.notify();
+  const SubmittedSweep s = jobs_of(ctx).submit_sweep({name, body.dump(), axes.dump()}, rows, caller.user);
   spdlog::info("sweep.submitted id={} name={} children={} owner={}", s.id, log_quoted(name), s.job_ids.size(),
                log_quoted(caller.user.value_or("")));
   json ids = json::array();
@@ -198,7 +197,7 @@ ApiResponse cancel_sweep(ApiContext& ctx, const ApiCall& call) {
   for (const bool queued_pass : {true, false})
     for (const auto& j : jobs) {
       if (is_finished(j.status) || (j.status == JobStatus::queued) != queued_pass) continue;
-      switch (cancel_unfinished_job(ctx, j)) {
+      switch (jobs_of(ctx).cancel(j)) {
         case CancelOutcome::cancelled: ++cancelled; break;
         case CancelOutcome::requested: ++requested; break;
         case CancelOutcome::already_requested:  // asked by an earlier call: not this one's
