@@ -1,5 +1,6 @@
 // fetch and plot: the commands that take a job's data home.
 #include "commands.hpp"
+#include "file_io.hpp"
 
 #include "csv_export.hpp"
 #include "exit_codes.hpp"

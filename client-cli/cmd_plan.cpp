@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "file_io.hpp"
 
 #include "exit_codes.hpp"
 #include "plan_view.hpp"

@@ -1,6 +1,7 @@
 // report: a sweep's children compared on one quantity, as a table and optionally an SVG; or, with
 // --regimes, how each child moved (its result's motion block), as a table and optionally a map.
 #include "commands.hpp"
+#include "file_io.hpp"
 
 #include "error_plot.hpp"
 #include "exit_codes.hpp"

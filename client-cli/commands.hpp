@@ -36,9 +36,4 @@ int wait_for_job(const ApiClient& api, const std::string& id, const WaitOptions&
 // exit 0 only if all of them succeeded.
 int wait_for_sweep(const ApiClient& api, const std::string& id, const WaitOptions& w);
 
-// Whole file, or stdin for "-".
-std::string read_input(const std::string& file);
-// Writes `text` to `file`, or to stdout when `file` is empty.
-void write_output(const std::string& file, const std::string& text);
-
 }  // namespace ghostflow::cli

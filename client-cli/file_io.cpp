@@ -1,3 +1,5 @@
+#include "file_io.hpp"
+
 #include "commands.hpp"
 
 #include <cstring>

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace ghostflow::cli {
@@ -157,33 +158,12 @@ std::string regime_text(const json& sweep, const json& results) {
   return remarks.empty() ? out : out + "\n" + remarks;
 }
 
-std::string regime_map_svg(const json& sweep, const json& results, const RegimeMapOptions& options) {
-  if (!sweep.is_object()) throw std::invalid_argument("a sweep must be a JSON object");
-  const auto all = regime_rows(sweep, results);
-  std::vector<RegimeRow> placed;  // those with a positive Ca, in Ca order
-  for (const auto& r : all)
-    if (r.Ca && *r.Ca > 0) placed.push_back(r);
+namespace {
 
-  double p_lo = 0, p_hi = 0;
-  for (const auto& r : placed)
-    for (const auto& p : {r.flip_period, r.membrane_period})
-      if (p && *p > 0) p_lo = p_lo == 0 ? *p : std::min(p_lo, *p), p_hi = std::max(p_hi, *p);
-  const bool any_period = p_hi > 0;
-  const Axis y_axis = any_period ? log_axis(p_lo / 1.2, p_hi * 1.2) : log_axis(1, 10);
-  const Axis x_axis = placed.empty() ? log_axis(1, 10) : log_axis(*placed.front().Ca / 1.2, *placed.back().Ca * 1.2);
-
-  const PlotFrame f{80, 76, options.width - 80 - 24, options.height - 76 - 64};
-  const auto x_of = [&](double ca) { return axis_position(x_axis, ca, f.left, f.left + f.width); };
-  const auto y_of = [&](double p) { return axis_position(y_axis, p, f.top + f.height, f.top); };
-
-  SvgWriter svg(options.width, options.height);
-  svg.rect(0, 0, options.width, options.height, " fill=\"white\"");
-  svg.text(f.left, 24, heading(sweep), " class=\"title\" font-size=\"15\" font-weight=\"bold\"");
-  svg.rect(f.left, f.top, f.width, f.height, " fill=\"white\"");
-  draw_axes(svg, f, x_axis, y_axis, "capillary number Ca", "period (\xce\xb3\xcc\x87t)");
-
-  // The regime band over the plot: each child owns the stretch of Ca nearer to it than to its
-  // neighbours (midpoints in log Ca), coloured by its regime and named where it has the room.
+// The regime band over the plot: each child owns the stretch of Ca nearer to it than to its
+// neighbours (midpoints in log Ca), coloured by its regime and named where it has the room.
+void draw_regime_band(SvgWriter& svg, const PlotFrame& f, const std::vector<RegimeRow>& placed,
+                      const std::function<double(double)>& x_of) {
   svg.open_group(" class=\"regimes\"");
   const double band_y = f.top - 26, band_h = 18;
   for (std::size_t i = 0; i < placed.size(); ++i) {
@@ -198,7 +178,11 @@ std::string regime_map_svg(const json& sweep, const json& results, const RegimeM
       svg.text((x0 + x1) / 2, band_y + 13, label, " class=\"regime-label\" font-size=\"11\" text-anchor=\"middle\"");
   }
   svg.close_group();
+}
 
+// The flip and membrane periods of each child, at its Ca.
+void draw_periods(SvgWriter& svg, const std::vector<RegimeRow>& placed, const std::function<double(double)>& x_of,
+                  const std::function<double(double)>& y_of) {
   svg.open_group(" class=\"periods\"");
   for (const auto& r : placed) {
     const double x = x_of(*r.Ca);
@@ -211,11 +195,10 @@ std::string regime_map_svg(const json& sweep, const json& results, const RegimeM
                    membrane_colour + "\" stroke-width=\"1.5\"");
   }
   svg.close_group();
-  if (!any_period)
-    svg.text(f.left + f.width / 2, f.top + f.height / 2, "no child measured a flip or membrane period",
-             " class=\"missing\" text-anchor=\"middle\" fill=\"#888\"");
+}
 
-  // Legend, top right: the two markers, then the regimes on the band in their order of motion.
+// Legend, top right: the two markers, then the regimes on the band in their order of motion.
+void draw_legend(SvgWriter& svg, const PlotFrame& f, const std::vector<RegimeRow>& placed) {
   std::vector<std::string> regimes;
   const auto add = [&regimes](const std::string& name) {
     if (std::find(regimes.begin(), regimes.end(), name) == regimes.end()) regimes.push_back(name);
@@ -241,6 +224,42 @@ std::string regime_map_svg(const json& sweep, const json& results, const RegimeM
     svg.text(lx + 28, y + 4, name, " class=\"legend-regime\"");
   }
   svg.close_group();
+}
+
+}  // namespace
+
+std::string regime_map_svg(const json& sweep, const json& results, const RegimeMapOptions& options) {
+  if (!sweep.is_object()) throw std::invalid_argument("a sweep must be a JSON object");
+  const auto all = regime_rows(sweep, results);
+  std::vector<RegimeRow> placed;  // those with a positive Ca, in Ca order
+  for (const auto& r : all)
+    if (r.Ca && *r.Ca > 0) placed.push_back(r);
+
+  double p_lo = 0, p_hi = 0;
+  for (const auto& r : placed)
+    for (const auto& p : {r.flip_period, r.membrane_period})
+      if (p && *p > 0) p_lo = p_lo == 0 ? *p : std::min(p_lo, *p), p_hi = std::max(p_hi, *p);
+  const bool any_period = p_hi > 0;
+  const Axis y_axis = any_period ? log_axis(p_lo / 1.2, p_hi * 1.2) : log_axis(1, 10);
+  const Axis x_axis = placed.empty() ? log_axis(1, 10) : log_axis(*placed.front().Ca / 1.2, *placed.back().Ca * 1.2);
+
+  const PlotFrame f{80, 76, options.width - 80 - 24, options.height - 76 - 64};
+  const auto x_of = [&](double ca) { return axis_position(x_axis, ca, f.left, f.left + f.width); };
+  const auto y_of = [&](double p) { return axis_position(y_axis, p, f.top + f.height, f.top); };
+
+  SvgWriter svg(options.width, options.height);
+  svg.rect(0, 0, options.width, options.height, " fill=\"white\"");
+  svg.text(f.left, 24, heading(sweep), " class=\"title\" font-size=\"15\" font-weight=\"bold\"");
+  svg.rect(f.left, f.top, f.width, f.height, " fill=\"white\"");
+  draw_axes(svg, f, x_axis, y_axis, "capillary number Ca", "period (\xce\xb3\xcc\x87t)");
+
+  draw_regime_band(svg, f, placed, x_of);
+  draw_periods(svg, placed, x_of, y_of);
+  if (!any_period)
+    svg.text(f.left + f.width / 2, f.top + f.height / 2, "no child measured a flip or membrane period",
+             " class=\"missing\" text-anchor=\"middle\" fill=\"#888\"");
+
+  draw_legend(svg, f, placed);
 
   if (const auto n = all.size() - placed.size(); n > 0) {
     std::string note = std::to_string(n);

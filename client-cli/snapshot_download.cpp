@@ -1,6 +1,7 @@
 #include "snapshot_download.hpp"
 
 #include "commands.hpp"
+#include "file_io.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -33,6 +33,36 @@ int serve_main(int argc, char** argv) {
   return ghostflow::server::serve_command(options);
 }
 
+struct TokenCommands {
+  CLI::App* create = nullptr;
+  CLI::App* list = nullptr;
+  CLI::App* revoke = nullptr;
+};
+
+// `ghostflowd token create|list|revoke`, parsed into `o`.
+TokenCommands add_token_commands(CLI::App& app, ghostflow::server::TokenOptions& o) {
+  CLI::App* token = app.add_subcommand(
+      "token", "Create, list or revoke the bearer tokens of a data directory (works while the daemon runs)");
+  token->require_subcommand(1);
+  token->footer(
+      "Once a token exists, every API request (GET /v1/health excepted) needs 'Authorization: Bearer TOKEN'\n"
+      "(the ghostflow CLI sends GHOSTFLOW_TOKEN); a daemon listening beyond loopback always needs one.\n"
+      "Each job and sweep belongs to the user whose token submitted it; other users get 404 for it, admins see all.");
+  TokenCommands c;
+  c.create = token->add_subcommand("create", "Make a token for a user and print it on stdout, once");
+  c.create->add_option("--data", o.data_dir, "the daemon's data directory")->capture_default_str();
+  c.create->add_option("--user", o.user, "who the token stands for (letters, digits, . _ -)")->required();
+  c.create->add_flag("--admin", o.admin, "may see, cancel and delete every user's jobs; no per-user quota");
+  c.list = token->add_subcommand("list", "List the tokens (id, user, admin, created, last used, revoked)");
+  c.list->add_option("--data", o.data_dir, "the daemon's data directory")->capture_default_str();
+  c.revoke = token->add_subcommand("revoke", "Revoke a token by its id, or every token of a user");
+  c.revoke->add_option("--data", o.data_dir, "the daemon's data directory")->capture_default_str();
+  auto* revoke_id = c.revoke->add_option("id", o.id, "the token's id, as token list shows it");
+  auto* revoke_user = c.revoke->add_option("--user", o.user, "revoke every token of this user");
+  revoke_id->excludes(revoke_user);
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,30 +121,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   ghostflow::server::TokenOptions token_options;
-  CLI::App* token = app.add_subcommand(
-      "token", "Create, list or revoke the bearer tokens of a data directory (works while the daemon runs)");
-  token->require_subcommand(1);
-  token->footer(
-      "Once a token exists, every API request (GET /v1/health excepted) needs 'Authorization: Bearer TOKEN'\n"
-      "(the ghostflow CLI sends GHOSTFLOW_TOKEN); a daemon listening beyond loopback always needs one.\n"
-      "Each job and sweep belongs to the user whose token submitted it; other users get 404 for it, admins see all.");
-  CLI::App* token_create = token->add_subcommand("create", "Make a token for a user and print it on stdout, once");
-  token_create->add_option("--data", token_options.data_dir, "the daemon's data directory")->capture_default_str();
-  token_create->add_option("--user", token_options.user, "who the token stands for (letters, digits, . _ -)")->required();
-  token_create->add_flag("--admin", token_options.admin, "may see, cancel and delete every user's jobs; no per-user quota");
-  CLI::App* token_list = token->add_subcommand("list", "List the tokens (id, user, admin, created, last used, revoked)");
-  token_list->add_option("--data", token_options.data_dir, "the daemon's data directory")->capture_default_str();
-  CLI::App* token_revoke = token->add_subcommand("revoke", "Revoke a token by its id, or every token of a user");
-  token_revoke->add_option("--data", token_options.data_dir, "the daemon's data directory")->capture_default_str();
-  auto* revoke_id = token_revoke->add_option("id", token_options.id, "the token's id, as token list shows it");
-  auto* revoke_user = token_revoke->add_option("--user", token_options.user, "revoke every token of this user");
-  revoke_id->excludes(revoke_user);
+  const TokenCommands token = add_token_commands(app, token_options);
 
   CLI11_PARSE(app, argc, argv);
 
-  if (*token_create) return ghostflow::server::token_create(token_options);
-  if (*token_list) return ghostflow::server::token_list(token_options);
-  if (*token_revoke) return ghostflow::server::token_revoke(token_options);
+  if (*token.create) return ghostflow::server::token_create(token_options);
+  if (*token.list) return ghostflow::server::token_list(token_options);
+  if (*token.revoke) return ghostflow::server::token_revoke(token_options);
   if (*run) return ghostflow::server::run_command(run_options);
   if (*fields) return ghostflow::server::fields_command(fields_format);
   return 0;

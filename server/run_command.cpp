@@ -3,6 +3,7 @@
 #include "run_sink.hpp"
 #include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "spec/json_input.hpp"
 #include "wire/result_json.hpp"
 

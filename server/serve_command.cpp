@@ -140,6 +140,53 @@ std::optional<SlurmSettings> slurm_settings_of(const ServeOptions& o, const Cost
   return SlurmSettings{std::filesystem::absolute(o.slurm_dir), o.slurm_partition, o.slurm_account, o.slurm_extra, cost};
 }
 
+// The store brought to this binary's schema before any connection uses it.
+void migrate_store(const DataDirectory& data) {
+  Database db(data.database());
+  spdlog::info("store.open file={} schema_version={}", data.database().string(), migrate(db));
+}
+
+// FFTW's wisdom for the plans the cost model knows; the known plans are forgotten when the wisdom
+// the jobs will read is gone. Slurm jobs read the compute nodes' wisdom, not the daemon's.
+void load_fft_wisdom(JobStore& store, const DataDirectory& data, const ServeOptions& o) {
+  const bool local_wisdom = load_wisdom(data.wisdom());
+  if (o.executor == "slurm") {
+    const auto nodes_wisdom = std::filesystem::absolute(o.slurm_dir) / "fftw_wisdom";
+    std::error_code ec;
+    forget_fft_plans_unless(store.db(), std::filesystem::exists(nodes_wisdom, ec), nodes_wisdom);
+  } else {
+    forget_fft_plans_unless(store.db(), local_wisdom, data.wisdom());
+  }
+}
+
+HttpServerSettings http_settings_of(const ServeOptions& o, const ServerLimits& limits, bool loopback_only,
+                                    std::optional<unsigned> socket_group) {
+  HttpServerSettings h;
+  h.session.body_limit = limits.max_body_bytes;
+  h.session.loopback_only = loopback_only;
+  h.session.reply_budget = std::make_shared<ReplyBudget>(std::size_t(o.max_reply_memory));
+  h.max_connections = std::size_t(o.max_connections);
+  h.max_connections_per_client = std::size_t(o.max_connections_per_client);
+  h.handler_threads = api_handler_threads;
+  h.socket_group = socket_group;
+  return h;
+}
+
+// The addresses go to the data directory (for the CLI on this machine) and to the log.
+void announce_listening(const std::vector<std::string>& addresses, DataDirectory& data, const ServeOptions& o,
+                        const ServerLimits& limits) {
+  std::string address;
+  for (const auto& a : addresses) address += (address.empty() ? "" : "\n") + a;
+  data.write_listen_address(address);
+  std::replace(address.begin(), address.end(), '\n', ',');
+  spdlog::info("serve.listening address={} data={} workers={} threads_per_job={} max_connections={} "
+               "max_connections_per_client={} retain_days={} checkpoint_every={} max_running_per_user={} "
+               "max_job_wall={}",
+               address, data.root().string(), o.workers, o.threads_per_job, o.max_connections,
+               o.max_connections_per_client, o.retain_days, o.checkpoint_every, limits.max_running_per_user,
+               limits.max_job_wall_s);
+}
+
 }  // namespace
 
 int serve_command(const ServeOptions& o) {
@@ -155,23 +202,12 @@ int serve_command(const ServeOptions& o) {
     check_slurm_options(o);
     DataDirectory data(o.data_dir);
     data.remove_listen_address();  // a stale one would send clients to a dead port
-    {
-      Database db(data.database());
-      spdlog::info("store.open file={} schema_version={}", data.database().string(), migrate(db));
-    }
+    migrate_store(data);
     JobStore store(data.database());  // the HTTP thread's connection (this thread)
     recover(store, o);
     const ServerLimits limits = storage_limits_of(o.limits, data, store);
     purge_expired_jobs(store, data.snapshots(), o.retain_days, unix_now());
-    const bool local_wisdom = load_wisdom(data.wisdom());
-    if (o.executor == "slurm") {
-      // Slurm jobs read the compute nodes' wisdom, not the daemon's.
-      const auto nodes_wisdom = std::filesystem::absolute(o.slurm_dir) / "fftw_wisdom";
-      std::error_code ec;
-      forget_fft_plans_unless(store.db(), std::filesystem::exists(nodes_wisdom, ec), nodes_wisdom);
-    } else {
-      forget_fft_plans_unless(store.db(), local_wisdom, data.wisdom());
-    }
+    load_fft_wisdom(store, data, o);
 
     // Measured before any job runs, so the timings are not disturbed; kept for later starts.
     const CostConstants cost = load_or_calibrate(data.root());
@@ -193,20 +229,12 @@ int serve_command(const ServeOptions& o) {
     RetentionSweeper retention(data.database(), data.snapshots(), o.retain_days);
 
     boost::asio::io_context io(1);
-    HttpServerSettings http_settings;
-    http_settings.session.body_limit = limits.max_body_bytes;
-    http_settings.session.loopback_only = loopback_only;
-    http_settings.session.reply_budget = std::make_shared<ReplyBudget>(std::size_t(o.max_reply_memory));
-    http_settings.max_connections = std::size_t(o.max_connections);
-    http_settings.max_connections_per_client = std::size_t(o.max_connections_per_client);
-    http_settings.handler_threads = api_handler_threads;
-    http_settings.socket_group = socket_group;
     ApiHandlers handlers{is_heavy_request, [&ctx](const ApiRequest& r) { return handle_api(ctx, r); },
                          [&ctx, db = data.database()](const ApiRequest& r) {
                            auto own = on_this_thread(ctx, db);
                            return handle_api(own, r);
                          }};
-    HttpServer http(io, addresses, http_settings, std::move(handlers));
+    HttpServer http(io, addresses, http_settings_of(o, limits, loopback_only, socket_group), std::move(handlers));
     // Before anyone can know the address (listen.addr), so that a signal is never missed.
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](const boost::system::error_code& ec, int sig) {
@@ -222,16 +250,7 @@ int serve_command(const ServeOptions& o) {
     pool.start();
     retention.start();
     http.start();
-    std::string address;
-    for (const auto& a : http.addresses()) address += (address.empty() ? "" : "\n") + a;
-    data.write_listen_address(address);
-    std::replace(address.begin(), address.end(), '\n', ',');
-    spdlog::info("serve.listening address={} data={} workers={} threads_per_job={} max_connections={} "
-                 "max_connections_per_client={} retain_days={} checkpoint_every={} max_running_per_user={} "
-                 "max_job_wall={}",
-                 address, data.root().string(), o.workers, o.threads_per_job, o.max_connections,
-                 o.max_connections_per_client, o.retain_days, o.checkpoint_every, limits.max_running_per_user,
-                 limits.max_job_wall_s);
+    announce_listening(http.addresses(), data, o, limits);
     io.run();
     // http.stop() posted the closing of the listener and of the idle connections; this runs those
     // and the answers in flight to their end (or to the grace's).

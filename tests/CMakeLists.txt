@@ -127,6 +127,11 @@ add_subdirectory(cli)
 add_test(NAME "docs: every link of the README and docs/ resolves, and the README stays a front page"
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 
+# The code's house rules (tests/layout/check_layout.py): a header for every .cpp, no function over 80
+# lines outside the option tables.
+add_test(NAME "layout: every .cpp has its header and no function is over 80 lines"
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
+
 # Every Catch2 test case must be runnable by its ctest name (check_test_names.cmake says why).
 set(GHOSTFLOW_CATCH_BINARIES "")
 foreach(target ghostflow_tests ghostflow_store_tests ghostflow_auth_tests ghostflow_server_tests ghostflow_integration_tests

@@ -1,7 +1,6 @@
 #pragma once
-// A job spec (JSON: docs/jobs.md#fields and docs/api.md) -> a validated sim::Scene, and back to the
-// normalised spec a result reports: every default filled in, physical inputs echoed next to the
-// dimensionless numbers derived from them (normalised_spec.cpp). The field declarations in
+// A job spec (JSON: docs/jobs.md#fields and docs/api.md) -> a validated sim::Scene (the way back,
+// the normalised spec, is normalised_spec.hpp). The field declarations in
 // job_fields.hpp are the single source of truth for names, bounds, defaults and help (see
 // documented_fields()); job_checks.cpp holds the checks across fields.
 #include "spec_error.hpp"
@@ -32,20 +31,11 @@ inline constexpr std::size_t max_capsules = 16;
 // Throws SpecException listing every error found, each naming its JSON path.
 sim::Scene parse_job(const nlohmann::json& job);
 
-// The spec as run. `original` is the job as submitted (already accepted by parse_job); only its
-// physical membrane inputs are taken from it, everything else comes from the scene.
-nlohmann::json normalised_spec(const sim::Scene& scene, const nlohmann::json& original);
-
 // Queue priority (the "priority" field): higher runs first, FIFO among equals.
 inline constexpr int min_priority = -1000, max_priority = 1000;
 // Takes "priority" out of a job, checked as its declaration says (an integer in [min_priority,
 // max_priority], else an error at /priority); nullopt when the job has none.
 std::optional<int> take_priority(nlohmann::json& job, std::vector<SpecError>& errors);
-
-// The scene of a normalised spec (as stored with every job). Its membranes carry G (and beta, kb)
-// next to the physical inputs they came from, which parse_job would call conflicting: the echoes
-// are dropped before parsing. Throws SpecException like parse_job.
-sim::Scene parse_normalised(const nlohmann::json& normalised);
 
 // Largest extent of the undeformed capsule, in units of the reference radius a (a sphere: 2).
 double capsule_extent(const sim::ShapeSpec& shape);

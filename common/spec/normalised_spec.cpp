@@ -1,5 +1,7 @@
 // The normalised spec a result reports (every default filled in, physical inputs echoed next to
 // the dimensionless numbers derived from them), and the scene read back from one.
+#include "normalised_spec.hpp"
+
 #include "job_spec.hpp"
 
 #include "enum_names.hpp"

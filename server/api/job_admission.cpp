@@ -2,6 +2,7 @@
 
 #include "api/api_error.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "spec/json_input.hpp"
 
 namespace ghostflow::server {

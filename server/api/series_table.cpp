@@ -2,6 +2,7 @@
 
 #include "sim/diagnostics/observables.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 
 #include <utility>
 

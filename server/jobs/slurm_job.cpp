@@ -106,10 +106,6 @@ std::vector<std::string> common_arguments(const std::string& name, const SlurmRe
 
 }  // namespace
 
-SlurmResources covering(const SlurmResources& a, const SlurmResources& b) {
-  return {std::max(a.cpus, b.cpus), std::max(a.memory_mib, b.memory_mib), std::max(a.time_minutes, b.time_minutes)};
-}
-
 std::vector<std::string> sbatch_arguments(const std::string& name, const SlurmResources& r, const SlurmSettings& settings,
                                           const SlurmJobFiles& files, const std::filesystem::path& executable) {
   std::vector<std::string> a = common_arguments(name, r, settings, files.log.string());

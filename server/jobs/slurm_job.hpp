@@ -3,6 +3,7 @@
 // the sbatch command line (resources from the job's estimates), scontrol's and squeue's view of
 // the job, and the small files the daemon keeps beside it. slurm_executor.hpp runs the commands.
 #include "admission/cost_calibration.hpp"
+#include "jobs/slurm_resources.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -25,15 +26,6 @@ struct SlurmSettings {
   std::vector<std::string> extra;  // more sbatch arguments, as given
   CostConstants cost;              // for the time limit
 };
-
-struct SlurmResources {
-  int cpus = 1;                 // the job's threads
-  long long memory_mib = 0;     // twice the memory estimate plus 512 MiB (the binary, FFTW's work arrays)
-  long long time_minutes = 0;   // three times the cost model's run time plus 10 minutes
-};
-SlurmResources slurm_resources(const sim::Scene& scene, const CostConstants& cost);
-// What a job array needs so that every task fits: each resource's largest value.
-SlurmResources covering(const SlurmResources& a, const SlurmResources& b);
 
 // The files of one job under SlurmSettings::dir. `slurm_id` names the Slurm job last submitted
 // for it, `seen_end` the last one the daemon followed to its end, `submitting` a submission whose

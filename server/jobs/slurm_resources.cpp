@@ -1,4 +1,4 @@
-#include "jobs/slurm_job.hpp"
+#include "jobs/slurm_resources.hpp"
 
 #include "admission/cost_model.hpp"
 

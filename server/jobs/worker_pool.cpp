@@ -7,6 +7,7 @@
 #include "jobs/wisdom_file.hpp"
 #include "log_text.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "wire/error_result.hpp"
 
 #include <nlohmann/json.hpp>
@@ -158,7 +159,7 @@ std::optional<JobRecord> WorkerPool::wait_for_job(JobStore& store, int index, St
       // The queue's head runs when its estimate fits beside the running jobs, or alone.
       if (auto job = store.claim_next_if("worker " + std::to_string(index),
                                          [&](const JobRecord& next) { return fits_locked(next, needed); },
-                                         ClaimRules{.max_running_per_owner = settings_.max_running_per_user})) {
+                                         ClaimRules{.max_running_per_owner = settings_.max_running_per_user, .sweep = std::nullopt})) {
         register_locked(job->id, flag, needed);
         return job;
       }

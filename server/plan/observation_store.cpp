@@ -3,6 +3,7 @@
 #include "sim/run/companion_run.hpp"
 #include "sim/time/time_step_choice.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 
 #include <cmath>
 #include <map>

@@ -16,6 +16,7 @@
 //     from it, which parse_job refuses by design (conflicting_fields).
 // A failed check prints what it saw and calls abort(), which libFuzzer reports as a crash.
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "spec/json_input.hpp"
 #include "spec/spec_error.hpp"
 #include "spec/sweep.hpp"

@@ -43,100 +43,108 @@ TEST_CASE("a loopback daemon without tokens serves requests without a header, as
   CHECK(Client{d, "gf_stale"}.get("/v1/jobs").status == 200);
 }
 
-TEST_CASE("with tokens, requests need one, and users see only their own jobs and sweeps", "[integration][auth]") {
-  TempDir dir;
-  Daemon d(dir.path(), {"--workers", "1"});
-  const std::string before = submit(d, tiny_job(0.02, "before"));  // anonymous, before any token
+namespace {
 
-  // Made while the daemon runs: the need for a token starts with the next request.
+// A daemon with three token holders (alice, bob, an admin) and one job submitted before any
+// token existed: once the tokens are made, the need for one starts with the next request.
+struct ThreeUsers {
+  TempDir dir;
+  Daemon d{dir.path(), {"--workers", "1"}};
+  const std::string before = submit(d, tiny_job(0.02, "before"));  // anonymous, before any token
   const Client alice{d, create_token(dir.path(), "alice")};
   const Client bob{d, create_token(dir.path(), "bob")};
   const Client admin{d, create_token(dir.path(), "root", true)};
+};
 
-  SECTION("no token, or a bad one: 401 with WWW-Authenticate; health stays open") {
-    for (const auto& r : {d.get("/v1/jobs"), d.post("/v1/jobs", tiny_job(0.02).dump()), d.get("/v1/jobs/" + before),
-                          d.get("/v1/nothing-here")}) {
-      INFO(r.body);
-      CHECK(r.status == 401);
-      CHECK(r.json().at("error").at("code") == "unauthorized");
-      CHECK(r.header("WWW-Authenticate").rfind("Bearer", 0) == 0);
-    }
-    const auto wrong = Client{d, alice.token.substr(0, alice.token.size() - 1) + "x"}.get("/v1/jobs");
-    CHECK(wrong.status == 401);
-    CHECK(wrong.header("WWW-Authenticate").find("invalid_token") != std::string::npos);
-    const auto health = d.get("/v1/health");
-    CHECK(health.status == 200);
-    CHECK(health.json().at("token_required") == true);
-    // The token never reaches the log.
-    CHECK(d.log().find(alice.token) == std::string::npos);
-  }
+}  // namespace
 
-  SECTION("another user's job is 404 for every endpoint, as a job that does not exist") {
-    const std::string id = alice.submit(tiny_job(20, "alices"));  // long enough to be cancellable below
-    CHECK(alice.get("/v1/jobs/" + id).json().at("owner") == "alice");
-    for (const std::string sub : {"", "/series", "/histograms", "/profiles", "/events", "/result"}) {
-      INFO(sub);
-      check_unknown(bob.get("/v1/jobs/" + id + sub), "unknown_job");
-    }
-    check_unknown(bob.post("/v1/jobs/" + id + "/cancel"), "unknown_job");
-    check_unknown(bob.del("/v1/jobs/" + id), "unknown_job");
-    // The same answer as for an id that was never used: nothing tells that the job exists.
-    std::string never_used = bob.get("/v1/jobs/999999").body;
-    never_used.replace(never_used.find("999999"), 6, id);
-    CHECK(bob.get("/v1/jobs/" + id).body == never_used);
-    // Bob's attempts changed nothing; alice and the admin still see it.
-    CHECK(alice.get("/v1/jobs/" + id).json().at("status") != "cancelled");
-    const auto seen = admin.get("/v1/jobs/" + id);
-    CHECK(seen.status == 200);
-    CHECK(seen.json().at("owner") == "alice");
-    // Only the owner or an admin cancels it.
-    CHECK(admin.post("/v1/jobs/" + id + "/cancel").status / 100 == 2);
-  }
-
-  SECTION("another user's job and a missing one answer alike, whatever the query string") {
-    const std::string id = alice.submit(tiny_job(0.02, "alices"));
-    for (const std::string query : {"", "?x=1", "?limit=abc", "?after_seq=-5", "?format=xml"})
-      for (const std::string sub : {"", "/series", "/events", "/result", "/snapshots"}) {
-        const auto theirs = bob.get("/v1/jobs/" + id + sub + query);
-        const auto missing = bob.get("/v1/jobs/999999" + sub + query);
-        INFO(sub + query << ": " << theirs.body << " | " << missing.body);
-        CHECK(theirs.status == missing.status);
-        CHECK(theirs.json().at("error").at("code") == missing.json().at("error").at("code"));
-      }
-  }
-
-  SECTION("lists hold the caller's own; an admin's everyone's, or one user's with ?owner") {
-    alice.submit(tiny_job(0.02, "a1"));
-    alice.submit(tiny_job(0.02, "a2"));
-    bob.submit(tiny_job(0.02, "b1"));
-    const auto mine = alice.get("/v1/jobs").json();
-    CHECK(mine.at("total") == 2);
-    for (const auto& j : mine.at("jobs")) CHECK(j.at("owner") == "alice");
-    CHECK(bob.get("/v1/jobs").json().at("total") == 1);
-    CHECK(admin.get("/v1/jobs").json().at("total") == 4);  // the anonymous job too
-    CHECK(admin.get("/v1/jobs?owner=alice").json().at("total") == 2);
-    const auto other = bob.get("/v1/jobs?owner=alice");
-    CHECK(other.status == 400);
-    CHECK(other.json().at("error").at("path") == "");
-    CHECK(bob.get("/v1/jobs?owner=bob").json().at("total") == 1);
-  }
-
-  SECTION("a sweep and its children belong to its submitter") {
-    const auto r = alice.post("/v1/jobs", sweep_of(0.02).dump());
+TEST_CASE_METHOD(ThreeUsers, "with tokens, no token or a bad one gets 401 with WWW-Authenticate, and health stays open",
+                 "[integration][auth]") {
+  for (const auto& r : {d.get("/v1/jobs"), d.post("/v1/jobs", tiny_job(0.02).dump()), d.get("/v1/jobs/" + before),
+                        d.get("/v1/nothing-here")}) {
     INFO(r.body);
-    REQUIRE(r.status == 201);
-    const std::string sweep = r.json().at("sweep_id");
-    const std::string child = r.json().at("jobs").at(0);
-    check_unknown(bob.get("/v1/sweeps/" + sweep), "unknown_sweep");
-    check_unknown(bob.get("/v1/sweeps/" + sweep + "/table"), "unknown_sweep");
-    check_unknown(bob.post("/v1/sweeps/" + sweep + "/cancel"), "unknown_sweep");
-    check_unknown(bob.get("/v1/jobs/" + child), "unknown_job");
-    CHECK(bob.get("/v1/sweeps").json().at("total") == 0);
-    CHECK(alice.get("/v1/sweeps").json().at("total") == 1);
-    CHECK(alice.get("/v1/sweeps/" + sweep).json().at("owner") == "alice");
-    CHECK(alice.get("/v1/jobs/" + child).json().at("owner") == "alice");
-    CHECK(admin.get("/v1/sweeps/" + sweep).status == 200);
+    CHECK(r.status == 401);
+    CHECK(r.json().at("error").at("code") == "unauthorized");
+    CHECK(r.header("WWW-Authenticate").rfind("Bearer", 0) == 0);
   }
+  const auto wrong = Client{d, alice.token.substr(0, alice.token.size() - 1) + "x"}.get("/v1/jobs");
+  CHECK(wrong.status == 401);
+  CHECK(wrong.header("WWW-Authenticate").find("invalid_token") != std::string::npos);
+  const auto health = d.get("/v1/health");
+  CHECK(health.status == 200);
+  CHECK(health.json().at("token_required") == true);
+  // The token never reaches the log.
+  CHECK(d.log().find(alice.token) == std::string::npos);
+}
+
+TEST_CASE_METHOD(ThreeUsers, "with tokens, another user's job is 404 for every endpoint, as a job that does not exist",
+                 "[integration][auth]") {
+  const std::string id = alice.submit(tiny_job(20, "alices"));  // long enough to be cancellable below
+  CHECK(alice.get("/v1/jobs/" + id).json().at("owner") == "alice");
+  for (const std::string sub : {"", "/series", "/histograms", "/profiles", "/events", "/result"}) {
+    INFO(sub);
+    check_unknown(bob.get("/v1/jobs/" + id + sub), "unknown_job");
+  }
+  check_unknown(bob.post("/v1/jobs/" + id + "/cancel"), "unknown_job");
+  check_unknown(bob.del("/v1/jobs/" + id), "unknown_job");
+  // The same answer as for an id that was never used: nothing tells that the job exists.
+  std::string never_used = bob.get("/v1/jobs/999999").body;
+  never_used.replace(never_used.find("999999"), 6, id);
+  CHECK(bob.get("/v1/jobs/" + id).body == never_used);
+  // Bob's attempts changed nothing; alice and the admin still see it.
+  CHECK(alice.get("/v1/jobs/" + id).json().at("status") != "cancelled");
+  const auto seen = admin.get("/v1/jobs/" + id);
+  CHECK(seen.status == 200);
+  CHECK(seen.json().at("owner") == "alice");
+  // Only the owner or an admin cancels it.
+  CHECK(admin.post("/v1/jobs/" + id + "/cancel").status / 100 == 2);
+}
+
+TEST_CASE_METHOD(ThreeUsers, "with tokens, another user's job and a missing one answer alike, whatever the query string",
+                 "[integration][auth]") {
+  const std::string id = alice.submit(tiny_job(0.02, "alices"));
+  for (const std::string query : {"", "?x=1", "?limit=abc", "?after_seq=-5", "?format=xml"})
+    for (const std::string sub : {"", "/series", "/events", "/result", "/snapshots"}) {
+      const auto theirs = bob.get("/v1/jobs/" + id + sub + query);
+      const auto missing = bob.get("/v1/jobs/999999" + sub + query);
+      INFO(sub + query << ": " << theirs.body << " | " << missing.body);
+      CHECK(theirs.status == missing.status);
+      CHECK(theirs.json().at("error").at("code") == missing.json().at("error").at("code"));
+    }
+}
+
+TEST_CASE_METHOD(ThreeUsers, "with tokens, lists hold the caller's own jobs, an admin's hold everyone's or one user's with ?owner",
+                 "[integration][auth]") {
+  alice.submit(tiny_job(0.02, "a1"));
+  alice.submit(tiny_job(0.02, "a2"));
+  bob.submit(tiny_job(0.02, "b1"));
+  const auto mine = alice.get("/v1/jobs").json();
+  CHECK(mine.at("total") == 2);
+  for (const auto& j : mine.at("jobs")) CHECK(j.at("owner") == "alice");
+  CHECK(bob.get("/v1/jobs").json().at("total") == 1);
+  CHECK(admin.get("/v1/jobs").json().at("total") == 4);  // the anonymous job too
+  CHECK(admin.get("/v1/jobs?owner=alice").json().at("total") == 2);
+  const auto other = bob.get("/v1/jobs?owner=alice");
+  CHECK(other.status == 400);
+  CHECK(other.json().at("error").at("path") == "");
+  CHECK(bob.get("/v1/jobs?owner=bob").json().at("total") == 1);
+}
+
+TEST_CASE_METHOD(ThreeUsers, "with tokens, a sweep and its children belong to its submitter", "[integration][auth]") {
+  const auto r = alice.post("/v1/jobs", sweep_of(0.02).dump());
+  INFO(r.body);
+  REQUIRE(r.status == 201);
+  const std::string sweep = r.json().at("sweep_id");
+  const std::string child = r.json().at("jobs").at(0);
+  check_unknown(bob.get("/v1/sweeps/" + sweep), "unknown_sweep");
+  check_unknown(bob.get("/v1/sweeps/" + sweep + "/table"), "unknown_sweep");
+  check_unknown(bob.post("/v1/sweeps/" + sweep + "/cancel"), "unknown_sweep");
+  check_unknown(bob.get("/v1/jobs/" + child), "unknown_job");
+  CHECK(bob.get("/v1/sweeps").json().at("total") == 0);
+  CHECK(alice.get("/v1/sweeps").json().at("total") == 1);
+  CHECK(alice.get("/v1/sweeps/" + sweep).json().at("owner") == "alice");
+  CHECK(alice.get("/v1/jobs/" + child).json().at("owner") == "alice");
+  CHECK(admin.get("/v1/sweeps/" + sweep).status == 200);
 }
 
 TEST_CASE("per-user quotas: 429 with Retry-After past the job count, 422 past the priority ceiling",

@@ -1,6 +1,7 @@
 // The job-spec layer: examples parse, defaults fill in, physical units convert, and every bad spec
 // is refused with an error that names the JSON path of the offending value.
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "spec/sweep.hpp"
 
 #include "spec_test_jobs.hpp"

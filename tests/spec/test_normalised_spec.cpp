@@ -1,6 +1,7 @@
 // The normalised spec: every default filled in, physical inputs echoed beside what they gave, and
 // read back as the same scene.
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 
 #include "spec_test_jobs.hpp"
 

@@ -7,6 +7,7 @@
 // commit).
 #include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "wire/result_json.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,7 @@
 // The result JSON: only the parts a run produced appear, and no NaN or infinity ever reaches it
 // (nlohmann would write them as null, which clients would read as data).
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "wire/result_json.hpp"
 
 #include <catch2/catch.hpp>

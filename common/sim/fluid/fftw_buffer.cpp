@@ -1,4 +1,4 @@
-#include "sim/fluid/fluid_solver.hpp"
+#include "sim/fluid/fftw_buffer.hpp"
 
 #include <fftw3.h>
 

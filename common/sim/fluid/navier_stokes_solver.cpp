@@ -6,6 +6,7 @@
 // physical space; solve() writes u^{n+1} to separate arrays (the advection term's, then out_),
 // which advance() swaps in, so that solving twice within a step gives the same answer.
 #include "sim/fluid/fft_pair.hpp"
+#include "sim/fluid/fftw_buffer.hpp"
 #include "sim/fluid/navier_stokes_solver.hpp"
 
 #include <algorithm>

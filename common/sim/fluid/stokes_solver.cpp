@@ -3,8 +3,9 @@
 // Green's function per mode, 3 in-place inverse transforms; both sets pruned to the rows the
 // membrane touches when that is cheaper (pruned_transforms.hpp). The hot path of a ghost-cell job.
 #include "sim/fluid/fft_pair.hpp"
+#include "sim/fluid/fftw_buffer.hpp"
 #include "sim/fluid/fluid_solver.hpp"
-#include "sim/fluid/navier_stokes_solver.hpp"
+#include "sim/fluid/stokes_solver.hpp"
 #include "sim/fluid/pruned_transforms.hpp"
 #include "sim/target_clones.hpp"
 
@@ -127,8 +128,7 @@ class StokesSolver final : public FluidSolver {
 
 }  // namespace
 
-std::unique_ptr<FluidSolver> make_fluid_solver(const PeriodicGrid& g, const FluidOptions& o) {
-  if (o.reynolds > 0.0) return make_navier_stokes_solver(g, o);
+std::unique_ptr<FluidSolver> make_stokes_solver(const PeriodicGrid& g, const FluidOptions& o) {
   return std::make_unique<StokesSolver>(g, o);
 }
 

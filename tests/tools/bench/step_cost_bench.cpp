@@ -11,6 +11,7 @@
 #include "sim/coupling/coupled_system.hpp"
 #include "sim/diagnostics/cross_section.hpp"
 #include "sim/fluid/fft_pair.hpp"
+#include "sim/fluid/fftw_buffer.hpp"
 #include "sim/membrane/geometry.hpp"
 #include "sim/membrane/initial_mesh.hpp"
 #include "sim/run/simulation.hpp"

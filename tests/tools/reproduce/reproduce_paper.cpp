@@ -11,6 +11,7 @@
 
 #include "sim/run/simulation.hpp"
 #include "spec/job_spec.hpp"
+#include "spec/normalised_spec.hpp"
 #include "wire/result_json.hpp"
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,32 @@ std::string utc_date() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%d", std::gmtime(&now));
   return buf;
+}
+
+// The record: a header that describes the runs in it (reused ones included, not just this
+// invocation), the table, and what was not run.
+std::string record_text(const std::map<std::string, json>& results, const std::vector<std::string>& skipped, int max_grid) {
+  double total_wall = 0;
+  std::set<int> thread_counts;
+  for (const auto& [stem, r] : results) {
+    total_wall += r.value("/accuracy/wall_s"_json_pointer, 0.0);
+    thread_counts.insert(r.value("/spec/numerics/threads"_json_pointer, 0));
+  }
+  std::string threads_text;
+  for (const int t : thread_counts) threads_text += (threads_text.empty() ? "" : "/") + std::to_string(t);
+
+  std::ostringstream md;
+  md << "Reproduction record, " << utc_date() << ": `ghostflow_reproduce --max-grid " << max_grid << "`, "
+     << results.size() << " jobs of schema/examples/paper, " << threads_text << " thread(s) per job on a machine with "
+     << std::thread::hardware_concurrency() << " hardware threads, " << std::lround(total_wall) << " s of runs";
+  md << ". Difference: relative (ours - paper)/|paper|, or absolute where the paper's value is 0 or a percentage.\n\n";
+  md << ghostflow::validation::record_markdown(ghostflow::validation::record_rows(results));
+  if (!skipped.empty()) {
+    md << "\nNot run (grid above --max-grid " << max_grid << "):";
+    for (std::size_t i = 0; i < skipped.size(); ++i) md << (i ? ", " : " ") << skipped[i];
+    md << ".\n";
+  }
+  return md.str();
 }
 
 }  // namespace
@@ -96,31 +123,11 @@ int main(int argc, char** argv) {
     results[stem] = result;
   }
 
-  // The header describes the runs in the record (reused ones included), not this invocation.
-  double total_wall = 0;
-  std::set<int> thread_counts;
-  for (const auto& [stem, r] : results) {
-    total_wall += r.value("/accuracy/wall_s"_json_pointer, 0.0);
-    thread_counts.insert(r.value("/spec/numerics/threads"_json_pointer, 0));
-  }
-  std::string threads_text;
-  for (const int t : thread_counts) threads_text += (threads_text.empty() ? "" : "/") + std::to_string(t);
-
-  std::ostringstream md;
-  md << "Reproduction record, " << utc_date() << ": `ghostflow_reproduce --max-grid " << max_grid << "`, "
-     << results.size() << " jobs of schema/examples/paper, " << threads_text << " thread(s) per job on a machine with "
-     << std::thread::hardware_concurrency() << " hardware threads, " << std::lround(total_wall) << " s of runs";
-  md << ". Difference: relative (ours - paper)/|paper|, or absolute where the paper's value is 0 or a percentage.\n\n";
-  md << ghostflow::validation::record_markdown(ghostflow::validation::record_rows(results));
-  if (!skipped.empty()) {
-    md << "\nNot run (grid above --max-grid " << max_grid << "):";
-    for (std::size_t i = 0; i < skipped.size(); ++i) md << (i ? ", " : " ") << skipped[i];
-    md << ".\n";
-  }
+  const std::string md = record_text(results, skipped, max_grid);
   if (output.empty()) {
-    std::cout << md.str();
+    std::cout << md;
   } else {
-    std::ofstream(output) << md.str();
+    std::ofstream(output) << md;
     std::cerr << "wrote " << output << "\n";
   }
   return 0;
