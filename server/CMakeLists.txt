@@ -2,12 +2,11 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: the tokens' random bytes and SHA-256
 
-# Embedded resources: the SQL migrations (schema/sql/NNN_*.sql, applied in order of NNN) and the
-# job JSON Schema (schema/job.schema.json, if present) are compiled into the daemon, so that it
-# never reads the source tree at run time. The globs are re-checked at build time; an edit of any
+# Embedded resources: the SQL migrations (schema/sql/NNN_*.sql, applied in order of NNN) are
+# compiled into the daemon, so that it never reads the source tree at run time (the job schema it
+# serves is generated from the declarations, spec/job_schema.hpp). The globs are re-checked at build time; an edit of any
 # file re-runs this step.
 file(GLOB GHOSTFLOW_MIGRATIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/sql/*.sql)
-file(GLOB GHOSTFLOW_JOB_SCHEMA CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/job.schema.json)
 list(SORT GHOSTFLOW_MIGRATIONS)
 set(GHOSTFLOW_MIGRATION_ENTRIES "")
 set(expected_version 1)
@@ -25,11 +24,6 @@ foreach(file IN LISTS GHOSTFLOW_MIGRATIONS)
   string(APPEND GHOSTFLOW_MIGRATION_ENTRIES "    {${version}, \"${name}\", R\"ghostflow_sql(${sql})ghostflow_sql\"},\n")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
 endforeach()
-set(GHOSTFLOW_JOB_SCHEMA_TEXT "")
-if(GHOSTFLOW_JOB_SCHEMA)
-  file(READ ${GHOSTFLOW_JOB_SCHEMA} GHOSTFLOW_JOB_SCHEMA_TEXT)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GHOSTFLOW_JOB_SCHEMA})
-endif()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_resources.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_resources.hpp @ONLY)
 

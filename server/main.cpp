@@ -3,6 +3,7 @@
 #include "job_process_command.hpp"
 #include "log_text.hpp"
 #include "run_command.hpp"
+#include "schema_command.hpp"
 #include "serve_command.hpp"
 #include "token_command.hpp"
 
@@ -120,6 +121,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"markdown", "json"}))
       ->capture_default_str();
 
+  std::string schema_dir = "schema";
+  bool schema_check = false;
+  CLI::App* schema = app.add_subcommand(
+      "schema", "Write job.schema.json and the generated blocks of result.schema.json from the declarations");
+  schema->add_option("dir", schema_dir, "the folder of the schemas")->capture_default_str();
+  schema->add_flag("--check", schema_check, "write nothing; exit 1 naming each file that differs from what would be written");
+  CLI::App* errors = app.add_subcommand("errors", "Print the table of error codes (status, code, source, meaning) as Markdown");
+
   ghostflow::server::TokenOptions token_options;
   const TokenCommands token = add_token_commands(app, token_options);
 
@@ -130,5 +139,7 @@ int main(int argc, char** argv) {
   if (*token.revoke) return ghostflow::server::token_revoke(token_options);
   if (*run) return ghostflow::server::run_command(run_options);
   if (*fields) return ghostflow::server::fields_command(fields_format);
+  if (*schema) return ghostflow::server::schema_command(schema_dir, schema_check);
+  if (*errors) return ghostflow::server::errors_command();
   return 0;
 }

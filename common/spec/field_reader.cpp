@@ -79,6 +79,8 @@ FieldDoc declare(FieldDoc doc) {
 
 const std::vector<FieldDoc>& documented_fields() { return registry(); }
 
+const FieldDoc* declared_field(const std::string& path) { return find_declared(path); }
+
 nlohmann::json to_json(const FieldDoc& d) {
   nlohmann::json j = {{"path", d.path}, {"type", to_string(d.type)}, {"required", d.required},
                       {"help", d.help}};
@@ -321,7 +323,8 @@ FieldReader FieldReader::object(const FieldDoc& f) {
   return FieldReader(*v, path_of(f), *errors_, f.path);
 }
 
-std::optional<std::vector<FieldReader>> FieldReader::objects(const FieldDoc& f, const std::string& item_doc_path) {
+std::optional<std::vector<FieldReader>> FieldReader::objects(const FieldDoc& f) {
+  const std::string& item_doc_path = f.items_like;
   static const nlohmann::json absent;
   const auto* v = find(f);
   if (!v) {

@@ -38,6 +38,18 @@ struct FieldDoc {
   std::size_t max_length = 0;        // strings: most bytes accepted (0: no limit)
   std::string unit;                  // "" for dimensionless
   std::string help;                  // one line: what it is, when it applies
+  // Where the field applies: only where the field at `selector` (this field's parent or an
+  // object above it) holds one of `values`; elsewhere it is an unknown field. The reader reads it
+  // only there; the job schema states it once per value.
+  struct Selection {
+    std::string selector;
+    std::vector<std::string> values;
+  };
+  std::optional<Selection> only_when;
+  // The field at this path is given instead of this one: one of the two (G or physical). Where
+  // this field's parent is absent, neither is needed.
+  std::string instead_of;
+  std::string items_like;            // arrays of objects: the path whose fields declare each item
 
   // Builders, so that a declaration reads as one sentence.
   FieldDoc& gt(double v) { min = Bound{v, true}; return *this; }
@@ -52,6 +64,12 @@ struct FieldDoc {
   FieldDoc& in_unit(std::string u) { unit = std::move(u); return *this; }
   FieldDoc& at_most_items(std::size_t n) { max_items = n; return *this; }
   FieldDoc& at_most_chars(std::size_t n) { max_length = n; return *this; }
+  FieldDoc& only_for(const FieldDoc& selector, std::vector<std::string> values) {
+    only_when = Selection{selector.path, std::move(values)};
+    return *this;
+  }
+  FieldDoc& or_instead(std::string alternative_path) { instead_of = std::move(alternative_path); return *this; }
+  FieldDoc& items_declared_by(const FieldDoc& object) { items_like = object.path; return *this; }
 
   std::string key() const;  // last segment of the path
 };
@@ -62,6 +80,8 @@ FieldDoc field(std::string path, FieldType type, std::string help);
 FieldDoc declare(FieldDoc doc);
 // Every declared field, in declaration order.
 const std::vector<FieldDoc>& documented_fields();
+// The declaration at `path`, or null.
+const FieldDoc* declared_field(const std::string& path);
 // {path, type, default, minimum, maximum, choices, words, unit, help, required} of one field.
 nlohmann::json to_json(const FieldDoc& doc);
 
@@ -97,8 +117,8 @@ class FieldReader {
   // Reader of an object-valued field; reads as an empty object when absent or invalid.
   FieldReader object(const FieldDoc& f);
   // Readers of the items of an array of objects, each declared by the fields under
-  // `item_doc_path`; nothing when absent (the error is recorded when it is required) or invalid.
-  std::optional<std::vector<FieldReader>> objects(const FieldDoc& f, const std::string& item_doc_path);
+  // f.items_like; nothing when absent (the error is recorded when it is required) or invalid.
+  std::optional<std::vector<FieldReader>> objects(const FieldDoc& f);
   // Where a field of this object is in the document (its declared path moved to this object).
   std::string path_of(const FieldDoc& f) const;
 

@@ -38,9 +38,10 @@ inline const FieldDoc name = declare(field("/name", F::string, "label of the job
 // stored; a job that still carries it is read all the same.
 inline const FieldDoc priority = declare(field("/priority", F::integer, "queue priority: higher runs first, FIFO among equals; or ?priority=N on POST /v1/jobs; one for a whole sweep, which may not vary it")
                                       .ge(min_priority).le(max_priority).by_default(0));
-inline const FieldDoc capsule = declare(field("/capsule", F::object, "one capsule: shape, mesh, membrane and center; required unless capsules is given"));
+inline const FieldDoc capsule = declare(field("/capsule", F::object, "one capsule: shape, mesh, membrane and center; required unless capsules is given")
+                                     .or_instead("/capsules"));
 inline const FieldDoc capsules = declare(field("/capsules", F::array, "several capsules, each an object like capsule; instead of capsule")
-                                      .of(F::object).at_most_items(max_capsules));
+                                      .of(F::object).items_declared_by(capsule).at_most_items(max_capsules));
 inline const FieldDoc flow = declare(field("/flow", F::object, "the imposed flow"));
 inline const FieldDoc domain = declare(field("/domain", F::object, "the periodic box and its grid"));
 inline const FieldDoc numerics = declare(field("/numerics", F::object, "discretisation choices"));
@@ -54,11 +55,11 @@ inline const FieldDoc shape = declare(field("/capsule/shape", F::object, "undefo
 inline const FieldDoc shape_type = declare(field("/capsule/shape/type", F::string, "sphere, oblate spheroid or Evans-Fung biconcave discoid")
                                         .one_of({"sphere", "spheroid", "biconcave"}).mandatory());
 inline const FieldDoc aspect = declare(field("/capsule/shape/aspect", F::number, "short/long axis ratio; spheroid only")
-                                    .gt(0).le(1).mandatory());
+                                    .gt(0).le(1).mandatory().only_for(shape_type, {"spheroid"}));
 inline const FieldDoc tilt = declare(field("/capsule/shape/tilt_deg", F::number, "initial angle of the long axis to the flow, about the vorticity axis; spheroid and biconcave only")
-                                  .by_default(0.0).in_unit("deg"));
+                                  .by_default(0.0).in_unit("deg").only_for(shape_type, {"spheroid", "biconcave"}));
 inline const FieldDoc reference_radius = declare(field("/capsule/shape/reference_radius", F::string, "sphere that defines the length unit a; spheroid and biconcave only")
-                                              .one_of({"equal_volume", "equal_area"}).mandatory());
+                                              .one_of({"equal_volume", "equal_area"}).mandatory().only_for(shape_type, {"spheroid", "biconcave"}));
 
 inline const FieldDoc center = declare(field("/capsule/center", F::array, "[x, y, z] of the capsule's centre relative to the placement point (the box centre on the flow's zero-velocity plane)")
                                     .of(F::number).at_most_items(3).by_default(json::array({0.0, 0.0, 0.0})).in_unit("a"));
@@ -74,17 +75,20 @@ inline const FieldDoc law = declare(field("/capsule/membrane/law", F::string, "s
 // must stay a finite number: the same bounds hold for a G or beta derived from physical inputs.
 inline constexpr double min_G = 1e-9, max_beta = 1e9;
 inline const FieldDoc G = declare(field("/capsule/membrane/G", F::number, "eta*gamma_dot*a/M with M the law's modulus (Eh, mu, G_s); required unless physical is given")
-                               .ge(min_G).mandatory());
+                               .ge(min_G).mandatory().or_instead("/capsule/membrane/physical"));
 inline const FieldDoc beta = declare(field("/capsule/membrane/beta", F::number, "K/mu, area over shear modulus; evans_skalak only, required unless physical.area_modulus_dyn_per_cm is given")
-                                  .gt(0).le(max_beta).mandatory());
-inline const FieldDoc C = declare(field("/capsule/membrane/C", F::number, "Skalak area constant (area modulus G_s (1 + 2C)); skalak only").gt(0).by_default(1.0));
+                                  .gt(0).le(max_beta).mandatory().only_for(law, {"evans_skalak"})
+                                  .or_instead("/capsule/membrane/physical/area_modulus_dyn_per_cm"));
+inline const FieldDoc C = declare(field("/capsule/membrane/C", F::number, "Skalak area constant (area modulus G_s (1 + 2C)); skalak only").gt(0).by_default(1.0)
+                               .only_for(law, {"skalak"}));
 inline const FieldDoc alpha = declare(field("/capsule/membrane/alpha", F::array, "[a1, a2, a3] in units of the modulus G uses, a3 > 0 the shear modulus; quadratic only, or give preset")
-                                   .of(F::number).at_most_items(3));
+                                   .of(F::number).at_most_items(3).only_for(law, {"quadratic"})
+                                   .or_instead("/capsule/membrane/preset"));
 inline const FieldDoc preset = declare(field("/capsule/membrane/preset", F::string, "named alpha: neo_hookean = [0, 2/3, 1/3] (eq 23); quadratic only, or give alpha")
-                                    .one_of({"neo_hookean"}));
+                                    .one_of({"neo_hookean"}).only_for(law, {"quadratic"}));
 inline const FieldDoc bending = declare(field("/capsule/membrane/bending", F::object, "Helfrich bending, E = (kappa/2) integral of (2H - c0)^2 dA"));
 inline const FieldDoc bending_modulus = declare(field("/capsule/membrane/bending/modulus", F::number, "kb = kappa/(M a^2), M the law's modulus (dimensionless like G; red cell: about 0.003 with mu = 6e-3 dyn/cm, a = 3.3 um); 0: no bending. Required unless physical.bending_modulus_erg is given")
-                                             .ge(0));
+                                             .ge(0).or_instead("/capsule/membrane/physical/bending_modulus_erg"));
 inline const FieldDoc spontaneous_curvature = declare(field("/capsule/membrane/bending/spontaneous_curvature", F::number, "c0, in units of 1/a (a sphere of radius R has 2H = 2/R)")
                                                    .by_default(0.0).in_unit("1/a"));
 inline const FieldDoc global_area_modulus = declare(field("/capsule/membrane/global_area_modulus", F::number, "k_A/M, M the law's modulus: a penalty (k_A/2)(A - A0)^2/A0 on the capsule's total area, A0 its stress-free area (an inflated capsule's is smaller than its start's), which holds it without locking the triangles as a stiff local area modulus does; 0: none")
@@ -92,7 +96,7 @@ inline const FieldDoc global_area_modulus = declare(field("/capsule/membrane/glo
 inline const FieldDoc inflation = declare(field("/capsule/membrane/inflation", F::number, "alpha: the capsule starts (1 + alpha) times the size of its stress-free membrane, which is then under isotropic tension (prestress; inflated capsules do not buckle at low capillary numbers); area changes and strains are measured from the stress-free shape; 0: none")
                                              .ge(0).le(0.25).by_default(0.0));
 inline const FieldDoc area_discretisation = declare(field("/capsule/membrane/area_discretisation", F::string, "where the area-dilation term K/2 (J - 1)^2 is evaluated: element (per triangle, the law as written) or node (on each node's patch of triangles, which does not lock a stiff membrane); evans_skalak only")
-                                                 .one_of({"element", "node"}).by_default("element"));
+                                                 .one_of({"element", "node"}).by_default("element").only_for(law, {"evans_skalak"}));
 inline const FieldDoc physical = declare(field("/capsule/membrane/physical", F::object, "physical inputs from which G (and beta) are derived; instead of G"));
 inline const FieldDoc viscosity = declare(field("/capsule/membrane/physical/viscosity_cP", F::number, "suspending-fluid viscosity eta").gt(0).in_unit("cP").mandatory());
 inline const FieldDoc shear_rate = declare(field("/capsule/membrane/physical/shear_rate_per_s", F::number, "shear rate gamma_dot").gt(0).in_unit("1/s").mandatory());
@@ -100,7 +104,7 @@ inline const FieldDoc radius = declare(field("/capsule/membrane/physical/radius_
 inline const FieldDoc modulus = declare(field("/capsule/membrane/physical/modulus_dyn_per_cm", F::number, "the law's modulus M: Eh (neo_hookean, quadratic), mu (evans_skalak), G_s (skalak)")
                                      .gt(0).in_unit("dyn/cm").mandatory());
 inline const FieldDoc area_modulus = declare(field("/capsule/membrane/physical/area_modulus_dyn_per_cm", F::number, "area-dilation modulus K, gives beta = K/mu; evans_skalak only")
-                                          .gt(0).in_unit("dyn/cm"));
+                                          .gt(0).in_unit("dyn/cm").only_for(law, {"evans_skalak"}));
 inline const FieldDoc bending_erg = declare(field("/capsule/membrane/physical/bending_modulus_erg", F::number, "bending modulus kappa (red cell: about 1.8e-12 erg), gives bending.modulus = kappa/(M a^2)")
                                          .gt(0).in_unit("erg"));
 

@@ -21,22 +21,11 @@ namespace {
 
 using json = nlohmann::json;
 
-// The names of the integrators whose traits satisfy `keep`, "a, b and c".
-template <class Keep>
-std::string integrator_names(Keep keep) {
-  std::vector<std::string> names;
-  for (const auto& row : sim::integrator_table())
-    if (keep(row)) names.push_back(row.name);
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return out;
-}
 std::string linearly_implicit_integrators() {
-  return integrator_names([](const sim::IntegratorTraits& t) { return t.linearly_implicit; });
+  return sim::integrator_names_where([](const sim::IntegratorTraits& t) { return t.linearly_implicit; });
 }
 std::string stokes_and_navier_stokes_integrators() {
-  return integrator_names([](const sim::IntegratorTraits& t) { return !t.stokes_only; });
+  return sim::integrator_names_where([](const sim::IntegratorTraits& t) { return !t.stokes_only; });
 }
 
 // Counts the errors a block of reading adds, so cross-field checks run only on valid inputs.
@@ -215,7 +204,7 @@ bool read_capsules(FieldReader& r, sim::Scene& s) {
   if (one && several) {
     r.error(doc::capsules.path, "conflicting_fields", "give either capsule (one) or capsules (several), not both");
     r.object(doc::capsule);
-    r.objects(doc::capsules, doc::capsule.path);
+    r.objects(doc::capsules);
     return false;
   }
   if (!several) {
@@ -223,7 +212,7 @@ bool read_capsules(FieldReader& r, sim::Scene& s) {
     s.capsules.assign(1, sim::CapsuleSpec{});
     return read_capsule(r.object(doc::capsule), s.capsules[0]) && one;
   }
-  auto items = r.objects(doc::capsules, doc::capsule.path);
+  auto items = r.objects(doc::capsules);
   if (!items) return false;
   s.capsules.assign(items->size(), sim::CapsuleSpec{});
   bool ok = true;

@@ -3,8 +3,9 @@
 #include "api/api_error.hpp"
 #include "api/job_admission.hpp"
 #include "auth/access_policy.hpp"
-#include "embedded_resources.hpp"
+#include "sim/diagnostics/observables.hpp"
 #include "spec/field_reader.hpp"
+#include "spec/job_schema.hpp"
 #include "store/migrations.hpp"
 #include "store/storage_usage.hpp"
 #include "store/unix_time.hpp"
@@ -78,11 +79,36 @@ ApiResponse user_me(ApiContext& ctx, const ApiCall& call) {
   return json_response(200, body);
 }
 
+namespace {
+
+// The observable table (sim/diagnostics/observables.hpp) for clients: what each series name
+// records, and which final value each column ends as.
+json observables_json() {
+  json out = json::array();
+  for (const auto& o : sim::observables()) {
+    json finals = json::array();
+    for (const auto& f : o.finals) finals.push_back({{"column", f.column}, {"key", f.key}, {"offset", f.offset}});
+    out.push_back({{"name", o.name}, {"columns", o.columns}, {"unit", o.unit}, {"help", o.help}, {"finals", finals}});
+  }
+  return out;
+}
+
+json final_values_json() {
+  json out = json::array();
+  for (const auto& v : sim::final_values()) out.push_back({{"key", v.key}, {"help", v.help}});
+  return out;
+}
+
+}  // namespace
+
 ApiResponse job_schema(ApiContext& ctx, const ApiCall&) {
   json fields = json::array();
   for (const auto& f : spec::documented_fields()) fields.push_back(spec::to_json(f));
-  json body = {{"fields", fields}, {"limits", limits_json(ctx.limits)}};
-  if (!embedded::job_schema.empty()) body["json_schema"] = json::parse(embedded::job_schema, nullptr, false);
+  json body = {{"fields", fields},
+               {"limits", limits_json(ctx.limits)},
+               {"observables", observables_json()},
+               {"final_values", final_values_json()}};
+  body["json_schema"] = json::parse(spec::job_schema().dump());
   return json_response(200, body);
 }
 

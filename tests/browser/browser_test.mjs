@@ -131,12 +131,14 @@ async function main() {
   full.outputs.profiles = { times };
   full.outputs.snapshots = { times };
   full.outputs.reference = 'linear_theory';
+  // energy is plotted because the daemon's observable table (GET /v1/schema) lists it, not the page.
+  full.outputs.series = [...new Set([...(full.outputs.series || []), 'taylor', 'energy'])];
   const fullId = (await apiJson(base, '/v1/jobs', { method: 'POST', body: JSON.stringify(full) })).id;
   await until('the full job to finish', async () => (await apiJson(base, `/v1/jobs/${fullId}`)).status === 'succeeded', 180000, 500);
   await page.goto(base + `#/jobs/${fullId}`);
   await page.waitForSelector('#accuracy', { timeout: 30000 }).catch(() => {});
   await page.waitForSelector('#snapshots table', { timeout: 30000 }).catch(() => {});
-  const parts = await page.evaluate(() => ['#accuracy', '#motion', '#chart-histograms', 'svg.loops polygon', '#snapshots a[href$=".pvd"]']
+  const parts = await page.evaluate(() => ['#accuracy', '#motion', '#chart-energy', '#chart-histograms', 'svg.loops polygon', '#snapshots a[href$=".pvd"]']
     .map(s => [s, Boolean(document.querySelector(s))]));
   check('a finished job shows accuracy, motion, histograms, profiles and snapshots', parts.every(([, ok]) => ok), JSON.stringify(parts));
   const pvdHref = await page.$eval('#snapshots a[href$=".pvd"]', a => a.href).catch(() => '');

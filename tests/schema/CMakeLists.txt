@@ -16,3 +16,7 @@ add_test(NAME "schema: examples and ghostflowd results validate against schema/*
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ghostflowd>)
 add_test(NAME "schema: job.schema.json gives the spec layer's verdict on every agreement case"
          COMMAND ${GHOSTFLOW_SCHEMA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema_agrees_with_spec.py ${PROJECT_SOURCE_DIR})
+
+# schema/job.schema.json and the series and final blocks of schema/result.schema.json are generated.
+add_test(NAME "schema: the committed schemas are what ghostflowd schema writes"
+         COMMAND $<TARGET_FILE:ghostflowd> schema --check ${PROJECT_SOURCE_DIR}/schema)

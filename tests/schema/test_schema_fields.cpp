@@ -1,7 +1,7 @@
-// schema/job.schema.json and the field declarations of common/spec/job_fields.hpp say the same
-// thing: each declared field is a property of the schema at its JSON path, with the same type,
-// help text, unit, default, bounds and choices, and required where the declaration says so; and
-// the schema has no property that is not declared. Editing one without the other fails here.
+// schema/job.schema.json, as `ghostflowd schema` generates it (spec/job_schema.hpp), says what the
+// field declarations of common/spec/job_fields.hpp say: each declared field is a property of the
+// schema at its JSON path, with the same type, help text, unit, default, bounds and choices, and
+// required where the declaration says so; and the schema has no property that is not declared.
 #include "schema_files.hpp"
 #include "sim/diagnostics/observables.hpp"
 #include "spec/job_spec.hpp"

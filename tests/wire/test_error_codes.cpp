@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -38,6 +40,18 @@ void merge_patch(json& target, const json& patch) {
 }
 
 }  // namespace
+
+TEST_CASE("the error table of docs/api.md equals `ghostflowd errors`", "[wire][docs]") {
+  std::string table;
+  FILE* p = popen((std::string(GHOSTFLOWD_PATH) + " errors").c_str(), "r");
+  REQUIRE(p);
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) table.append(buf, n);
+  REQUIRE(pclose(p) == 0);
+  REQUIRE(table.find("| `malformed_json` |") != std::string::npos);
+  INFO("regenerate with: ./build/server/ghostflowd errors, into docs/api.md");
+  CHECK(source_text("docs/api.md").find(table) != std::string::npos);
+}
 
 TEST_CASE("the error table of docs/api.md lists every declared code with its status, and nothing else", "[wire][docs]") {
   const std::string readme = source_text("docs/api.md");

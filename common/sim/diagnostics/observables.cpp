@@ -86,13 +86,30 @@ CapsuleColumn split_capsule_column(const std::string& stored) {
   return {stored.substr(0, at), std::size_t(std::stoul(stored.substr(at + 1)))};
 }
 
+const std::vector<FinalValueInfo>& final_values() {
+  static const std::vector<FinalValueInfo> values = [] {
+    std::vector<FinalValueInfo> v;
+    for (const auto& i : observables())
+      for (const auto& f : i.finals) {
+        std::string help = "the last " + f.column;
+        if (f.offset != 0) help += " - " + std::to_string(int(f.offset));
+        if (!i.unit.empty()) help += " (unit: " + i.unit + ")";
+        v.push_back({f.key, help + "; outputs.series " + i.name, std::nullopt, std::nullopt});
+      }
+    v.push_back({"tank_treading_period", "gamma_dot tau, the tank-treading period at the end (eqs 35-37); outputs.tank_treading",
+                 std::nullopt, std::nullopt});
+    // A sum of area fractions: 1 up to its rounding.
+    v.push_back({"strain_fraction_within_0.75pct",
+                 "area fraction of the last histogram with |E/E0 - 1| < 0.75 % (Table IV); outputs.histograms", 0.0, 1.000001});
+    return v;
+  }();
+  return values;
+}
+
 const std::vector<std::string>& final_value_keys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> k;
-    for (const auto& i : observables())
-      for (const auto& f : i.finals) k.push_back(f.key);
-    k.push_back("tank_treading_period");            // outputs.tank_treading
-    k.push_back("strain_fraction_within_0.75pct");  // outputs.histograms (Table IV)
+    for (const auto& v : final_values()) k.push_back(v.key);
     return k;
   }();
   return keys;

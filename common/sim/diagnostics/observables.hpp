@@ -52,8 +52,16 @@ struct CapsuleColumn {
   std::size_t capsule = 0;
 };
 CapsuleColumn split_capsule_column(const std::string& stored);
-// Every final-value key a result may carry: the observables' and those of other outputs
-// (tank_treading_period, strain_fraction_within_0.75pct), in a fixed order.
+// A value of the result's `final` block: its key, what it is, and its range where it has one.
+struct FinalValueInfo {
+  std::string key;
+  std::string help;
+  std::optional<double> min, max;
+};
+// Every final value a result may carry: the observables' (the last sample of a column, as a change
+// for ratios) and those of other outputs (tank_treading_period, strain_fraction_within_0.75pct), in
+// a fixed order; and their keys.
+const std::vector<FinalValueInfo>& final_values();
 const std::vector<std::string>& final_value_keys();
 
 // What a sample is computed from.

@@ -42,6 +42,15 @@ const IntegratorTraits& integrator_traits(Integrator i) {
   throw std::invalid_argument("no time integrator of id " + std::to_string(int(i)));
 }
 
+std::string integrator_names_where(bool (*keep)(const IntegratorTraits&)) {
+  std::vector<std::string> names;
+  for (const auto& row : integrator_table())
+    if (keep(row)) names.push_back(row.name);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
 void add_integrator_row(const IntegratorTraits& row) {
   for (const auto& r : rows())
     if (r.id == row.id || std::string(r.name) == row.name)

@@ -8,6 +8,7 @@
 #include "sim/scene.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ghostflow::sim {
@@ -31,6 +32,8 @@ struct IntegratorTraits {
 const std::vector<IntegratorTraits>& integrator_table();
 // Throws std::invalid_argument for an integrator that has no row.
 const IntegratorTraits& integrator_traits(Integrator i);
+// The names of the integrators whose traits satisfy `keep`, as a phrase for messages: "a, b and c".
+std::string integrator_names_where(bool (*keep)(const IntegratorTraits&));
 // The steps that solve a linear system with the membrane's Jacobian (semi_implicit.hpp): Stokes only.
 inline bool linearly_implicit(Integrator i) { return integrator_traits(i).linearly_implicit; }
 

@@ -5,7 +5,7 @@ import { api, ApiError, link } from './api.js';
 import { timeChart, loopsFigure } from './charts.js';
 import { clear, el, keyValueTable, table } from './dom.js';
 import { isFinished, num } from './format.js';
-import { PLOTTED, SeriesFollower } from './job_series.js';
+import { plottedColumns, SeriesFollower } from './job_series.js';
 import { poll } from './poller.js';
 import { accuracyBlock, finalBlock, motionBlock, problemsBlock, referenceCurves } from './result_view.js';
 import { etaText, progressBar, statusBadge } from './status_view.js';
@@ -24,18 +24,19 @@ function header(job) {
   return keyValueTable(rows);
 }
 
-// The four plots of D, inclination, area and volume, for the columns the job records; with the
-// result, each also gets its references.
+// A plot of each column the job records (`plotted`, from plottedColumns()); with the result, each
+// also gets its references.
 class SeriesCharts {
-  constructor(container, follower) {
+  constructor(container, follower, plotted) {
     this.container = container;
     this.follower = follower;
+    this.plotted = plotted;
     this.charts = null;
     this.result = null;
   }
 
   draw() {
-    const columns = PLOTTED.filter(p => this.follower.columns[p.column]);
+    const columns = this.plotted.filter(p => this.follower.columns[p.column]);
     if (!this.charts) {
       clear(this.container);
       this.charts = columns.map(p => {
@@ -103,7 +104,7 @@ export function renderJob(root, id) {
   const snapshots = el('section', { id: 'snapshots' });
   clear(root).append(title, head, actions, problems, charts, blocks, histograms, profiles, snapshots);
 
-  let follower = new SeriesFollower(id), plots = new SeriesCharts(charts, follower);
+  let follower = new SeriesFollower(id), plots = null;
   let attempts = null, outputsFetched = false, ticks = 0;
 
   async function fetchOutputs() {
@@ -123,6 +124,7 @@ export function renderJob(root, id) {
   }
 
   return poll(async () => {
+    if (!plots) plots = new SeriesCharts(charts, follower, await plottedColumns());
     let job;
     try {
       job = await api(`/v1/jobs/${id}`);
@@ -137,7 +139,7 @@ export function renderJob(root, id) {
       actions.append(el('button', { type: 'button', id: 'cancel-job', onclick: e => cancel(id, e.target) }, 'Cancel'));
     if (attempts !== null && job.attempts !== attempts) {  // run again from t = 0 after a restart
       follower = new SeriesFollower(id);
-      plots = new SeriesCharts(charts, follower);
+      plots = new SeriesCharts(charts, follower, plots.plotted);
     }
     attempts = job.attempts;
     if (job.status !== 'queued' && (await follower.fetchNew()) > 0) plots.draw();

@@ -2,14 +2,32 @@
 // last one it has (after_seq), page by page, and appends them.
 import { api } from './api.js';
 
-// The columns the job page plots, each with the `final` key and the offset that turn a
+// Titles for the columns read most; any other column is titled by its observable's help line.
+const LABELS = {
+  taylor_D: { title: 'Taylor deformation D(t)', yLabel: 'D' },
+  inclination_deg: { title: 'Inclination', yLabel: 'θ (degrees)' },
+  area_ratio: { title: 'Area A/A₀', yLabel: 'A/A₀' },
+  volume_ratio: { title: 'Volume V/V₀', yLabel: 'V/V₀' },
+};
+
+let plotted = null;
+
+// The columns the job page plots, from the daemon's observable table (GET /v1/schema): every
+// column of every observable, each with the `final` key it ends as and the offset that turns a
 // comparison's value (a change, A/A0 - 1) into the series' unit (a ratio, A/A0).
-export const PLOTTED = [
-  { column: 'taylor_D', title: 'Taylor deformation D(t)', yLabel: 'D', finalKey: 'taylor_D', offset: 0 },
-  { column: 'inclination_deg', title: 'Inclination', yLabel: 'θ (degrees)', finalKey: 'inclination_deg', offset: 0 },
-  { column: 'area_ratio', title: 'Area A/A₀', yLabel: 'A/A₀', finalKey: 'area_change', offset: 1 },
-  { column: 'volume_ratio', title: 'Volume V/V₀', yLabel: 'V/V₀', finalKey: 'volume_change', offset: 1 },
-];
+export async function plottedColumns() {
+  if (plotted) return plotted;
+  const schema = await api('/v1/schema');
+  const columns = [];
+  for (const o of schema.observables || [])
+    for (const column of o.columns) {
+      const final = (o.finals || []).find(f => f.column === column);
+      const label = LABELS[column] || { title: o.help, yLabel: o.unit ? `${column} (${o.unit})` : column };
+      columns.push({ column, ...label, finalKey: final ? final.key : null, offset: final ? final.offset : 0 });
+    }
+  plotted = columns;
+  return plotted;
+}
 
 export class SeriesFollower {
   constructor(jobId) {
