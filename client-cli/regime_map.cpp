@@ -1,6 +1,7 @@
 #include "regime_map.hpp"
 
 #include "job_view.hpp"
+#include "sim/diagnostics/orientation_tracker.hpp"
 #include "plot_axes.hpp"
 #include "svg_writer.hpp"
 #include "text_format.hpp"
@@ -31,9 +32,6 @@ std::optional<double> number_at(const json& j, const char* pointer) {
 }
 
 std::string cell(const std::optional<double>& v, int significant = 4) { return v ? format_number(*v, significant) : "-"; }
-
-// The schema's regimes, from the calmest motion to the least known.
-constexpr const char* known_regimes[] = {"steady", "settling", "swinging", "tumbling", "undetermined"};
 
 // Okabe-Ito colours, as in the other plots: one per regime, light grey for no motion block.
 const char* regime_colour(const std::string& regime) {
@@ -203,9 +201,9 @@ void draw_legend(SvgWriter& svg, const PlotFrame& f, const std::vector<RegimeRow
   const auto add = [&regimes](const std::string& name) {
     if (std::find(regimes.begin(), regimes.end(), name) == regimes.end()) regimes.push_back(name);
   };
-  for (const char* known : known_regimes)
+  for (const auto& known : sim::motion_regimes())  // from the calmest motion to the least known
     for (const auto& r : placed)
-      if (r.has_motion && r.regime == known) add(known);
+      if (r.has_motion && r.regime == known.name) add(known.name);
   for (const auto& r : placed) add(regime_label(r));  // what the daemon may add, and "no motion"
 
   svg.open_group(" class=\"legend\"");

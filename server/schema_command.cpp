@@ -30,6 +30,7 @@ std::string result_schema_text(const std::filesystem::path& file) {
   ojson schema = ojson::parse(now);
   schema["$defs"]["series"] = wire::series_schema();
   schema["$defs"]["final"] = wire::final_schema();
+  schema["$defs"]["motion"]["properties"]["regime"] = wire::motion_regime_schema();
   return spec::layout_json(schema);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // `ghostflowd schema [DIR]`: writes DIR/job.schema.json (generated whole from the field
-// declarations) and the generated parts of DIR/result.schema.json (its series and final blocks);
+// declarations) and the generated parts of DIR/result.schema.json (its series and final blocks,
+// the motion regimes);
 // with --check, writes nothing and fails naming each file that differs from what it would write.
 // `ghostflowd errors`: the error table of docs/api.md, from the one table of error codes.
 #include <filesystem>

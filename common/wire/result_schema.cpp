@@ -1,6 +1,7 @@
 #include "wire/result_schema.hpp"
 
 #include "sim/diagnostics/observables.hpp"
+#include "sim/diagnostics/orientation_tracker.hpp"
 
 namespace ghostflow::wire {
 
@@ -41,6 +42,16 @@ ojson final_schema() {
           {"required", {"t"}},
           {"additionalProperties", false},
           {"properties", values}};
+}
+
+ojson motion_regime_schema() {
+  ojson names = ojson::array();
+  std::string meanings;
+  for (const auto& r : sim::motion_regimes()) {
+    names.push_back(r.name);
+    meanings += (meanings.empty() ? "" : "; ") + std::string(r.name) + ": " + r.meaning;
+  }
+  return {{"type", "string"}, {"enum", names}, {"description", "from the inclination and the membrane phase: " + meanings}};
 }
 
 }  // namespace ghostflow::wire

@@ -4,6 +4,7 @@
 #include "api/job_admission.hpp"
 #include "auth/access_policy.hpp"
 #include "sim/diagnostics/observables.hpp"
+#include "sim/diagnostics/orientation_tracker.hpp"
 #include "spec/field_reader.hpp"
 #include "spec/job_schema.hpp"
 #include "store/migrations.hpp"
@@ -93,6 +94,12 @@ json observables_json() {
   return out;
 }
 
+json motion_regimes_json() {
+  json out = json::array();
+  for (const auto& r : sim::motion_regimes()) out.push_back({{"name", r.name}, {"meaning", r.meaning}});
+  return out;
+}
+
 json final_values_json() {
   json out = json::array();
   for (const auto& v : sim::final_values()) out.push_back({{"key", v.key}, {"help", v.help}});
@@ -107,7 +114,8 @@ ApiResponse job_schema(ApiContext& ctx, const ApiCall&) {
   json body = {{"fields", fields},
                {"limits", limits_json(ctx.limits)},
                {"observables", observables_json()},
-               {"final_values", final_values_json()}};
+               {"final_values", final_values_json()},
+               {"motion_regimes", motion_regimes_json()}};
   body["json_schema"] = json::parse(spec::job_schema().dump());
   return json_response(200, body);
 }

@@ -120,4 +120,15 @@ void OrientationTracker::load(StateReader& r) {
   D_ = r.reals();
 }
 
+const std::vector<MotionRegime>& motion_regimes() {
+  static const std::vector<MotionRegime> regimes = {
+      {"steady", "inclination and D settled over the last half of the run"},
+      {"settling", "still turning towards its angle, or still deforming, while the membrane turns"},
+      {"swinging", "the long axis oscillates about a mean (at least two reversals in the last half)"},
+      {"tumbling", "the long axis flipped past the velocity-gradient direction"},
+      {"undetermined", "the run is too short to say (or the section stayed round)"},
+  };
+  return regimes;
+}
+
 }  // namespace ghostflow::sim

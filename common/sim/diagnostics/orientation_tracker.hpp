@@ -56,6 +56,14 @@ struct MotionSummary {
 // membrane has not turned a half turn is "undetermined".
 void classify_motion(MotionSummary& m);
 
+// The regimes a MotionSummary names, from the calmest motion to the least known, each with what it
+// means (the result schema's enum and the regime map's legend read this).
+struct MotionRegime {
+  const char* name;
+  const char* meaning;
+};
+const std::vector<MotionRegime>& motion_regimes();
+
 class OrientationTracker {
  public:
   // `taylor_D` of the same section: below min_defined_D the section is a circle to rounding and
